@@ -1,0 +1,188 @@
+//! Cameras: a perspective projection and an image size. The camera's pose is its entity's `Transform`
+//! (looking along local −Z with +Y up, as in OpenGL), so cameras animate and parent like anything else.
+
+use bevy_ecs::component::Component;
+use glam::{DMat4, DVec4};
+use thiserror::Error;
+
+use crate::OutputEncoding;
+
+/// A bad camera parameter.
+#[derive(Debug, Error, PartialEq)]
+pub enum CameraError {
+    /// The vertical field of view is not in (0, π) radians.
+    #[error("field of view {0} rad is not in (0, π)")]
+    FieldOfView(f64),
+    /// The clip planes are not 0 < near < far, finite.
+    #[error("clip planes near = {near}, far = {far} do not satisfy 0 < near < far < ∞")]
+    ClipPlanes {
+        /// The near plane distance.
+        near: f64,
+        /// The far plane distance.
+        far: f64,
+    },
+    /// The image size has a zero side or is over 16384 pixels.
+    #[error("image size {width}×{height} is not within 1..=16384 on each side")]
+    ImageSize {
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
+    },
+    /// The background colour is not finite.
+    #[error("background colour is not finite")]
+    Background,
+}
+
+/// Largest accepted image side, in pixels.
+pub const MAX_IMAGE_SIDE: u32 = 16_384;
+
+/// A perspective camera and the image it renders to.
+#[derive(Component, Debug, Clone, Copy, PartialEq)]
+pub struct Camera {
+    fov_y: f64,
+    near: f64,
+    far: f64,
+    width: u32,
+    height: u32,
+    encoding: OutputEncoding,
+    background: DVec4,
+}
+
+impl Camera {
+    /// A perspective camera with vertical field of view `fov_y` (radians), clip distances `near` < `far` (scene
+    /// units, both positive) and an image of `width`×`height` pixels; classic encoding, black opaque background.
+    pub fn perspective(
+        fov_y: f64,
+        near: f64,
+        far: f64,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, CameraError> {
+        if !(fov_y > 0.0 && fov_y < std::f64::consts::PI) {
+            return Err(CameraError::FieldOfView(fov_y));
+        }
+        if !(near > 0.0 && far > near && far.is_finite()) {
+            return Err(CameraError::ClipPlanes { near, far });
+        }
+        check_size(width, height)?;
+        Ok(Self {
+            fov_y,
+            near,
+            far,
+            width,
+            height,
+            encoding: OutputEncoding::Classic,
+            background: DVec4::new(0.0, 0.0, 0.0, 1.0),
+        })
+    }
+
+    /// This camera with another output encoding.
+    pub fn with_encoding(self, encoding: OutputEncoding) -> Self {
+        Self { encoding, ..self }
+    }
+
+    /// This camera with another clear colour (RGBA, in the output's linear space).
+    pub fn with_background(self, background: DVec4) -> Result<Self, CameraError> {
+        if !background.is_finite() {
+            return Err(CameraError::Background);
+        }
+        Ok(Self { background, ..self })
+    }
+
+    /// This camera rendering another image size; the field of view stays vertical.
+    pub fn with_size(self, width: u32, height: u32) -> Result<Self, CameraError> {
+        check_size(width, height)?;
+        Ok(Self {
+            width,
+            height,
+            ..self
+        })
+    }
+
+    /// Vertical field of view, radians.
+    pub fn fov_y(&self) -> f64 {
+        self.fov_y
+    }
+
+    /// Near clip distance, scene units.
+    pub fn near(&self) -> f64 {
+        self.near
+    }
+
+    /// Far clip distance, scene units.
+    pub fn far(&self) -> f64 {
+        self.far
+    }
+
+    /// Image width, pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Image height, pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// The output encoding.
+    pub fn encoding(&self) -> OutputEncoding {
+        self.encoding
+    }
+
+    /// The clear colour, RGBA.
+    pub fn background(&self) -> DVec4 {
+        self.background
+    }
+
+    /// Width over height.
+    pub fn aspect(&self) -> f64 {
+        f64::from(self.width) / f64::from(self.height)
+    }
+
+    /// The projection from eye space (right-handed, looking down −Z) to wgpu clip space (depth in [0, 1]).
+    pub fn projection(&self) -> DMat4 {
+        // wgpu clip space is the D3D one: y up, depth in [0, 1].
+        glam::dcamera::rh::proj::directx::perspective(
+            self.fov_y,
+            self.aspect(),
+            self.near,
+            self.far,
+        )
+    }
+}
+
+fn check_size(width: u32, height: u32) -> Result<(), CameraError> {
+    if width == 0 || height == 0 || width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
+        return Err(CameraError::ImageSize { width, height });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_parameters_are_rejected() {
+        assert!(Camera::perspective(0.0, 0.1, 10.0, 64, 64).is_err());
+        assert!(
+            Camera::perspective(1.0, 1.0, 1.0, 64, 64).is_err(),
+            "near = far"
+        );
+        assert!(Camera::perspective(1.0, -1.0, 1.0, 64, 64).is_err());
+        assert!(Camera::perspective(1.0, 0.1, f64::INFINITY, 64, 64).is_err());
+        assert!(Camera::perspective(1.0, 0.1, 10.0, 0, 64).is_err());
+        assert!(Camera::perspective(f64::NAN, 0.1, 10.0, 64, 64).is_err());
+    }
+
+    #[test]
+    fn projection_maps_near_and_far_to_depth_zero_and_one() {
+        let c = Camera::perspective(1.0, 0.5, 20.0, 128, 64).unwrap();
+        let p = c.projection();
+        let near = p * DVec4::new(0.0, 0.0, -0.5, 1.0);
+        let far = p * DVec4::new(0.0, 0.0, -20.0, 1.0);
+        assert!((near.z / near.w).abs() < 1e-12);
+        assert!((far.z / far.w - 1.0).abs() < 1e-12);
+    }
+}

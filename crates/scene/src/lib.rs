@@ -1,0 +1,34 @@
+//! glint_scene: the data of a glint scene — components, meshes, scene files — and the classic light model in f64.
+//!
+//! Everything here is plain data; the systems that derive world and eye-space state live in `glint_motion`, and the
+//! renderers in `glint_render` (GPU) and `glint_reference` (CPU, f64).
+
+pub mod camera;
+pub mod encoding;
+pub mod light;
+pub mod light_model;
+pub mod material;
+pub mod mesh;
+mod plugin;
+pub mod scene_file;
+pub mod shading;
+pub mod transform;
+
+pub use camera::{Camera, CameraError};
+pub use encoding::OutputEncoding;
+pub use light::{Attenuation, GlobalAmbient, Light, LightError, Spot};
+pub use light_model::{EyeLight, SurfacePoint, shade};
+pub use material::{Material, MaterialError, SpecularModel};
+pub use mesh::{Mesh, MeshError, MeshHandle, Meshes, VertexNormalWeighting};
+pub use plugin::ScenePlugin;
+pub use scene_file::{SceneError, SceneFile, SpawnedScene};
+pub use shading::ShadingMode;
+pub use transform::{GlobalTransform, Transform, TransformError};
+
+/// The types most programs need, for `use glint_scene::prelude::*`.
+pub mod prelude {
+    pub use crate::{
+        Attenuation, Camera, GlobalAmbient, GlobalTransform, Light, Material, Mesh, MeshHandle,
+        Meshes, OutputEncoding, ScenePlugin, ShadingMode, SpecularModel, Spot, Transform,
+    };
+}

@@ -1,0 +1,351 @@
+//! The classic light model in f64: the one function that is the truth for every renderer.
+//!
+//! `shaders/light_model.inc.wgsl` computes the same equations term for term, in the same order; the tests in
+//! `glint_render` and the workspace compare the two. All vectors are in eye space.
+//!
+//! For a surface point p with unit normal n, unit direction v towards the viewer and material m:
+//!
+//! ```text
+//! colour = G·m.ambient + Σ_i att_i · spot_i · ( L_i.ambient·m.ambient
+//!                                              + max(n·l, 0) · L_i.diffuse·m.diffuse
+//!                                              + [n·l > 0] · s_i · L_i.specular·m.specular )
+//! alpha  = m.diffuse.a
+//! Phong:        s = max(r·v, 0)^α,  r = 2(n·l)n − l
+//! Blinn-Phong:  s = max(n·h, 0)^β,  h = (l + v)/|l + v|
+//! att   = 1 / max(a + b·d + c·d², MIN_ATTENUATION_DENOMINATOR)   for point lights, 1 for directional ones
+//! spot  = max(−l·s_dir, 0)^exponent inside the cone (−l·s_dir ≥ cos cut-off), 0 outside, 1 without a cone
+//! ```
+//!
+//! Defined results for the hard cases (so that no NaN or inf ever reaches a pixel): a zero vector normalises to
+//! zero; `x^0 = 1` for every x (shininess 0 gives specular 1 wherever n·l > 0) and `x^e = 0` for x ≤ 0, e > 0;
+//! l + v = 0 gives h = 0; the attenuation denominator is clamped below at `MIN_ATTENUATION_DENOMINATOR`.
+
+use glam::{DAffine3, DVec3, DVec4};
+
+use crate::{Attenuation, Light, Material, SpecularModel};
+
+/// The smallest attenuation denominator used: a light exactly on a surface with attenuation (0, 0, 1) gives a
+/// finite factor of 10⁶, not infinity.
+pub const MIN_ATTENUATION_DENOMINATOR: f64 = 1e-6;
+
+/// A spot cone in eye space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EyeSpot {
+    /// Unit cone axis, eye space.
+    pub direction: DVec3,
+    /// Cosine of the cut-off half-angle.
+    pub cos_cutoff: f64,
+    /// Falloff exponent.
+    pub exponent: f64,
+}
+
+/// A light in eye space, as the light model consumes it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EyeLight {
+    /// Ambient RGBA.
+    pub ambient: DVec4,
+    /// Diffuse RGBA.
+    pub diffuse: DVec4,
+    /// Specular RGBA.
+    pub specular: DVec4,
+    /// Eye-space homogeneous position: w = 1 a point, w = 0 a unit direction towards the light.
+    pub position: DVec4,
+    /// Distance attenuation (point lights only).
+    pub attenuation: Attenuation,
+    /// Spot cone, if any.
+    pub spot: Option<EyeSpot>,
+}
+
+impl EyeLight {
+    /// The light under `eye_from_local` = V·G_light: points by the full affine map, directions and spot axes by
+    /// its linear part and re-normalised, w kept. A direction that a singular matrix maps to zero stays zero (the
+    /// light then contributes only where l = 0 would: nothing but its ambient term).
+    pub fn new(light: &Light, eye_from_local: &DAffine3) -> Self {
+        let p = light.position();
+        let position = if light.is_directional() {
+            eye_from_local
+                .transform_vector3(p.truncate())
+                .normalize_or_zero()
+                .extend(0.0)
+        } else {
+            eye_from_local.transform_point3(p.truncate()).extend(1.0)
+        };
+        let spot = light.spot().map(|s| EyeSpot {
+            direction: eye_from_local
+                .transform_vector3(s.direction)
+                .normalize_or_zero(),
+            cos_cutoff: s.cutoff.cos(),
+            exponent: s.exponent,
+        });
+        Self {
+            ambient: light.ambient(),
+            diffuse: light.diffuse(),
+            specular: light.specular(),
+            position,
+            attenuation: light.attenuation(),
+            spot,
+        }
+    }
+}
+
+/// Where the light model is evaluated: eye-space position, normal and view direction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfacePoint {
+    /// Eye-space position.
+    pub position: DVec3,
+    /// Surface normal (normalised here; zero stays zero).
+    pub normal: DVec3,
+    /// Direction towards the viewer (normalised here): −position for a local viewer.
+    pub view: DVec3,
+}
+
+impl SurfacePoint {
+    /// A point seen by a local viewer at the eye-space origin: v = −p/|p|.
+    pub fn local_viewer(position: DVec3, normal: DVec3) -> Self {
+        Self {
+            position,
+            normal,
+            view: -position,
+        }
+    }
+}
+
+/// `x^e` with the light model's conventions: 1 for e = 0, 0 for x ≤ 0 and e > 0.
+pub fn safe_pow(x: f64, e: f64) -> f64 {
+    if e == 0.0 {
+        1.0
+    } else if x <= 0.0 {
+        0.0
+    } else {
+        x.powf(e)
+    }
+}
+
+/// The unit vector along `v`, or zero where `v` is zero or not finite.
+pub fn safe_normalize(v: DVec3) -> DVec3 {
+    v.normalize_or_zero()
+}
+
+/// Ambient + diffuse + specular at `point` for `material` under `lights` and the scene's global ambient term.
+/// Returns linear RGBA, not clamped; alpha is the material's diffuse alpha.
+pub fn shade(
+    point: &SurfacePoint,
+    material: &Material,
+    lights: &[EyeLight],
+    global_ambient: DVec4,
+) -> DVec4 {
+    let n = safe_normalize(point.normal);
+    let v = safe_normalize(point.view);
+    let mut rgb = global_ambient.truncate() * material.ambient().truncate();
+    for light in lights {
+        rgb += light_contribution(point.position, n, v, material, light);
+    }
+    rgb.extend(material.alpha())
+}
+
+/// One light's term of [`shade`]: n and v already unit (or zero).
+fn light_contribution(p: DVec3, n: DVec3, v: DVec3, m: &Material, light: &EyeLight) -> DVec3 {
+    let (l, attenuation) = if light.position.w == 0.0 {
+        (safe_normalize(light.position.truncate()), 1.0)
+    } else {
+        let to_light = light.position.truncate() - p;
+        let d = to_light.length();
+        let a = light.attenuation;
+        let denominator = a.constant + a.linear * d + a.quadratic * d * d;
+        (
+            safe_normalize(to_light),
+            1.0 / denominator.max(MIN_ATTENUATION_DENOMINATOR),
+        )
+    };
+    let spot = match light.spot {
+        None => 1.0,
+        Some(s) => {
+            let cos_angle = -l.dot(s.direction);
+            if cos_angle < s.cos_cutoff {
+                0.0
+            } else {
+                safe_pow(cos_angle, s.exponent)
+            }
+        }
+    };
+    let n_dot_l = n.dot(l);
+    let diffuse = n_dot_l.max(0.0);
+    let specular = if n_dot_l > 0.0 {
+        match m.specular_model() {
+            SpecularModel::Phong => {
+                let r = 2.0 * n_dot_l * n - l;
+                safe_pow(r.dot(v).max(0.0), m.shininess())
+            }
+            SpecularModel::BlinnPhong => {
+                let h = safe_normalize(l + v);
+                safe_pow(n.dot(h).max(0.0), m.shininess())
+            }
+        }
+    } else {
+        0.0
+    };
+    let ambient = light.ambient.truncate() * m.ambient().truncate();
+    let diffuse = diffuse * light.diffuse.truncate() * m.diffuse().truncate();
+    let specular = specular * light.specular.truncate() * m.specular().truncate();
+    attenuation * spot * (ambient + diffuse + specular)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn shiny(model: SpecularModel, shininess: f64) -> Material {
+        Material::new(
+            DVec4::new(0.1, 0.1, 0.1, 1.0),
+            DVec4::new(0.5, 0.5, 0.5, 1.0),
+            DVec4::ONE,
+            shininess,
+            model,
+        )
+        .unwrap()
+    }
+
+    fn eye_light(position: DVec4) -> EyeLight {
+        let light = Light::point().with_position(position).unwrap();
+        EyeLight::new(&light, &DAffine3::IDENTITY)
+    }
+
+    #[test]
+    fn head_on_light_gives_ambient_plus_diffuse_plus_full_specular() {
+        let p = SurfacePoint::local_viewer(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
+        let lights = [eye_light(DVec4::new(0.0, 0.0, 0.0, 1.0))];
+        for model in [SpecularModel::Phong, SpecularModel::BlinnPhong] {
+            let c = shade(
+                &p,
+                &shiny(model, 20.0),
+                &lights,
+                DVec4::new(0.2, 0.2, 0.2, 1.0),
+            );
+            // 0.2·0.1 global + 0·0.1 light ambient + 1·0.5 diffuse + 1 specular
+            assert!((c.x - (0.02 + 0.5 + 1.0)).abs() < 1e-12, "{model:?}: {c}");
+            assert_eq!(c.w, 1.0);
+        }
+    }
+
+    #[test]
+    fn specular_is_zero_where_the_light_is_behind_the_surface() {
+        // Viewer in front, light behind: n·l < 0, so only ambient remains even though r·v could be positive.
+        let p = SurfacePoint {
+            position: DVec3::ZERO,
+            normal: DVec3::Z,
+            view: DVec3::Z,
+        };
+        let lights = [eye_light(DVec4::new(0.0, 0.0, -1.0, 0.0))];
+        for model in [SpecularModel::Phong, SpecularModel::BlinnPhong] {
+            let c = shade(&p, &shiny(model, 0.0), &lights, DVec4::ZERO);
+            assert_eq!(c.truncate(), DVec3::ZERO, "{model:?}");
+        }
+    }
+
+    #[test]
+    fn shininess_zero_gives_unit_specular_where_lit() {
+        let p = SurfacePoint {
+            position: DVec3::ZERO,
+            normal: DVec3::Z,
+            view: DVec3::X,
+        };
+        let lights = [eye_light(DVec4::new(0.0, 1.0, 1.0, 0.0))];
+        let c = shade(&p, &shiny(SpecularModel::Phong, 0.0), &lights, DVec4::ZERO);
+        let diffuse = 0.5 * std::f64::consts::FRAC_1_SQRT_2;
+        assert!((c.x - (diffuse + 1.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn light_opposite_the_viewer_gives_a_finite_result() {
+        // l = −v: the halfway vector is degenerate and defined as zero.
+        let p = SurfacePoint {
+            position: DVec3::ZERO,
+            normal: DVec3::new(0.0, 1.0, 1.0),
+            view: DVec3::Z,
+        };
+        let lights = [eye_light(DVec4::new(0.0, 0.0, -1.0, 0.0))];
+        for shininess in [0.0, 1.0, 1e4] {
+            let c = shade(
+                &p,
+                &shiny(SpecularModel::BlinnPhong, shininess),
+                &lights,
+                DVec4::ZERO,
+            );
+            assert!(c.is_finite());
+        }
+    }
+
+    #[test]
+    fn light_on_the_surface_with_quadratic_attenuation_is_finite() {
+        let light = Light::point().with_attenuation(Attenuation::new(0.0, 0.0, 1.0).unwrap());
+        let lights = [EyeLight::new(&light, &DAffine3::IDENTITY)];
+        let p = SurfacePoint {
+            position: DVec3::ZERO,
+            normal: DVec3::Z,
+            view: DVec3::Z,
+        };
+        let c = shade(&p, &shiny(SpecularModel::Phong, 10.0), &lights, DVec4::ZERO);
+        assert!(c.is_finite());
+    }
+
+    #[test]
+    fn attenuation_follows_the_quadratic_law() {
+        let light = Light::point().with_attenuation(Attenuation::new(1.0, 0.5, 0.25).unwrap());
+        let lights = [EyeLight::new(&light, &DAffine3::IDENTITY)];
+        let m = Material::new(
+            DVec4::ZERO,
+            DVec4::ONE,
+            DVec4::ZERO,
+            1.0,
+            SpecularModel::Phong,
+        )
+        .unwrap();
+        let p = SurfacePoint {
+            position: DVec3::new(0.0, 0.0, -2.0),
+            normal: DVec3::Z,
+            view: DVec3::Z,
+        };
+        let c = shade(&p, &m, &lights, DVec4::ZERO);
+        assert!((c.x - 1.0 / (1.0 + 1.0 + 1.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn spot_cone_cuts_off_outside_its_angle() {
+        let spot = crate::Spot::new(DVec3::NEG_Z, 0.5, 0.0).unwrap();
+        let light = Light::point().with_spot(spot).unwrap();
+        let lights = [EyeLight::new(&light, &DAffine3::IDENTITY)];
+        let m = Material::new(
+            DVec4::ZERO,
+            DVec4::ONE,
+            DVec4::ZERO,
+            1.0,
+            SpecularModel::Phong,
+        )
+        .unwrap();
+        let inside = SurfacePoint {
+            position: DVec3::new(0.4, 0.0, -1.0),
+            normal: DVec3::Z,
+            view: DVec3::Z,
+        };
+        let outside = SurfacePoint {
+            position: DVec3::new(0.6, 0.0, -1.0),
+            normal: DVec3::Z,
+            view: DVec3::Z,
+        };
+        assert!(shade(&inside, &m, &lights, DVec4::ZERO).x > 0.0); // atan(0.4) = 0.38 < 0.5
+        assert_eq!(shade(&outside, &m, &lights, DVec4::ZERO).x, 0.0); // atan(0.6) = 0.54 > 0.5
+    }
+
+    #[test]
+    fn eye_light_keeps_w_and_renormalises_directions() {
+        let light = Light::directional(DVec3::new(0.0, 3.0, 0.0)).unwrap();
+        let m = DAffine3::from_scale(DVec3::splat(5.0));
+        let e = EyeLight::new(&light, &m);
+        assert_eq!(e.position, DVec4::new(0.0, 1.0, 0.0, 0.0));
+        let p = EyeLight::new(
+            &Light::point(),
+            &DAffine3::from_translation(DVec3::new(1.0, 2.0, 3.0)),
+        );
+        assert_eq!(p.position, DVec4::new(1.0, 2.0, 3.0, 1.0));
+    }
+}

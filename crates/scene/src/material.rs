@@ -1,0 +1,118 @@
+//! Surface materials of the classic model.
+
+use bevy_ecs::component::Component;
+use glam::DVec4;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// A bad material parameter.
+#[derive(Debug, Error, PartialEq)]
+pub enum MaterialError {
+    /// A colour is not finite or has a negative component.
+    #[error("material {0} colour must be finite and non-negative")]
+    Colour(&'static str),
+    /// The diffuse alpha is outside [0, 1].
+    #[error("material alpha {0} is not in [0, 1]")]
+    Alpha(f64),
+    /// The shininess exponent is negative or not finite.
+    #[error("shininess {0} must be finite and ≥ 0")]
+    Shininess(f64),
+}
+
+/// The specular term of the light model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum SpecularModel {
+    /// Phong: `max(r·v, 0)^shininess`, r the reflection of l about n.
+    #[default]
+    Phong,
+    /// Blinn-Phong: `max(n·h, 0)^shininess`, h = (l + v)/|l + v| the halfway vector.
+    BlinnPhong,
+}
+
+/// Ambient, diffuse and specular reflectances (RGBA), a shininess exponent and the specular model.
+/// The material's alpha (opacity) is the diffuse alpha.
+#[derive(Component, Debug, Clone, Copy, PartialEq)]
+pub struct Material {
+    ambient: DVec4,
+    diffuse: DVec4,
+    specular: DVec4,
+    shininess: f64,
+    specular_model: SpecularModel,
+}
+
+impl Default for Material {
+    /// OpenGL's default material: ambient 0.2, diffuse 0.8, no specular.
+    fn default() -> Self {
+        Self {
+            ambient: DVec4::new(0.2, 0.2, 0.2, 1.0),
+            diffuse: DVec4::new(0.8, 0.8, 0.8, 1.0),
+            specular: DVec4::new(0.0, 0.0, 0.0, 1.0),
+            shininess: 0.0,
+            specular_model: SpecularModel::Phong,
+        }
+    }
+}
+
+impl Material {
+    /// A checked material: colours finite and ≥ 0, diffuse alpha in [0, 1], shininess finite and ≥ 0.
+    pub fn new(
+        ambient: DVec4,
+        diffuse: DVec4,
+        specular: DVec4,
+        shininess: f64,
+        specular_model: SpecularModel,
+    ) -> Result<Self, MaterialError> {
+        for (name, c) in [
+            ("ambient", ambient),
+            ("diffuse", diffuse),
+            ("specular", specular),
+        ] {
+            if !c.is_finite() || c.min_element() < 0.0 {
+                return Err(MaterialError::Colour(name));
+            }
+        }
+        if diffuse.w > 1.0 {
+            return Err(MaterialError::Alpha(diffuse.w));
+        }
+        if !(shininess.is_finite() && shininess >= 0.0) {
+            return Err(MaterialError::Shininess(shininess));
+        }
+        Ok(Self {
+            ambient,
+            diffuse,
+            specular,
+            shininess,
+            specular_model,
+        })
+    }
+
+    /// Ambient reflectance, RGBA.
+    pub fn ambient(&self) -> DVec4 {
+        self.ambient
+    }
+
+    /// Diffuse reflectance, RGBA; its alpha is the material's opacity.
+    pub fn diffuse(&self) -> DVec4 {
+        self.diffuse
+    }
+
+    /// Specular reflectance, RGBA.
+    pub fn specular(&self) -> DVec4 {
+        self.specular
+    }
+
+    /// The specular exponent (α for Phong, β for Blinn-Phong).
+    pub fn shininess(&self) -> f64 {
+        self.shininess
+    }
+
+    /// Which specular term is used.
+    pub fn specular_model(&self) -> SpecularModel {
+        self.specular_model
+    }
+
+    /// Opacity: the diffuse alpha.
+    pub fn alpha(&self) -> f64 {
+        self.diffuse.w
+    }
+}

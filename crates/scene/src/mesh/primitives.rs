@@ -1,0 +1,207 @@
+//! Primitive meshes with tessellation parameters and analytic normals where the surface is known.
+
+use std::f64::consts::{PI, TAU};
+
+use glam::{DVec3, Vec3};
+
+use super::{Mesh, MeshError};
+
+/// Most segments accepted along one parameter of a primitive.
+pub const MAX_SEGMENTS: u32 = 4096;
+
+fn check_segments(
+    primitive: &'static str,
+    name: &str,
+    value: u32,
+    min: u32,
+) -> Result<(), MeshError> {
+    if value < min || value > MAX_SEGMENTS {
+        return Err(MeshError::Parameters {
+            primitive,
+            reason: format!("{name} = {value} is not in {min}..={MAX_SEGMENTS}"),
+        });
+    }
+    Ok(())
+}
+
+/// Builds a mesh from a (rows + 1) × (cols + 1) grid of vertices, two counter-clockwise triangles per cell, where
+/// `vertex(i, j)` gives position and normal for row i and column j (rows run down the front face, columns right).
+fn grid(rows: u32, cols: u32, vertex: impl Fn(u32, u32) -> (DVec3, DVec3)) -> Mesh {
+    let mut positions = Vec::with_capacity(((rows + 1) * (cols + 1)) as usize);
+    let mut normals = Vec::with_capacity(positions.capacity());
+    for i in 0..=rows {
+        for j in 0..=cols {
+            let (p, n) = vertex(i, j);
+            positions.push(p.as_vec3());
+            normals.push(n.normalize_or_zero().as_vec3());
+        }
+    }
+    let at = |i: u32, j: u32| i * (cols + 1) + j;
+    let mut indices = Vec::with_capacity((rows * cols * 6) as usize);
+    for i in 0..rows {
+        for j in 0..cols {
+            let (tl, tr, bl, br) = (at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
+            indices.extend([tl, bl, br, tl, br, tr]);
+        }
+    }
+    Mesh {
+        positions,
+        normals,
+        indices,
+    }
+}
+
+/// A unit sphere centred on the origin with `sectors` segments around +Y and `stacks` from pole to pole; every
+/// normal is the analytic one, n = p/|p|, computed in f64. Triangles at the poles have zero area (the pole is
+/// repeated per sector) and draw nothing.
+pub fn uv_sphere(sectors: u32, stacks: u32) -> Result<Mesh, MeshError> {
+    check_segments("uv_sphere", "sectors", sectors, 3)?;
+    check_segments("uv_sphere", "stacks", stacks, 2)?;
+    Ok(grid(stacks, sectors, |i, j| {
+        let theta = PI * f64::from(i) / f64::from(stacks);
+        let phi = TAU * f64::from(j) / f64::from(sectors);
+        let p = DVec3::new(
+            theta.sin() * phi.cos(),
+            theta.cos(),
+            -theta.sin() * phi.sin(),
+        );
+        (p, p)
+    }))
+}
+
+/// A torus around +Y: ring radius `major` (centre to tube centre), tube radius `minor` < `major`, with
+/// `major_segments` around the ring and `minor_segments` around the tube. Normals are analytic: from the nearest
+/// point of the ring's centre circle to the surface point.
+pub fn torus(
+    major: f64,
+    minor: f64,
+    major_segments: u32,
+    minor_segments: u32,
+) -> Result<Mesh, MeshError> {
+    if !(minor > 0.0 && major > minor && major.is_finite()) {
+        return Err(MeshError::Parameters {
+            primitive: "torus",
+            reason: format!(
+                "radii must satisfy 0 < minor < major (got major {major}, minor {minor})"
+            ),
+        });
+    }
+    check_segments("torus", "major_segments", major_segments, 3)?;
+    check_segments("torus", "minor_segments", minor_segments, 3)?;
+    Ok(grid(minor_segments, major_segments, |i, j| {
+        // Rows run around the tube starting at its top (towards +Y, then outward), columns around the ring.
+        let psi = TAU * f64::from(i) / f64::from(minor_segments);
+        let phi = TAU * f64::from(j) / f64::from(major_segments);
+        let radial = DVec3::new(phi.cos(), 0.0, -phi.sin());
+        let n = psi.cos() * DVec3::Y + psi.sin() * radial;
+        (major * radial + minor * n, n)
+    }))
+}
+
+/// A flat square of side `size` in the XZ plane facing +Y, split into `subdivisions`² cells.
+pub fn plane(size: f64, subdivisions: u32) -> Result<Mesh, MeshError> {
+    if !(size > 0.0 && size.is_finite()) {
+        return Err(MeshError::Parameters {
+            primitive: "plane",
+            reason: format!("size {size} must be > 0"),
+        });
+    }
+    check_segments("plane", "subdivisions", subdivisions, 1)?;
+    let s = f64::from(subdivisions);
+    Ok(grid(subdivisions, subdivisions, |i, j| {
+        let p = DVec3::new(f64::from(j) / s - 0.5, 0.0, f64::from(i) / s - 0.5) * size;
+        (p, DVec3::Y)
+    }))
+}
+
+/// A cube from −1 to 1 on each axis: 24 vertices (4 per face) so that each face has its own normal.
+pub fn cube() -> Mesh {
+    let mut positions = Vec::with_capacity(24);
+    let mut normals = Vec::with_capacity(24);
+    let mut indices = Vec::with_capacity(36);
+    for axis in 0..3 {
+        for sign in [1.0f32, -1.0] {
+            let n = Vec3::from_array(std::array::from_fn(|k| if k == axis { sign } else { 0.0 }));
+            // Two tangents with u × v = n, so that (−u−v, u−v, u+v, −u+v) is counter-clockwise around n.
+            let u = Vec3::from_array(std::array::from_fn(|k| {
+                if k == (axis + 1) % 3 { 1.0 } else { 0.0 }
+            }));
+            let v = n.cross(u);
+            let base = positions.len() as u32;
+            for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                positions.push(n + a * u + b * v);
+                normals.push(n);
+            }
+            indices.extend([base, base + 1, base + 2, base, base + 2, base + 3]);
+        }
+    }
+    Mesh {
+        positions,
+        normals,
+        indices,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::normals::face_normal;
+
+    /// Every non-degenerate triangle faces away from `inside(centroid)`.
+    fn assert_outward(mesh: &Mesh, inside: impl Fn(DVec3) -> DVec3) {
+        for tri in mesh.triangles() {
+            let p = tri.map(|v| mesh.positions()[v as usize]);
+            let n = face_normal(p);
+            if n.length() < 1e-9 {
+                continue;
+            }
+            let c = (p[0] + p[1] + p[2]).as_dvec3() / 3.0;
+            assert!(n.dot(c - inside(c)) > 0.0, "triangle {tri:?} winds inward");
+        }
+    }
+
+    #[test]
+    fn uv_sphere_normals_equal_the_position() {
+        let s = uv_sphere(16, 8).unwrap();
+        for (p, n) in s.positions().iter().zip(s.normals()) {
+            assert!((p.as_dvec3() - n.as_dvec3()).length() < 1e-6);
+            assert!((p.length() - 1.0).abs() < 1e-6);
+        }
+        assert_outward(&s, |_| DVec3::ZERO);
+    }
+
+    #[test]
+    fn torus_normals_are_analytic_and_triangles_face_out() {
+        let (major, minor) = (1.0, 0.4);
+        let t = torus(major, minor, 24, 12).unwrap();
+        let ring = |p: DVec3| DVec3::new(p.x, 0.0, p.z).normalize() * major;
+        for (p, n) in t.positions().iter().zip(t.normals()) {
+            let p = p.as_dvec3();
+            let expected = (p - ring(p)) / minor;
+            assert!((expected - n.as_dvec3()).length() < 1e-6);
+        }
+        assert_outward(&t, ring);
+    }
+
+    #[test]
+    fn cube_and_plane_face_out() {
+        let c = cube();
+        assert_eq!(c.triangle_count(), 12);
+        assert_outward(&c, |_| DVec3::ZERO);
+        for tri in c.triangles() {
+            let n = face_normal(tri.map(|v| c.positions()[v as usize])).normalize();
+            assert!((n - c.normals()[tri[0] as usize].as_dvec3()).length() < 1e-9);
+        }
+        let p = plane(2.0, 3).unwrap();
+        assert_outward(&p, |c| c - DVec3::Y);
+    }
+
+    #[test]
+    fn bad_parameters_are_rejected() {
+        assert!(uv_sphere(2, 8).is_err());
+        assert!(uv_sphere(8, 1).is_err());
+        assert!(torus(0.5, 1.0, 8, 8).is_err());
+        assert!(plane(0.0, 1).is_err());
+        assert!(uv_sphere(MAX_SEGMENTS + 1, 8).is_err());
+    }
+}

@@ -1,0 +1,246 @@
+//! Scene files: a RON description of meshes, transforms and hierarchy, materials, lights, cameras, shading modes,
+//! output encoding and image size (the format is documented in `docs/scene-format.md`).
+
+pub mod desc;
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use bevy_ecs::{entity::Entity, hierarchy::ChildOf, world::World};
+use thiserror::Error;
+
+use crate::mesh::primitives;
+use crate::{GlobalAmbient, Material, Mesh, MeshError, MeshHandle, Meshes};
+use desc::{MeshDesc, NodeDesc, SceneDesc};
+
+/// The embedded default scene: a sphere, a torus and a cube, one per shading mode, under a point light with
+/// attenuation and a directional light.
+pub const DEFAULT_SCENE: &str = include_str!("../../../../assets/scenes/default.ron");
+
+/// What is wrong with a scene file.
+#[derive(Debug, Error)]
+pub enum SceneError {
+    /// The file could not be read.
+    #[error("{path}: cannot read: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The reason.
+        source: std::io::Error,
+    },
+    /// The text is not a valid scene: bad syntax, an unknown or missing field, or a value out of range.
+    #[error("{path}:{line}:{column}: {message}")]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// What is wrong, naming the field.
+        message: String,
+    },
+    /// A mesh the scene refers to could not be made.
+    #[error("{path}: node {node}: {source}")]
+    Mesh {
+        /// The scene file.
+        path: PathBuf,
+        /// Where the node is, e.g. `nodes[1].children[0]` and its name.
+        node: String,
+        /// The reason.
+        source: MeshError,
+    },
+    /// The scene has no camera.
+    #[error("{path}: the scene has no camera")]
+    NoCamera {
+        /// The scene file.
+        path: PathBuf,
+    },
+}
+
+/// A parsed scene file, ready to spawn into a world.
+#[derive(Debug, Clone)]
+pub struct SceneFile {
+    path: PathBuf,
+    desc: SceneDesc,
+}
+
+/// What spawning a scene created.
+#[derive(Debug, Clone, Default)]
+pub struct SpawnedScene {
+    /// Camera entities, in file order.
+    pub cameras: Vec<Entity>,
+    /// Every entity spawned, parents before children.
+    pub entities: Vec<Entity>,
+}
+
+impl SceneFile {
+    /// Reads and parses a scene file.
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, SceneError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::parse(&text, path)
+    }
+
+    /// The embedded default scene (its glTF paths, if any, resolve against the working directory).
+    pub fn default_scene() -> Self {
+        Self::parse(DEFAULT_SCENE, Path::new("assets/scenes/default.ron"))
+            .expect("the embedded scene is valid")
+    }
+
+    /// Parses scene text; `path` names it in messages and is the base for relative mesh paths.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, SceneError> {
+        let desc: SceneDesc = ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+            .from_str(text)
+            .map_err(|e| SceneError::Parse {
+                path: path.to_path_buf(),
+                line: e.span.start.line,
+                column: e.span.start.col,
+                message: e.code.to_string(),
+            })?;
+        let file = Self {
+            path: path.to_path_buf(),
+            desc,
+        };
+        if !file.has_camera() {
+            return Err(SceneError::NoCamera {
+                path: path.to_path_buf(),
+            });
+        }
+        Ok(file)
+    }
+
+    /// The file this scene came from.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// The parsed description.
+    pub fn desc(&self) -> &SceneDesc {
+        &self.desc
+    }
+
+    /// The parsed description, for changes before spawning (image size, shading overrides).
+    pub fn desc_mut(&mut self) -> &mut SceneDesc {
+        &mut self.desc
+    }
+
+    fn has_camera(&self) -> bool {
+        fn any(nodes: &[NodeDesc]) -> bool {
+            nodes.iter().any(|n| n.camera.is_some() || any(&n.children))
+        }
+        any(&self.desc.nodes)
+    }
+
+    /// Spawns the scene into `world`: meshes into its [`Meshes`] store (identical descriptions share one mesh),
+    /// entities with `ChildOf` for the hierarchy, the global ambient resource. Nothing is spawned if a mesh fails.
+    pub fn spawn(&self, world: &mut World) -> Result<SpawnedScene, SceneError> {
+        let mut meshes: HashMap<String, Mesh> = HashMap::new();
+        self.build_meshes(&self.desc.nodes, "nodes", &mut meshes)?;
+        world.init_resource::<Meshes>();
+        let handles: HashMap<String, MeshHandle> = {
+            let mut store = world.resource_mut::<Meshes>();
+            meshes
+                .into_iter()
+                .map(|(key, mesh)| (key, store.add(mesh)))
+                .collect()
+        };
+        world.insert_resource(GlobalAmbient(self.desc.global_ambient.0));
+        let mut spawned = SpawnedScene::default();
+        for node in &self.desc.nodes {
+            self.spawn_node(world, node, None, &handles, &mut spawned);
+        }
+        Ok(spawned)
+    }
+
+    fn build_meshes(
+        &self,
+        nodes: &[NodeDesc],
+        at: &str,
+        out: &mut HashMap<String, Mesh>,
+    ) -> Result<(), SceneError> {
+        for (i, node) in nodes.iter().enumerate() {
+            let here = format!("{at}[{i}]");
+            if let Some(desc) = &node.mesh {
+                let key = format!("{desc:?}");
+                if !out.contains_key(&key) {
+                    let mesh = self.make_mesh(desc).map_err(|source| SceneError::Mesh {
+                        path: self.path.clone(),
+                        node: match &node.name {
+                            Some(name) => format!("{here} ({name:?})"),
+                            None => here.clone(),
+                        },
+                        source,
+                    })?;
+                    out.insert(key, mesh);
+                }
+            }
+            self.build_meshes(&node.children, &format!("{here}.children"), out)?;
+        }
+        Ok(())
+    }
+
+    fn make_mesh(&self, desc: &MeshDesc) -> Result<Mesh, MeshError> {
+        match desc {
+            MeshDesc::Sphere { sectors, stacks } => primitives::uv_sphere(*sectors, *stacks),
+            MeshDesc::Torus {
+                major,
+                minor,
+                major_segments,
+                minor_segments,
+            } => primitives::torus(*major, *minor, *major_segments, *minor_segments),
+            MeshDesc::Cube => Ok(primitives::cube()),
+            MeshDesc::Plane { size, subdivisions } => primitives::plane(*size, *subdivisions),
+            MeshDesc::Gltf { path } => {
+                let base = self.path.parent().unwrap_or(Path::new("."));
+                Mesh::from_gltf_file(base.join(path))
+            }
+        }
+    }
+
+    fn spawn_node(
+        &self,
+        world: &mut World,
+        node: &NodeDesc,
+        parent: Option<Entity>,
+        handles: &HashMap<String, MeshHandle>,
+        spawned: &mut SpawnedScene,
+    ) {
+        let mut entity = world.spawn(node.transform.0);
+        if let Some(parent) = parent {
+            entity.insert(ChildOf(parent));
+        }
+        if let Some(mesh) = &node.mesh {
+            let material = node.material.map(|m| m.0).unwrap_or_else(Material::default);
+            entity.insert((handles[&format!("{mesh:?}")], material, node.shading));
+        }
+        if let Some(light) = node.light {
+            entity.insert(light.0);
+        }
+        if let Some(camera) = node.camera {
+            let (size, bg) = (self.desc.image, self.desc.background);
+            let camera = camera
+                .0
+                .with_size(size.width, size.height)
+                .and_then(|c| c.with_background(bg.0))
+                .expect("image size and background were validated when parsed")
+                .with_encoding(self.desc.encoding);
+            entity.insert(camera);
+        }
+        let id = entity.id();
+        if node.camera.is_some() {
+            spawned.cameras.push(id);
+        }
+        spawned.entities.push(id);
+        for child in &node.children {
+            self.spawn_node(world, child, Some(id), handles, spawned);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,117 @@
+use super::*;
+use crate::{Camera, Light, ShadingMode, Transform};
+
+#[test]
+fn default_scene_has_one_object_per_mode_and_two_lights() {
+    let scene = SceneFile::default_scene();
+    let mut world = World::new();
+    let spawned = scene.spawn(&mut world).unwrap();
+    assert_eq!(spawned.cameras.len(), 1);
+    let mut modes: Vec<ShadingMode> = world
+        .query::<&ShadingMode>()
+        .iter(&world)
+        .copied()
+        .collect();
+    modes.sort_by_key(|m| m.name());
+    assert_eq!(
+        modes,
+        vec![ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong]
+    );
+    let lights: Vec<Light> = world.query::<&Light>().iter(&world).copied().collect();
+    assert_eq!(lights.len(), 2);
+    assert!(
+        lights
+            .iter()
+            .any(|l| !l.is_directional() && l.attenuation().linear > 0.0)
+    );
+    assert!(lights.iter().any(Light::is_directional));
+    let camera = world.get::<Camera>(spawned.cameras[0]).unwrap();
+    assert_eq!((camera.width(), camera.height()), (768, 320));
+}
+
+#[test]
+fn children_are_spawned_under_their_parent() {
+    let text = r#"Scene(nodes: [
+        (camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0)),
+        (transform: (translation: (1.0, 0.0, 0.0)), mesh: Cube, children: [
+            (light: (position: (0.0, 1.0, 0.0, 1.0)), transform: (scale: (2.0, 2.0, 2.0))),
+        ]),
+    ])"#;
+    let scene = SceneFile::parse(text, Path::new("inline.ron")).unwrap();
+    let mut world = World::new();
+    let spawned = scene.spawn(&mut world).unwrap();
+    let light = spawned.entities[2];
+    assert_eq!(
+        world.get::<ChildOf>(light).map(|c| c.parent()),
+        Some(spawned.entities[1])
+    );
+    assert_eq!(
+        world.get::<Transform>(light).unwrap().scale,
+        glam::DVec3::splat(2.0)
+    );
+}
+
+fn parse_error(text: &str) -> (usize, String) {
+    match SceneFile::parse(text, Path::new("bad.ron")) {
+        Err(SceneError::Parse {
+            line,
+            message,
+            path,
+            ..
+        }) => {
+            assert_eq!(path, Path::new("bad.ron"));
+            (line, message)
+        }
+        other => panic!("expected a parse error, got {other:?}"),
+    }
+}
+
+#[test]
+fn unknown_field_is_reported_with_its_line_and_name() {
+    let (line, message) = parse_error("Scene(\n  nodes: [\n    (shinyness: 3.0),\n  ],\n)");
+    assert_eq!(line, 3);
+    assert!(message.contains("shinyness"), "{message}");
+}
+
+#[test]
+fn out_of_range_value_is_reported_with_its_line_and_field() {
+    let text = "Scene(nodes: [\n (camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0)),\n (mesh: Cube, material: (ambient: (0.1,0.1,0.1,1.0), diffuse: (0.5,0.5,0.5,1.0), shininess: -4.0)),\n])";
+    let (line, message) = parse_error(text);
+    assert_eq!(line, 3);
+    assert!(message.contains("shininess"), "{message}");
+}
+
+#[test]
+fn degenerate_camera_and_bad_light_are_rejected() {
+    let (_, m) =
+        parse_error("Scene(nodes: [(camera: (fov_y_degrees: 45.0, near: 1.0, far: 1.0))])");
+    assert!(m.contains("near"), "{m}");
+    let (_, m) = parse_error(
+        "Scene(nodes: [(camera: (fov_y_degrees: 45.0, near: 0.1, far: 9.0)), (light: (position: (0.0, 0.0, 0.0, 0.5)))])",
+    );
+    assert!(m.contains("w = 0.5"), "{m}");
+    let (_, m) = parse_error("Scene(nodes: [(transform: (translation: (0.0, NaN, 0.0)))])");
+    assert!(m.contains("translation"), "{m}");
+}
+
+#[test]
+fn a_scene_without_camera_is_rejected() {
+    assert!(matches!(
+        SceneFile::parse("Scene(nodes: [(mesh: Cube)])", Path::new("x.ron")),
+        Err(SceneError::NoCamera { .. })
+    ));
+}
+
+#[test]
+fn a_missing_gltf_mesh_names_the_node_and_spawns_nothing() {
+    let text = r#"Scene(nodes: [(camera: (fov_y_degrees: 45.0, near: 0.1, far: 9.0)), (name: "teapot", mesh: Gltf(path: "missing.glb"))])"#;
+    let scene = SceneFile::parse(text, Path::new("/nonexistent/scene.ron")).unwrap();
+    let mut world = World::new();
+    let err = scene.spawn(&mut world).unwrap_err().to_string();
+    assert!(
+        err.contains("teapot") && err.contains("missing.glb"),
+        "{err}"
+    );
+    assert_eq!(world.query::<&Transform>().iter(&world).count(), 0);
+    assert!(world.get_resource::<Meshes>().is_none());
+}
