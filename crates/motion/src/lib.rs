@@ -1,1 +1,22 @@
+//! glint_motion: the systems that derive world and eye-space state from what users author.
+//!
+//! One rule covers every light-motion mode: `p_eye = V · G_light · p_local`. A light that moves with an object is
+//! its child; a headlight is a child of the camera; animated lights and objects just have changing `Transform`s.
 
+mod eye_space;
+mod plugin;
+mod propagate;
+mod sets;
+
+pub use eye_space::{
+    EyeLights, ModelViews, ObjectView, ViewMatrices, collect_eye_lights, compute_model_views,
+    compute_view_matrices, normal_matrix,
+};
+pub use plugin::MotionPlugin;
+pub use propagate::propagate_transforms;
+pub use sets::MotionSystems;
+
+/// The types most programs need.
+pub mod prelude {
+    pub use crate::{EyeLights, ModelViews, MotionPlugin, MotionSystems, ViewMatrices};
+}

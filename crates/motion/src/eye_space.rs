@@ -1,0 +1,132 @@
+//! Per-camera derived state: the view matrix, each drawable's model-view and normal matrix, eye-space lights.
+
+use bevy_ecs::prelude::*;
+use glam::{DAffine3, DMat3, DMat4};
+use glint_scene::{Camera, EyeLight, GlobalTransform, Light, MeshHandle};
+
+/// A camera's view (world → eye, the inverse of its world transform) and projection (eye → clip), both f64.
+#[derive(Component, Debug, Clone, Copy, PartialEq, Default)]
+pub struct ViewMatrices {
+    /// World → eye.
+    pub view: DAffine3,
+    /// Eye → wgpu clip space.
+    pub projection: DMat4,
+}
+
+/// One drawable as a camera sees it, composed in f64.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ObjectView {
+    /// The drawable entity.
+    pub entity: Entity,
+    /// Object → eye: `V · G`.
+    pub model_view: DAffine3,
+    /// The cofactor of the model-view's 3×3 part (det · inverse-transpose), scaled so its largest entry has
+    /// magnitude 1: normals keep their direction under any scale, and nothing under- or overflows in f32.
+    pub normal_matrix: DMat3,
+    /// The model-view mirrors (det < 0): front faces wind clockwise on screen.
+    pub mirrored: bool,
+}
+
+/// Every drawable's [`ObjectView`] for this camera.
+#[derive(Component, Debug, Clone, Default)]
+pub struct ModelViews(pub Vec<ObjectView>);
+
+/// Every light in this camera's eye space, in entity order.
+#[derive(Component, Debug, Clone, Default)]
+pub struct EyeLights(pub Vec<EyeLight>);
+
+/// The cofactor matrix of `m` (= det(m) · m⁻ᵀ, defined for singular m too), scaled so that its largest entry
+/// has magnitude 1 (the zero matrix stays zero).
+pub fn normal_matrix(m: DMat3) -> DMat3 {
+    let [c0, c1, c2] = [m.x_axis, m.y_axis, m.z_axis];
+    let cofactor = DMat3::from_cols(c1.cross(c2), c2.cross(c0), c0.cross(c1));
+    let largest = cofactor
+        .to_cols_array()
+        .iter()
+        .fold(0.0f64, |a, v| a.max(v.abs()));
+    if largest > 0.0 && largest.is_finite() {
+        cofactor * (1.0 / largest)
+    } else {
+        cofactor
+    }
+}
+
+/// Writes each camera's [`ViewMatrices`] from its world transform and projection.
+///
+/// Reads `Camera`, `GlobalTransform`; writes `ViewMatrices`. Set: [`crate::MotionSystems::EyeSpace`].
+pub fn compute_view_matrices(mut cameras: Query<(&Camera, &GlobalTransform, &mut ViewMatrices)>) {
+    for (camera, global, mut matrices) in &mut cameras {
+        let new = ViewMatrices {
+            view: global.0.inverse(),
+            projection: camera.projection(),
+        };
+        if *matrices != new {
+            *matrices = new;
+        }
+    }
+}
+
+/// Writes each camera's [`ModelViews`]: `V · G` per drawable in f64, its normal matrix and mirror flag.
+///
+/// Reads `ViewMatrices`, drawables' `GlobalTransform`; writes `ModelViews`. Set: `EyeSpace`, after
+/// [`compute_view_matrices`].
+pub fn compute_model_views(
+    mut cameras: Query<(&ViewMatrices, &mut ModelViews)>,
+    drawables: Query<(Entity, &GlobalTransform), With<MeshHandle>>,
+) {
+    for (matrices, mut views) in &mut cameras {
+        views.0.clear();
+        views.0.extend(drawables.iter().map(|(entity, global)| {
+            let model_view = matrices.view * global.0;
+            let linear = model_view.matrix3;
+            ObjectView {
+                entity,
+                model_view,
+                normal_matrix: normal_matrix(linear),
+                mirrored: linear.determinant() < 0.0,
+            }
+        }));
+    }
+}
+
+/// Writes each camera's [`EyeLights`]: every light under `V · G_light`, w kept.
+///
+/// Reads `ViewMatrices`, `Light`, lights' `GlobalTransform`; writes `EyeLights`. Set: `EyeSpace`, after
+/// [`compute_view_matrices`].
+pub fn collect_eye_lights(
+    mut cameras: Query<(&ViewMatrices, &mut EyeLights)>,
+    lights: Query<(&Light, &GlobalTransform)>,
+) {
+    for (matrices, mut eye_lights) in &mut cameras {
+        eye_lights.0.clear();
+        eye_lights.0.extend(
+            lights
+                .iter()
+                .map(|(light, global)| EyeLight::new(light, &(matrices.view * global.0))),
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec3;
+
+    #[test]
+    fn normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale() {
+        let m = DMat3::from_diagonal(DVec3::new(2.0, 0.5, 1.0)) * DMat3::from_rotation_z(0.3);
+        let n = normal_matrix(m);
+        let tangent = DVec3::new(1.0, -1.0, 0.0);
+        let normal = DVec3::new(1.0, 1.0, 0.0);
+        assert!((m * tangent).dot(n * normal).abs() < 1e-12);
+    }
+
+    #[test]
+    fn normal_matrix_is_defined_for_zero_scale_and_scaled_to_unit_range() {
+        let n = normal_matrix(DMat3::from_diagonal(DVec3::new(1.0, 1.0, 0.0)));
+        assert_eq!(n, DMat3::from_diagonal(DVec3::new(0.0, 0.0, 1.0)));
+        let tiny = normal_matrix(DMat3::from_diagonal(DVec3::splat(1e-30)));
+        assert!((tiny - DMat3::IDENTITY).abs_diff_eq(DMat3::ZERO, 1e-12));
+        assert!(normal_matrix(DMat3::ZERO).is_finite());
+    }
+}

@@ -1,0 +1,14 @@
+//! The motion crate's system sets.
+
+use bevy_ecs::schedule::SystemSet;
+
+/// The stages of deriving a frame's state, in order, all in `PostUpdate`.
+#[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MotionSystems {
+    /// Animation and procedural motion write local `Transform`s.
+    Animate,
+    /// Local transforms become `GlobalTransform`s.
+    Propagate,
+    /// Per camera: view matrix, model-view and normal matrices, eye-space lights.
+    EyeSpace,
+}
