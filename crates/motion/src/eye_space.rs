@@ -20,8 +20,8 @@ pub struct ObjectView {
     pub entity: Entity,
     /// Object → eye: `V · G`.
     pub model_view: DAffine3,
-    /// The cofactor of the model-view's 3×3 part (det · inverse-transpose), scaled so its largest entry has
-    /// magnitude 1: normals keep their direction under any scale, and nothing under- or overflows in f32.
+    /// The model-view's normal matrix from [`normal_matrix`]: outward normals stay outward under any scale or
+    /// mirror, and nothing under- or overflows in f32.
     pub normal_matrix: DMat3,
     /// The model-view mirrors (det < 0): front faces wind clockwise on screen.
     pub mirrored: bool,
@@ -35,20 +35,16 @@ pub struct ModelViews(pub Vec<ObjectView>);
 #[derive(Component, Debug, Clone, Default)]
 pub struct EyeLights(pub Vec<EyeLight>);
 
-/// The cofactor matrix of `m` (= det(m) · m⁻ᵀ, defined for singular m too), scaled so that its largest entry
-/// has magnitude 1 (the zero matrix stays zero).
+/// The normal matrix of `m`: its cofactor matrix (= det(m) · m⁻ᵀ, defined for singular m too, no division),
+/// times the sign of det(m) so that a mirror keeps outward normals outward (= |det| · m⁻ᵀ), scaled so that its
+/// largest entry has magnitude 1 (the zero matrix stays zero). Only its direction matters: shaders normalise.
+/// It also maps object-space cross products to outward eye-space face normals: `N·(u × v) ∥ ±(m·u) × (m·v)`.
 pub fn normal_matrix(m: DMat3) -> DMat3 {
     let [c0, c1, c2] = [m.x_axis, m.y_axis, m.z_axis];
     let cofactor = DMat3::from_cols(c1.cross(c2), c2.cross(c0), c0.cross(c1));
-    let largest = cofactor
-        .to_cols_array()
-        .iter()
-        .fold(0.0f64, |a, v| a.max(v.abs()));
-    if largest > 0.0 && largest.is_finite() {
-        cofactor * (1.0 / largest)
-    } else {
-        cofactor
-    }
+    let signed = if m.determinant() < 0.0 { -cofactor } else { cofactor };
+    let largest = signed.to_cols_array().iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    if largest > 0.0 && largest.is_finite() { signed * (1.0 / largest) } else { signed }
 }
 
 /// Writes each camera's [`ViewMatrices`] from its world transform and projection.
@@ -119,6 +115,13 @@ mod tests {
         let tangent = DVec3::new(1.0, -1.0, 0.0);
         let normal = DVec3::new(1.0, 1.0, 0.0);
         assert!((m * tangent).dot(n * normal).abs() < 1e-12);
+    }
+
+    #[test]
+    fn normal_matrix_keeps_outward_normals_outward_under_a_mirror() {
+        let m = DMat3::from_diagonal(DVec3::new(-2.0, 1.0, 1.0));
+        // The outward normal +X of a unit cube's face at x = 1 lands at x = −2: outward is −X there.
+        assert!((normal_matrix(m) * DVec3::X).x < 0.0);
     }
 
     #[test]

@@ -9,8 +9,8 @@ mod propagate;
 mod sets;
 
 pub use eye_space::{
-    EyeLights, ModelViews, ObjectView, ViewMatrices, collect_eye_lights, compute_model_views,
-    compute_view_matrices, normal_matrix,
+    EyeLights, ModelViews, ObjectView, ViewMatrices, collect_eye_lights, compute_model_views, compute_view_matrices,
+    normal_matrix,
 };
 pub use plugin::MotionPlugin;
 pub use propagate::propagate_transforms;

@@ -5,8 +5,8 @@ use bevy_ecs::schedule::IntoScheduleConfigs;
 use glint_scene::Camera;
 
 use crate::{
-    EyeLights, ModelViews, MotionSystems, ViewMatrices, collect_eye_lights, compute_model_views,
-    compute_view_matrices, propagate_transforms,
+    EyeLights, ModelViews, MotionSystems, ViewMatrices, collect_eye_lights, compute_model_views, compute_view_matrices,
+    propagate_transforms,
 };
 
 /// Adds propagation and the per-camera eye-space systems to `PostUpdate`, ordered
@@ -28,16 +28,10 @@ impl Plugin for MotionPlugin {
                 )
                     .chain(),
             )
+            .add_systems(PostUpdate, propagate_transforms.in_set(MotionSystems::Propagate))
             .add_systems(
                 PostUpdate,
-                propagate_transforms.in_set(MotionSystems::Propagate),
-            )
-            .add_systems(
-                PostUpdate,
-                (
-                    compute_view_matrices,
-                    (compute_model_views, collect_eye_lights),
-                )
+                (compute_view_matrices, (compute_model_views, collect_eye_lights))
                     .chain()
                     .in_set(MotionSystems::EyeSpace),
             );

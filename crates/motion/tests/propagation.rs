@@ -17,10 +17,7 @@ fn child_world_transform_composes_parent_and_local() {
     let mut app = app();
     let parent = app
         .world_mut()
-        .spawn(
-            Transform::from_xyz(1.0, 0.0, 0.0)
-                .with_rotation(DQuat::from_rotation_y(std::f64::consts::FRAC_PI_2)),
-        )
+        .spawn(Transform::from_xyz(1.0, 0.0, 0.0).with_rotation(DQuat::from_rotation_y(std::f64::consts::FRAC_PI_2)))
         .id();
     let child = app
         .world_mut()
@@ -42,11 +39,8 @@ fn light_child_of_camera_is_fixed_in_eye_space() {
     for eye in [DVec3::new(0.0, 0.0, 5.0), DVec3::new(7.0, 3.0, -2.0)] {
         let pose = Transform::looking_at(eye, DVec3::ZERO, DVec3::Y).unwrap();
         let cam = app.world_mut().spawn((camera, pose)).id();
-        app.world_mut().spawn((
-            Light::point(),
-            Transform::from_xyz(0.5, 1.0, 0.0),
-            ChildOf(cam),
-        ));
+        app.world_mut()
+            .spawn((Light::point(), Transform::from_xyz(0.5, 1.0, 0.0), ChildOf(cam)));
         app.update();
         let lights = &app.world().get::<EyeLights>(cam).unwrap().0;
         let headlight = lights
@@ -75,10 +69,8 @@ fn model_view_is_composed_in_f64_far_from_the_origin() {
         .world_mut()
         .resource_mut::<Meshes>()
         .add(glint_scene::mesh::primitives::cube());
-    app.world_mut().spawn((
-        mesh,
-        Transform::from_translation(far + DVec3::new(0.25, 0.0, 0.0)),
-    ));
+    app.world_mut()
+        .spawn((mesh, Transform::from_translation(far + DVec3::new(0.25, 0.0, 0.0))));
     app.update();
     let views = &app.world().get::<ModelViews>(cam).unwrap().0;
     let t = views[0].model_view.translation;

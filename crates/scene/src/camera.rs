@@ -52,13 +52,7 @@ pub struct Camera {
 impl Camera {
     /// A perspective camera with vertical field of view `fov_y` (radians), clip distances `near` < `far` (scene
     /// units, both positive) and an image of `width`×`height` pixels; classic encoding, black opaque background.
-    pub fn perspective(
-        fov_y: f64,
-        near: f64,
-        far: f64,
-        width: u32,
-        height: u32,
-    ) -> Result<Self, CameraError> {
+    pub fn perspective(fov_y: f64, near: f64, far: f64, width: u32, height: u32) -> Result<Self, CameraError> {
         if !(fov_y > 0.0 && fov_y < std::f64::consts::PI) {
             return Err(CameraError::FieldOfView(fov_y));
         }
@@ -93,11 +87,7 @@ impl Camera {
     /// This camera rendering another image size; the field of view stays vertical.
     pub fn with_size(self, width: u32, height: u32) -> Result<Self, CameraError> {
         check_size(width, height)?;
-        Ok(Self {
-            width,
-            height,
-            ..self
-        })
+        Ok(Self { width, height, ..self })
     }
 
     /// Vertical field of view, radians.
@@ -143,12 +133,7 @@ impl Camera {
     /// The projection from eye space (right-handed, looking down −Z) to wgpu clip space (depth in [0, 1]).
     pub fn projection(&self) -> DMat4 {
         // wgpu clip space is the D3D one: y up, depth in [0, 1].
-        glam::dcamera::rh::proj::directx::perspective(
-            self.fov_y,
-            self.aspect(),
-            self.near,
-            self.far,
-        )
+        glam::dcamera::rh::proj::directx::perspective(self.fov_y, self.aspect(), self.near, self.far)
     }
 }
 
@@ -166,10 +151,7 @@ mod tests {
     #[test]
     fn bad_parameters_are_rejected() {
         assert!(Camera::perspective(0.0, 0.1, 10.0, 64, 64).is_err());
-        assert!(
-            Camera::perspective(1.0, 1.0, 1.0, 64, 64).is_err(),
-            "near = far"
-        );
+        assert!(Camera::perspective(1.0, 1.0, 1.0, 64, 64).is_err(), "near = far");
         assert!(Camera::perspective(1.0, -1.0, 1.0, 64, 64).is_err());
         assert!(Camera::perspective(1.0, 0.1, f64::INFINITY, 64, 64).is_err());
         assert!(Camera::perspective(1.0, 0.1, 10.0, 0, 64).is_err());

@@ -15,11 +15,7 @@ pub enum OutputEncoding {
 impl OutputEncoding {
     /// Encodes one clamped linear channel value in [0, 1] (alpha is never encoded).
     pub fn encode(self, value: f64) -> f64 {
-        let v = if value.is_nan() {
-            0.0
-        } else {
-            value.clamp(0.0, 1.0)
-        };
+        let v = if value.is_nan() { 0.0 } else { value.clamp(0.0, 1.0) };
         match self {
             Self::Classic => v,
             Self::Srgb => {

@@ -28,7 +28,7 @@ pub use transform::{GlobalTransform, Transform, TransformError};
 /// The types most programs need, for `use glint_scene::prelude::*`.
 pub mod prelude {
     pub use crate::{
-        Attenuation, Camera, GlobalAmbient, GlobalTransform, Light, Material, Mesh, MeshHandle,
-        Meshes, OutputEncoding, ScenePlugin, ShadingMode, SpecularModel, Spot, Transform,
+        Attenuation, Camera, GlobalAmbient, GlobalTransform, Light, Material, Mesh, MeshHandle, Meshes, OutputEncoding,
+        ScenePlugin, ShadingMode, SpecularModel, Spot, Transform,
     };
 }

@@ -49,9 +49,7 @@ impl Attenuation {
 
     /// Checked coefficients: finite, non-negative and not all zero.
     pub fn new(constant: f64, linear: f64, quadratic: f64) -> Result<Self, LightError> {
-        let ok = [constant, linear, quadratic]
-            .iter()
-            .all(|c| c.is_finite() && *c >= 0.0)
+        let ok = [constant, linear, quadratic].iter().all(|c| c.is_finite() && *c >= 0.0)
             && constant + linear + quadratic > 0.0;
         if !ok {
             return Err(LightError::Attenuation(constant, linear, quadratic));
@@ -134,17 +132,8 @@ impl Light {
     }
 
     /// This light with new RGBA colours for its ambient, diffuse and specular terms (each ≥ 0, finite).
-    pub fn with_colours(
-        self,
-        ambient: DVec4,
-        diffuse: DVec4,
-        specular: DVec4,
-    ) -> Result<Self, LightError> {
-        for (name, c) in [
-            ("ambient", ambient),
-            ("diffuse", diffuse),
-            ("specular", specular),
-        ] {
+    pub fn with_colours(self, ambient: DVec4, diffuse: DVec4, specular: DVec4) -> Result<Self, LightError> {
+        for (name, c) in [("ambient", ambient), ("diffuse", diffuse), ("specular", specular)] {
             if !c.is_finite() {
                 return Err(LightError::NonFinite(name));
             }
@@ -172,27 +161,20 @@ impl Light {
             return Err(LightError::ZeroDirection);
         }
         if position.w == 0.0 && self.spot.is_some() {
-            return Err(LightError::Spot(
-                "a directional light cannot have a spot cone",
-            ));
+            return Err(LightError::Spot("a directional light cannot have a spot cone"));
         }
         Ok(Self { position, ..self })
     }
 
     /// This light with distance attenuation (used by point lights; ignored by directional ones).
     pub fn with_attenuation(self, attenuation: Attenuation) -> Self {
-        Self {
-            attenuation,
-            ..self
-        }
+        Self { attenuation, ..self }
     }
 
     /// This point light restricted to a spot cone.
     pub fn with_spot(self, spot: Spot) -> Result<Self, LightError> {
         if self.is_directional() {
-            return Err(LightError::Spot(
-                "a directional light cannot have a spot cone",
-            ));
+            return Err(LightError::Spot("a directional light cannot have a spot cone"));
         }
         Ok(Self {
             spot: Some(spot),
@@ -246,10 +228,7 @@ mod tests {
             Light::point().with_position(DVec4::new(0.0, 0.0, 0.0, 2.0)),
             Err(LightError::PositionW(2.0))
         );
-        assert_eq!(
-            Light::directional(DVec3::ZERO),
-            Err(LightError::ZeroDirection)
-        );
+        assert_eq!(Light::directional(DVec3::ZERO), Err(LightError::ZeroDirection));
         assert!(Attenuation::new(0.0, 0.0, 0.0).is_err());
         assert!(Attenuation::new(1.0, -0.1, 0.0).is_err());
         assert!(
@@ -258,12 +237,7 @@ mod tests {
                 .is_err()
         );
         let spot = Spot::new(DVec3::NEG_Z, 0.3, 2.0).unwrap();
-        assert!(
-            Light::directional(DVec3::Z)
-                .unwrap()
-                .with_spot(spot)
-                .is_err()
-        );
+        assert!(Light::directional(DVec3::Z).unwrap().with_spot(spot).is_err());
         assert!(Spot::new(DVec3::Z, 2.0, 1.0).is_err());
     }
 }

@@ -71,9 +71,7 @@ impl EyeLight {
             eye_from_local.transform_point3(p.truncate()).extend(1.0)
         };
         let spot = light.spot().map(|s| EyeSpot {
-            direction: eye_from_local
-                .transform_vector3(s.direction)
-                .normalize_or_zero(),
+            direction: eye_from_local.transform_vector3(s.direction).normalize_or_zero(),
             cos_cutoff: s.cutoff.cos(),
             exponent: s.exponent,
         });
@@ -128,12 +126,7 @@ pub fn safe_normalize(v: DVec3) -> DVec3 {
 
 /// Ambient + diffuse + specular at `point` for `material` under `lights` and the scene's global ambient term.
 /// Returns linear RGBA, not clamped; alpha is the material's diffuse alpha.
-pub fn shade(
-    point: &SurfacePoint,
-    material: &Material,
-    lights: &[EyeLight],
-    global_ambient: DVec4,
-) -> DVec4 {
+pub fn shade(point: &SurfacePoint, material: &Material, lights: &[EyeLight], global_ambient: DVec4) -> DVec4 {
     let n = safe_normalize(point.normal);
     let v = safe_normalize(point.view);
     let mut rgb = global_ambient.truncate() * material.ambient().truncate();
@@ -215,12 +208,7 @@ mod tests {
         let p = SurfacePoint::local_viewer(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
         let lights = [eye_light(DVec4::new(0.0, 0.0, 0.0, 1.0))];
         for model in [SpecularModel::Phong, SpecularModel::BlinnPhong] {
-            let c = shade(
-                &p,
-                &shiny(model, 20.0),
-                &lights,
-                DVec4::new(0.2, 0.2, 0.2, 1.0),
-            );
+            let c = shade(&p, &shiny(model, 20.0), &lights, DVec4::new(0.2, 0.2, 0.2, 1.0));
             // 0.2·0.1 global + 0·0.1 light ambient + 1·0.5 diffuse + 1 specular
             assert!((c.x - (0.02 + 0.5 + 1.0)).abs() < 1e-12, "{model:?}: {c}");
             assert_eq!(c.w, 1.0);
@@ -265,12 +253,7 @@ mod tests {
         };
         let lights = [eye_light(DVec4::new(0.0, 0.0, -1.0, 0.0))];
         for shininess in [0.0, 1.0, 1e4] {
-            let c = shade(
-                &p,
-                &shiny(SpecularModel::BlinnPhong, shininess),
-                &lights,
-                DVec4::ZERO,
-            );
+            let c = shade(&p, &shiny(SpecularModel::BlinnPhong, shininess), &lights, DVec4::ZERO);
             assert!(c.is_finite());
         }
     }
@@ -292,14 +275,7 @@ mod tests {
     fn attenuation_follows_the_quadratic_law() {
         let light = Light::point().with_attenuation(Attenuation::new(1.0, 0.5, 0.25).unwrap());
         let lights = [EyeLight::new(&light, &DAffine3::IDENTITY)];
-        let m = Material::new(
-            DVec4::ZERO,
-            DVec4::ONE,
-            DVec4::ZERO,
-            1.0,
-            SpecularModel::Phong,
-        )
-        .unwrap();
+        let m = Material::new(DVec4::ZERO, DVec4::ONE, DVec4::ZERO, 1.0, SpecularModel::Phong).unwrap();
         let p = SurfacePoint {
             position: DVec3::new(0.0, 0.0, -2.0),
             normal: DVec3::Z,
@@ -314,14 +290,7 @@ mod tests {
         let spot = crate::Spot::new(DVec3::NEG_Z, 0.5, 0.0).unwrap();
         let light = Light::point().with_spot(spot).unwrap();
         let lights = [EyeLight::new(&light, &DAffine3::IDENTITY)];
-        let m = Material::new(
-            DVec4::ZERO,
-            DVec4::ONE,
-            DVec4::ZERO,
-            1.0,
-            SpecularModel::Phong,
-        )
-        .unwrap();
+        let m = Material::new(DVec4::ZERO, DVec4::ONE, DVec4::ZERO, 1.0, SpecularModel::Phong).unwrap();
         let inside = SurfacePoint {
             position: DVec3::new(0.4, 0.0, -1.0),
             normal: DVec3::Z,
@@ -342,10 +311,7 @@ mod tests {
         let m = DAffine3::from_scale(DVec3::splat(5.0));
         let e = EyeLight::new(&light, &m);
         assert_eq!(e.position, DVec4::new(0.0, 1.0, 0.0, 0.0));
-        let p = EyeLight::new(
-            &Light::point(),
-            &DAffine3::from_translation(DVec3::new(1.0, 2.0, 3.0)),
-        );
+        let p = EyeLight::new(&Light::point(), &DAffine3::from_translation(DVec3::new(1.0, 2.0, 3.0)));
         assert_eq!(p.position, DVec4::new(1.0, 2.0, 3.0, 1.0));
     }
 }

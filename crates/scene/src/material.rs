@@ -62,11 +62,7 @@ impl Material {
         shininess: f64,
         specular_model: SpecularModel,
     ) -> Result<Self, MaterialError> {
-        for (name, c) in [
-            ("ambient", ambient),
-            ("diffuse", diffuse),
-            ("specular", specular),
-        ] {
+        for (name, c) in [("ambient", ambient), ("diffuse", diffuse), ("specular", specular)] {
             if !c.is_finite() || c.min_element() < 0.0 {
                 return Err(MaterialError::Colour(name));
             }

@@ -10,7 +10,6 @@ pub struct ScenePlugin;
 
 impl Plugin for ScenePlugin {
     fn build(&self, app: &mut App) {
-        app.init_resource::<Meshes>()
-            .init_resource::<GlobalAmbient>();
+        app.init_resource::<Meshes>().init_resource::<GlobalAmbient>();
     }
 }

@@ -82,9 +82,7 @@ impl Transform {
         let right = up.cross(back);
         let right_len = right.length();
         if right_len <= 1e-12 * up.length() || right_len == 0.0 {
-            return Err(TransformError::DegenerateLookAt(
-                "up is parallel to the view direction",
-            ));
+            return Err(TransformError::DegenerateLookAt("up is parallel to the view direction"));
         }
         let right = right / right_len;
         let true_up = back.cross(right);
@@ -108,11 +106,7 @@ impl Transform {
 
     /// The affine matrix `T · R · S`.
     pub fn to_affine(&self) -> DAffine3 {
-        DAffine3::from_scale_rotation_translation(
-            self.scale,
-            self.rotation.normalize(),
-            self.translation,
-        )
+        DAffine3::from_scale_rotation_translation(self.scale, self.rotation.normalize(), self.translation)
     }
 }
 
@@ -140,12 +134,7 @@ mod tests {
 
     #[test]
     fn looking_at_points_minus_z_at_target() {
-        let t = Transform::looking_at(
-            DVec3::new(1.0, 2.0, 3.0),
-            DVec3::new(4.0, -1.0, 0.5),
-            DVec3::Y,
-        )
-        .unwrap();
+        let t = Transform::looking_at(DVec3::new(1.0, 2.0, 3.0), DVec3::new(4.0, -1.0, 0.5), DVec3::Y).unwrap();
         let forward = t.rotation * DVec3::NEG_Z;
         let expected = (DVec3::new(4.0, -1.0, 0.5) - DVec3::new(1.0, 2.0, 3.0)).normalize();
         assert!((forward - expected).length() < 1e-12);
@@ -157,9 +146,7 @@ mod tests {
     fn degenerate_look_at_is_rejected() {
         assert!(Transform::looking_at(DVec3::ONE, DVec3::ONE, DVec3::Y).is_err());
         assert!(Transform::looking_at(DVec3::ZERO, DVec3::Y, DVec3::Y).is_err());
-        assert!(
-            Transform::looking_at(DVec3::ZERO, DVec3::new(f64::NAN, 0.0, 0.0), DVec3::Y).is_err()
-        );
+        assert!(Transform::looking_at(DVec3::ZERO, DVec3::new(f64::NAN, 0.0, 0.0), DVec3::Y).is_err());
     }
 
     #[test]

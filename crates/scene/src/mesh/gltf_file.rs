@@ -35,16 +35,12 @@ pub(super) fn read_first_mesh(path: &Path) -> Result<Mesh, MeshError> {
     } else {
         (&bytes[..], None)
     };
-    let root = gltf::json::Root::from_slice(json)
-        .map_err(|e| r.error(format!("invalid glTF JSON: {e}")))?;
-    let document =
-        gltf::Document::from_json(root).map_err(|e| r.error(format!("invalid glTF: {e}")))?;
+    let root = gltf::json::Root::from_slice(json).map_err(|e| r.error(format!("invalid glTF JSON: {e}")))?;
+    let document = gltf::Document::from_json(root).map_err(|e| r.error(format!("invalid glTF: {e}")))?;
     let base = path.parent().unwrap_or(Path::new("."));
     let buffers = document
         .buffers()
-        .map(|b| {
-            load_buffer(&b, blob, base).map_err(|e| r.error(format!("buffer {}: {e}", b.index())))
-        })
+        .map(|b| load_buffer(&b, blob, base).map_err(|e| r.error(format!("buffer {}: {e}", b.index()))))
         .collect::<Result<Vec<_>, _>>()?;
     let mesh = document
         .meshes()
@@ -52,13 +48,7 @@ pub(super) fn read_first_mesh(path: &Path) -> Result<Mesh, MeshError> {
         .ok_or_else(|| r.error("the file has no mesh"))?;
     let mut merged = MeshParts::default();
     for primitive in mesh.primitives() {
-        let at = |what: &str| {
-            format!(
-                "mesh {} primitive {}: {what}",
-                mesh.index(),
-                primitive.index()
-            )
-        };
+        let at = |what: &str| format!("mesh {} primitive {}: {what}", mesh.index(), primitive.index());
         if primitive.mode() != Mode::Triangles {
             return Err(r.error(at(&format!(
                 "mode {:?} is not supported (triangles only)",
@@ -68,33 +58,23 @@ pub(super) fn read_first_mesh(path: &Path) -> Result<Mesh, MeshError> {
         let positions = primitive
             .get(&gltf::Semantic::Positions)
             .ok_or_else(|| r.error(at("no POSITION attribute")))?;
-        let positions =
-            read_vec3(&positions, &buffers).map_err(|e| r.error(at(&format!("POSITION: {e}"))))?;
+        let positions = read_vec3(&positions, &buffers).map_err(|e| r.error(at(&format!("POSITION: {e}"))))?;
         if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
             return Err(r.error(at(&format!("POSITION {i} is not finite"))));
         }
         let normals = match primitive.get(&gltf::Semantic::Normals) {
-            Some(a) => {
-                Some(read_vec3(&a, &buffers).map_err(|e| r.error(at(&format!("NORMAL: {e}"))))?)
-            }
+            Some(a) => Some(read_vec3(&a, &buffers).map_err(|e| r.error(at(&format!("NORMAL: {e}"))))?),
             None => None,
         };
         if normals.as_ref().is_some_and(|n| n.len() != positions.len()) {
             return Err(r.error(at("NORMAL and POSITION counts differ")));
         }
         let indices = match primitive.indices() {
-            Some(a) => {
-                read_indices(&a, &buffers).map_err(|e| r.error(at(&format!("indices: {e}"))))?
-            }
-            None => (0..u32::try_from(positions.len())
-                .map_err(|_| r.error(at("too many vertices")))?)
-                .collect(),
+            Some(a) => read_indices(&a, &buffers).map_err(|e| r.error(at(&format!("indices: {e}"))))?,
+            None => (0..u32::try_from(positions.len()).map_err(|_| r.error(at("too many vertices")))?).collect(),
         };
         if let Some(&bad) = indices.iter().find(|&&i| i as usize >= positions.len()) {
-            return Err(r.error(at(&format!(
-                "index {bad} is beyond the {} vertices",
-                positions.len()
-            ))));
+            return Err(r.error(at(&format!("index {bad} is beyond the {} vertices", positions.len()))));
         }
         if indices.len() % 3 != 0 {
             return Err(r.error(at("index count is not a multiple of 3")));
@@ -115,21 +95,14 @@ struct MeshParts {
 
 impl MeshParts {
     /// Appends one primitive; without normals its triangles are unwelded and get flat normals (glTF 2.0 §3.7.2.1).
-    fn append(
-        &mut self,
-        positions: Vec<Vec3>,
-        normals: Option<Vec<Vec3>>,
-        indices: &[u32],
-    ) -> Result<(), String> {
-        let base =
-            u32::try_from(self.positions.len()).map_err(|_| "too many vertices".to_string())?;
+    fn append(&mut self, positions: Vec<Vec3>, normals: Option<Vec<Vec3>>, indices: &[u32]) -> Result<(), String> {
+        let base = u32::try_from(self.positions.len()).map_err(|_| "too many vertices".to_string())?;
         match normals {
             Some(n) => {
                 self.positions.extend(positions);
                 self.normals.extend(n);
                 for &i in indices {
-                    self.indices
-                        .push(base.checked_add(i).ok_or("too many vertices")?);
+                    self.indices.push(base.checked_add(i).ok_or("too many vertices")?);
                 }
             }
             None => {
@@ -150,10 +123,7 @@ impl MeshParts {
 fn read_capped(path: &Path) -> Result<Vec<u8>, String> {
     let meta = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
     if meta.len() > MAX_FILE_BYTES {
-        return Err(format!(
-            "{} bytes is over the {MAX_FILE_BYTES}-byte limit",
-            meta.len()
-        ));
+        return Err(format!("{} bytes is over the {MAX_FILE_BYTES}-byte limit", meta.len()));
     }
     std::fs::read(path).map_err(|e| format!("cannot read: {e}"))
 }
@@ -193,9 +163,7 @@ fn split_glb(bytes: &[u8]) -> Result<(&[u8], Option<&[u8]>), String> {
     const JSON: u32 = 0x4E4F_534A;
     const BIN: u32 = 0x004E_4942;
     match chunks.as_slice() {
-        [(JSON, json), rest @ ..] => {
-            Ok((json, rest.iter().find(|(k, _)| *k == BIN).map(|(_, b)| *b)))
-        }
+        [(JSON, json), rest @ ..] => Ok((json, rest.iter().find(|(k, _)| *k == BIN).map(|(_, b)| *b))),
         _ => Err("the first GLB chunk is not JSON".into()),
     }
 }
@@ -203,14 +171,10 @@ fn split_glb(bytes: &[u8]) -> Result<(&[u8], Option<&[u8]>), String> {
 /// A buffer's bytes: the GLB blob, a data URI, or a file beside the asset (no absolute paths, no escapes upward).
 fn load_buffer(buffer: &gltf::Buffer, blob: Option<&[u8]>, base: &Path) -> Result<Vec<u8>, String> {
     let data = match buffer.source() {
-        gltf::buffer::Source::Bin => blob
-            .ok_or("refers to a GLB BIN chunk the file does not have")?
-            .to_vec(),
+        gltf::buffer::Source::Bin => blob.ok_or("refers to a GLB BIN chunk the file does not have")?.to_vec(),
         gltf::buffer::Source::Uri(uri) => {
             if let Some(rest) = uri.strip_prefix("data:") {
-                let (_, payload) = rest
-                    .split_once(";base64,")
-                    .ok_or("data URI is not base64")?;
+                let (_, payload) = rest.split_once(";base64,").ok_or("data URI is not base64")?;
                 base64::engine::general_purpose::STANDARD
                     .decode(payload)
                     .map_err(|e| format!("bad base64: {e}"))?
@@ -246,10 +210,7 @@ fn resolve_relative(base: &Path, uri: &str) -> Result<PathBuf, String> {
 }
 
 /// The bytes of each element of an accessor, after checking the whole range lies inside its view and buffer.
-fn elements<'b>(
-    accessor: &gltf::Accessor,
-    buffers: &'b [Vec<u8>],
-) -> Result<Vec<&'b [u8]>, String> {
+fn elements<'b>(accessor: &gltf::Accessor, buffers: &'b [Vec<u8>]) -> Result<Vec<&'b [u8]>, String> {
     if accessor.sparse().is_some() {
         return Err("sparse accessors are not supported here".into());
     }
@@ -260,9 +221,7 @@ fn elements<'b>(
     let size = accessor.size();
     let stride = view.stride().unwrap_or(size);
     if stride < size {
-        return Err(format!(
-            "byteStride {stride} is smaller than the element size {size}"
-        ));
+        return Err(format!("byteStride {stride} is smaller than the element size {size}"));
     }
     let view_end = view
         .offset()
@@ -303,9 +262,7 @@ fn read_vec3(accessor: &gltf::Accessor, buffers: &[Vec<u8>]) -> Result<Vec<Vec3>
             accessor.data_type()
         ));
     }
-    let f = |b: &[u8], k: usize| {
-        f32::from_le_bytes([b[4 * k], b[4 * k + 1], b[4 * k + 2], b[4 * k + 3]])
-    };
+    let f = |b: &[u8], k: usize| f32::from_le_bytes([b[4 * k], b[4 * k + 1], b[4 * k + 2], b[4 * k + 3]]);
     Ok(elements(accessor, buffers)?
         .into_iter()
         .map(|b| Vec3::new(f(b, 0), f(b, 1), f(b, 2)))
@@ -314,10 +271,7 @@ fn read_vec3(accessor: &gltf::Accessor, buffers: &[Vec<u8>]) -> Result<Vec<Vec3>
 
 fn read_indices(accessor: &gltf::Accessor, buffers: &[Vec<u8>]) -> Result<Vec<u32>, String> {
     if accessor.dimensions() != Dimensions::Scalar {
-        return Err(format!(
-            "expected SCALAR indices, got {:?}",
-            accessor.dimensions()
-        ));
+        return Err(format!("expected SCALAR indices, got {:?}", accessor.dimensions()));
     }
     let read: fn(&[u8]) -> u32 = match accessor.data_type() {
         DataType::U8 => |b| u32::from(b[0]),

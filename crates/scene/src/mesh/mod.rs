@@ -48,11 +48,7 @@ pub struct Mesh {
 impl Mesh {
     /// A checked mesh: as many normals as positions, every value finite, a whole number of triangles, every index
     /// in range. Normals are re-normalised (zero stays zero).
-    pub fn new(
-        positions: Vec<Vec3>,
-        normals: Vec<Vec3>,
-        indices: Vec<u32>,
-    ) -> Result<Self, MeshError> {
+    pub fn new(positions: Vec<Vec3>, normals: Vec<Vec3>, indices: Vec<u32>) -> Result<Self, MeshError> {
         if normals.len() != positions.len() {
             return Err(MeshError::Invalid(format!(
                 "{} normals for {} positions",
@@ -184,10 +180,7 @@ impl Meshes {
 
     /// All meshes with their handles.
     pub fn iter(&self) -> impl Iterator<Item = (MeshHandle, &Mesh)> {
-        self.meshes
-            .iter()
-            .enumerate()
-            .map(|(i, m)| (MeshHandle(i as u32), m))
+        self.meshes.iter().enumerate().map(|(i, m)| (MeshHandle(i as u32), m))
     }
 
     /// Number of stored meshes.

@@ -39,11 +39,7 @@ fn angle_at(a: DVec3, b: DVec3, c: DVec3) -> f64 {
 
 /// Vertex normals: the normalised weighted sum of the normals of the faces around each vertex. Zero-area faces
 /// contribute nothing; a vertex whose faces sum to zero gets a zero normal (never NaN).
-pub fn vertex_normals(
-    positions: &[Vec3],
-    indices: &[u32],
-    weighting: VertexNormalWeighting,
-) -> Vec<Vec3> {
+pub fn vertex_normals(positions: &[Vec3], indices: &[u32], weighting: VertexNormalWeighting) -> Vec<Vec3> {
     let mut sums = vec![DVec3::ZERO; positions.len()];
     for tri in indices.chunks_exact(3) {
         let [ia, ib, ic] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
@@ -62,9 +58,7 @@ pub fn vertex_normals(
             sums[[ia, ib, ic][k]] += weight * unit;
         }
     }
-    sums.into_iter()
-        .map(|s| s.normalize_or_zero().as_vec3())
-        .collect()
+    sums.into_iter().map(|s| s.normalize_or_zero().as_vec3()).collect()
 }
 
 #[cfg(test)]
@@ -77,20 +71,14 @@ mod tests {
         assert_eq!(n, DVec3::Z);
         let n = face_normal([Vec3::ZERO, Vec3::Y, Vec3::X]);
         assert_eq!(n, DVec3::NEG_Z);
-        let n = face_normal([
-            Vec3::ZERO,
-            Vec3::new(2.0, 0.0, 0.0),
-            Vec3::new(0.0, 0.0, -3.0),
-        ]);
+        let n = face_normal([Vec3::ZERO, Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -3.0)]);
         assert_eq!(n, DVec3::new(0.0, 6.0, 0.0), "length is twice the area");
     }
 
     /// A cube with 8 shared corners whose square faces are split along a chosen diagonal each.
     fn split_cube(flip: [bool; 6]) -> (Vec<Vec3>, Vec<u32>) {
         let positions: Vec<Vec3> = (0..8)
-            .map(|i| {
-                Vec3::new((i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32) * 2.0 - 1.0
-            })
+            .map(|i| Vec3::new((i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32) * 2.0 - 1.0)
             .collect();
         // Each face as a counter-clockwise quad seen from outside.
         let quads: [[u32; 4]; 6] = [
@@ -129,10 +117,7 @@ mod tests {
             let (p, i) = split_cube(flip);
             let angle = vertex_normals(&p, &i, VertexNormalWeighting::Angle);
             let corner = angle[7].as_dvec3(); // (1, 1, 1)
-            assert!(
-                (corner - diagonal).length() < 1e-6,
-                "split {split}: {corner}"
-            );
+            assert!((corner - diagonal).length() < 1e-6, "split {split}: {corner}");
             let uniform = vertex_normals(&p, &i, VertexNormalWeighting::Uniform)[7].as_dvec3();
             worst_uniform = worst_uniform.max(uniform.angle_between(diagonal).to_degrees());
         }
@@ -155,11 +140,7 @@ mod tests {
         ] {
             let n = vertex_normals(&p, &i, w);
             assert_eq!(n[0], Vec3::Z, "{w:?}");
-            assert_eq!(
-                n[3],
-                Vec3::ZERO,
-                "{w:?}: only degenerate faces touch vertex 3"
-            );
+            assert_eq!(n[3], Vec3::ZERO, "{w:?}: only degenerate faces touch vertex 3");
             assert!(n.iter().all(|v| v.is_finite()));
         }
     }

@@ -9,12 +9,7 @@ use super::{Mesh, MeshError};
 /// Most segments accepted along one parameter of a primitive.
 pub const MAX_SEGMENTS: u32 = 4096;
 
-fn check_segments(
-    primitive: &'static str,
-    name: &str,
-    value: u32,
-    min: u32,
-) -> Result<(), MeshError> {
+fn check_segments(primitive: &'static str, name: &str, value: u32, min: u32) -> Result<(), MeshError> {
     if value < min || value > MAX_SEGMENTS {
         return Err(MeshError::Parameters {
             primitive,
@@ -60,11 +55,7 @@ pub fn uv_sphere(sectors: u32, stacks: u32) -> Result<Mesh, MeshError> {
     Ok(grid(stacks, sectors, |i, j| {
         let theta = PI * f64::from(i) / f64::from(stacks);
         let phi = TAU * f64::from(j) / f64::from(sectors);
-        let p = DVec3::new(
-            theta.sin() * phi.cos(),
-            theta.cos(),
-            -theta.sin() * phi.sin(),
-        );
+        let p = DVec3::new(theta.sin() * phi.cos(), theta.cos(), -theta.sin() * phi.sin());
         (p, p)
     }))
 }
@@ -72,18 +63,11 @@ pub fn uv_sphere(sectors: u32, stacks: u32) -> Result<Mesh, MeshError> {
 /// A torus around +Y: ring radius `major` (centre to tube centre), tube radius `minor` < `major`, with
 /// `major_segments` around the ring and `minor_segments` around the tube. Normals are analytic: from the nearest
 /// point of the ring's centre circle to the surface point.
-pub fn torus(
-    major: f64,
-    minor: f64,
-    major_segments: u32,
-    minor_segments: u32,
-) -> Result<Mesh, MeshError> {
+pub fn torus(major: f64, minor: f64, major_segments: u32, minor_segments: u32) -> Result<Mesh, MeshError> {
     if !(minor > 0.0 && major > minor && major.is_finite()) {
         return Err(MeshError::Parameters {
             primitive: "torus",
-            reason: format!(
-                "radii must satisfy 0 < minor < major (got major {major}, minor {minor})"
-            ),
+            reason: format!("radii must satisfy 0 < minor < major (got major {major}, minor {minor})"),
         });
     }
     check_segments("torus", "major_segments", major_segments, 3)?;
@@ -123,9 +107,7 @@ pub fn cube() -> Mesh {
         for sign in [1.0f32, -1.0] {
             let n = Vec3::from_array(std::array::from_fn(|k| if k == axis { sign } else { 0.0 }));
             // Two tangents with u × v = n, so that (−u−v, u−v, u+v, −u+v) is counter-clockwise around n.
-            let u = Vec3::from_array(std::array::from_fn(|k| {
-                if k == (axis + 1) % 3 { 1.0 } else { 0.0 }
-            }));
+            let u = Vec3::from_array(std::array::from_fn(|k| if k == (axis + 1) % 3 { 1.0 } else { 0.0 }));
             let v = n.cross(u);
             let base = positions.len() as u32;
             for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {

@@ -4,9 +4,7 @@
 use glam::{DQuat, DVec3, DVec4};
 use serde::Deserialize;
 
-use crate::{
-    Attenuation, Light, Material, OutputEncoding, ShadingMode, SpecularModel, Spot, Transform,
-};
+use crate::{Attenuation, Light, Material, OutputEncoding, ShadingMode, SpecularModel, Spot, Transform};
 
 /// RGBA colour as written in a scene file.
 pub type Rgba = (f64, f64, f64, f64);
@@ -85,8 +83,7 @@ struct RawImageSize {
 impl TryFrom<RawImageSize> for ImageSize {
     type Error = String;
     fn try_from(r: RawImageSize) -> Result<Self, String> {
-        crate::Camera::perspective(1.0, 1.0, 2.0, r.width, r.height)
-            .map_err(|e| format!("image: {e}"))?;
+        crate::Camera::perspective(1.0, 1.0, 2.0, r.width, r.height).map_err(|e| format!("image: {e}"))?;
         Ok(Self {
             width: r.width,
             height: r.height,
@@ -188,10 +185,7 @@ impl TryFrom<RawTransform> for TransformDesc {
             (Some(r), None) => {
                 let axis = xyz(r.axis);
                 if !(axis.is_finite() && axis.length_squared() > 0.0 && r.degrees.is_finite()) {
-                    return Err(
-                        "transform.rotation: axis must be finite and non-zero, degrees finite"
-                            .into(),
-                    );
+                    return Err("transform.rotation: axis must be finite and non-zero, degrees finite".into());
                 }
                 t.rotation = DQuat::from_axis_angle(axis.normalize(), r.degrees.to_radians());
             }
@@ -333,8 +327,7 @@ impl TryFrom<RawLight> for LightDesc {
             .map_err(e)?
             .with_attenuation(Attenuation::new(a, b, c).map_err(e)?);
         if let Some(s) = l.spot {
-            let spot = Spot::new(xyz(s.direction), s.cutoff_degrees.to_radians(), s.exponent)
-                .map_err(e)?;
+            let spot = Spot::new(xyz(s.direction), s.cutoff_degrees.to_radians(), s.exponent).map_err(e)?;
             light = light.with_spot(spot).map_err(e)?;
         }
         Ok(Self(light))

@@ -87,8 +87,7 @@ impl SceneFile {
 
     /// The embedded default scene (its glTF paths, if any, resolve against the working directory).
     pub fn default_scene() -> Self {
-        Self::parse(DEFAULT_SCENE, Path::new("assets/scenes/default.ron"))
-            .expect("the embedded scene is valid")
+        Self::parse(DEFAULT_SCENE, Path::new("assets/scenes/default.ron")).expect("the embedded scene is valid")
     }
 
     /// Parses scene text; `path` names it in messages and is the base for relative mesh paths.
@@ -144,10 +143,7 @@ impl SceneFile {
         world.init_resource::<Meshes>();
         let handles: HashMap<String, MeshHandle> = {
             let mut store = world.resource_mut::<Meshes>();
-            meshes
-                .into_iter()
-                .map(|(key, mesh)| (key, store.add(mesh)))
-                .collect()
+            meshes.into_iter().map(|(key, mesh)| (key, store.add(mesh))).collect()
         };
         world.insert_resource(GlobalAmbient(self.desc.global_ambient.0));
         let mut spawned = SpawnedScene::default();
@@ -157,12 +153,7 @@ impl SceneFile {
         Ok(spawned)
     }
 
-    fn build_meshes(
-        &self,
-        nodes: &[NodeDesc],
-        at: &str,
-        out: &mut HashMap<String, Mesh>,
-    ) -> Result<(), SceneError> {
+    fn build_meshes(&self, nodes: &[NodeDesc], at: &str, out: &mut HashMap<String, Mesh>) -> Result<(), SceneError> {
         for (i, node) in nodes.iter().enumerate() {
             let here = format!("{at}[{i}]");
             if let Some(desc) = &node.mesh {

@@ -7,16 +7,9 @@ fn default_scene_has_one_object_per_mode_and_two_lights() {
     let mut world = World::new();
     let spawned = scene.spawn(&mut world).unwrap();
     assert_eq!(spawned.cameras.len(), 1);
-    let mut modes: Vec<ShadingMode> = world
-        .query::<&ShadingMode>()
-        .iter(&world)
-        .copied()
-        .collect();
+    let mut modes: Vec<ShadingMode> = world.query::<&ShadingMode>().iter(&world).copied().collect();
     modes.sort_by_key(|m| m.name());
-    assert_eq!(
-        modes,
-        vec![ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong]
-    );
+    assert_eq!(modes, vec![ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong]);
     let lights: Vec<Light> = world.query::<&Light>().iter(&world).copied().collect();
     assert_eq!(lights.len(), 2);
     assert!(
@@ -45,19 +38,13 @@ fn children_are_spawned_under_their_parent() {
         world.get::<ChildOf>(light).map(|c| c.parent()),
         Some(spawned.entities[1])
     );
-    assert_eq!(
-        world.get::<Transform>(light).unwrap().scale,
-        glam::DVec3::splat(2.0)
-    );
+    assert_eq!(world.get::<Transform>(light).unwrap().scale, glam::DVec3::splat(2.0));
 }
 
 fn parse_error(text: &str) -> (usize, String) {
     match SceneFile::parse(text, Path::new("bad.ron")) {
         Err(SceneError::Parse {
-            line,
-            message,
-            path,
-            ..
+            line, message, path, ..
         }) => {
             assert_eq!(path, Path::new("bad.ron"));
             (line, message)
@@ -83,8 +70,7 @@ fn out_of_range_value_is_reported_with_its_line_and_field() {
 
 #[test]
 fn degenerate_camera_and_bad_light_are_rejected() {
-    let (_, m) =
-        parse_error("Scene(nodes: [(camera: (fov_y_degrees: 45.0, near: 1.0, far: 1.0))])");
+    let (_, m) = parse_error("Scene(nodes: [(camera: (fov_y_degrees: 45.0, near: 1.0, far: 1.0))])");
     assert!(m.contains("near"), "{m}");
     let (_, m) = parse_error(
         "Scene(nodes: [(camera: (fov_y_degrees: 45.0, near: 0.1, far: 9.0)), (light: (position: (0.0, 0.0, 0.0, 0.5)))])",
@@ -108,10 +94,7 @@ fn a_missing_gltf_mesh_names_the_node_and_spawns_nothing() {
     let scene = SceneFile::parse(text, Path::new("/nonexistent/scene.ron")).unwrap();
     let mut world = World::new();
     let err = scene.spawn(&mut world).unwrap_err().to_string();
-    assert!(
-        err.contains("teapot") && err.contains("missing.glb"),
-        "{err}"
-    );
+    assert!(err.contains("teapot") && err.contains("missing.glb"), "{err}");
     assert_eq!(world.query::<&Transform>().iter(&world).count(), 0);
     assert!(world.get_resource::<Meshes>().is_none());
 }

@@ -1,0 +1,47 @@
+// What every shading mode binds: the frame (projection, global ambient, lights), the objects, and the mesh's
+// vertex data, read from storage buffers by index.
+
+// Mirrors glint_render::gpu_types::FrameUniform.
+struct Frame {
+    projection: mat4x4<f32>,
+    global_ambient: vec4<f32>,
+    light_count: u32,
+    pad0: u32,
+    pad1: u32,
+    pad2: u32,
+}
+
+// Mirrors glint_render::gpu_types::ObjectData.
+struct Object {
+    model_view: mat4x4<f32>,
+    // Cofactor of the model-view's 3x3 part, scaled to unit range.
+    normal_matrix: mat3x3<f32>,
+    material: Material,
+}
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+@group(0) @binding(1) var<storage, read> lights: array<Light>;
+@group(0) @binding(2) var<storage, read> objects: array<Object>;
+
+// Packed xyz triples, one per vertex.
+@group(1) @binding(0) var<storage, read> positions: array<f32>;
+@group(1) @binding(1) var<storage, read> normals: array<f32>;
+// Triangle-list indices (read by the flat mode, which draws unindexed).
+@group(1) @binding(2) var<storage, read> indices: array<u32>;
+
+fn vertex_position(i: u32) -> vec3<f32> {
+    return vec3<f32>(positions[3u * i], positions[3u * i + 1u], positions[3u * i + 2u]);
+}
+
+fn vertex_normal(i: u32) -> vec3<f32> {
+    return vec3<f32>(normals[3u * i], normals[3u * i + 1u], normals[3u * i + 2u]);
+}
+
+fn to_eye(object: Object, p: vec3<f32>) -> vec3<f32> {
+    return (object.model_view * vec4<f32>(p, 1.0)).xyz;
+}
+
+// Lit colour with RGB clamped to [0, 1], as the classic pipeline clamps per-vertex colours.
+fn clamp_colour(c: vec4<f32>) -> vec4<f32> {
+    return vec4<f32>(clamp(c.rgb, vec3<f32>(0.0), vec3<f32>(1.0)), clamp(c.a, 0.0, 1.0));
+}

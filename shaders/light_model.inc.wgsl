@@ -1,0 +1,103 @@
+// The classic light model: the same equations, term for term and in the same order, as
+// glint_scene::light_model::shade (f64). All vectors are in eye space.
+
+// The smallest attenuation denominator (glint_scene::light_model::MIN_ATTENUATION_DENOMINATOR).
+const MIN_ATTENUATION_DENOMINATOR: f32 = 1e-6;
+const SPECULAR_PHONG: u32 = 0u;
+const SPECULAR_BLINN_PHONG: u32 = 1u;
+
+// Mirrors glint_render::gpu_types::LightData.
+struct Light {
+    ambient: vec4<f32>,
+    diffuse: vec4<f32>,
+    specular: vec4<f32>,
+    // w = 1: a point in eye space; w = 0: a unit direction towards the light.
+    position: vec4<f32>,
+    // (constant, linear, quadratic, unused)
+    attenuation: vec4<f32>,
+    // (unit cone axis, cos cut-off)
+    spot_direction: vec4<f32>,
+    // (exponent, 1 if the light has a cone else 0, unused, unused)
+    spot_params: vec4<f32>,
+}
+
+// Mirrors glint_render::gpu_types::MaterialData.
+struct Material {
+    ambient: vec4<f32>,
+    diffuse: vec4<f32>,
+    specular: vec4<f32>,
+    // (shininess, specular model as f32: 0 Phong, 1 Blinn-Phong, unused, unused)
+    params: vec4<f32>,
+}
+
+// x^e with the model's conventions: 1 for e = 0, 0 for x <= 0 and e > 0.
+fn safe_pow(x: f32, e: f32) -> f32 {
+    if e == 0.0 {
+        return 1.0;
+    }
+    if x <= 0.0 {
+        return 0.0;
+    }
+    return pow(x, e);
+}
+
+// The unit vector along v, or zero where v is zero.
+fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
+    let len2 = dot(v, v);
+    if len2 > 0.0 {
+        return v * inverseSqrt(len2);
+    }
+    return vec3<f32>(0.0);
+}
+
+fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, light: Light) -> vec3<f32> {
+    var l: vec3<f32>;
+    var attenuation = 1.0;
+    if light.position.w == 0.0 {
+        l = safe_normalize(light.position.xyz);
+    } else {
+        let to_light = light.position.xyz - p;
+        let d = length(to_light);
+        let a = light.attenuation;
+        let denominator = a.x + a.y * d + a.z * d * d;
+        l = safe_normalize(to_light);
+        attenuation = 1.0 / max(denominator, MIN_ATTENUATION_DENOMINATOR);
+    }
+    var spot = 1.0;
+    if light.spot_params.y != 0.0 {
+        let cos_angle = -dot(l, light.spot_direction.xyz);
+        if cos_angle < light.spot_direction.w {
+            spot = 0.0;
+        } else {
+            spot = safe_pow(cos_angle, light.spot_params.x);
+        }
+    }
+    let n_dot_l = dot(n, l);
+    let diffuse = max(n_dot_l, 0.0);
+    var specular = 0.0;
+    if n_dot_l > 0.0 {
+        if u32(m.params.y) == SPECULAR_BLINN_PHONG {
+            let h = safe_normalize(l + v);
+            specular = safe_pow(max(dot(n, h), 0.0), m.params.x);
+        } else {
+            let r = 2.0 * n_dot_l * n - l;
+            specular = safe_pow(max(dot(r, v), 0.0), m.params.x);
+        }
+    }
+    let ambient_term = light.ambient.rgb * m.ambient.rgb;
+    let diffuse_term = diffuse * light.diffuse.rgb * m.diffuse.rgb;
+    let specular_term = specular * light.specular.rgb * m.specular.rgb;
+    return attenuation * spot * (ambient_term + diffuse_term + specular_term);
+}
+
+// Ambient + diffuse + specular at eye-space point p with normal `normal` seen from direction `view`; linear RGBA,
+// not clamped, alpha = the material's diffuse alpha. Reads the lights of the frame (frame.inc.wgsl).
+fn shade(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material) -> vec4<f32> {
+    let n = safe_normalize(normal);
+    let v = safe_normalize(view);
+    var rgb = frame.global_ambient.rgb * m.ambient.rgb;
+    for (var i = 0u; i < frame.light_count; i++) {
+        rgb += light_contribution(p, n, v, m, lights[i]);
+    }
+    return vec4<f32>(rgb, m.diffuse.a);
+}

@@ -1,0 +1,31 @@
+// Flat shading: one colour per triangle, lit once at its centroid with its face normal. Drawn unindexed, three
+// vertices per triangle; each vertex fetches its whole triangle, so all three compute the same colour.
+#include "light_model.inc.wgsl"
+#include "frame.inc.wgsl"
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) @interpolate(flat) colour: vec4<f32>,
+}
+
+@vertex
+fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance: u32) -> VertexOut {
+    let object = objects[instance];
+    let first = vertex - vertex % 3u;
+    let a = vertex_position(indices[first]);
+    let b = vertex_position(indices[first + 1u]);
+    let c = vertex_position(indices[first + 2u]);
+    let centroid = to_eye(object, (a + b + c) / 3.0);
+    // Right-hand rule on the counter-clockwise front face; the cofactor maps it to the eye-space face normal.
+    let face_normal = object.normal_matrix * cross(b - a, c - a);
+    var out: VertexOut;
+    let corner = to_eye(object, vertex_position(indices[vertex]));
+    out.clip = frame.projection * vec4<f32>(corner, 1.0);
+    out.colour = clamp_colour(shade(centroid, face_normal, -centroid, object.material));
+    return out;
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    return in.colour;
+}

@@ -1,0 +1,24 @@
+// Gouraud shading: lighting per vertex, colours interpolated (perspective-correct) across the triangle.
+#include "light_model.inc.wgsl"
+#include "frame.inc.wgsl"
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) colour: vec4<f32>,
+}
+
+@vertex
+fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance: u32) -> VertexOut {
+    let object = objects[instance];
+    let eye = to_eye(object, vertex_position(vertex));
+    let normal = object.normal_matrix * vertex_normal(vertex);
+    var out: VertexOut;
+    out.clip = frame.projection * vec4<f32>(eye, 1.0);
+    out.colour = clamp_colour(shade(eye, normal, -eye, object.material));
+    return out;
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    return in.colour;
+}
