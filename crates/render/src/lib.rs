@@ -1,1 +1,20 @@
+//! glint_render: the wgpu renderer — a headless image target, the GPU mesh store, object and light buffers, and
+//! the flat, Gouraud and Phong pipelines. It only reads the ECS.
 
+mod context;
+mod error;
+pub mod gpu_types;
+mod mesh_store;
+mod pipelines;
+mod renderer;
+pub mod shader;
+mod target;
+
+pub use context::{AdapterPreference, GpuContext};
+pub use error::RenderError;
+pub use renderer::Renderer;
+
+/// The types most programs need.
+pub mod prelude {
+    pub use crate::{AdapterPreference, GpuContext, RenderError, Renderer};
+}

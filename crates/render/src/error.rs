@@ -1,0 +1,62 @@
+//! Errors of the renderer.
+
+use bevy_ecs::entity::Entity;
+use thiserror::Error;
+
+/// The advice printed wherever no GPU adapter is found.
+pub const INSTALL_HINT: &str = "install a Vulkan driver; with no GPU, lavapipe (Mesa's CPU Vulkan driver) works: \
+     `sudo apt-get install mesa-vulkan-drivers` on Debian/Ubuntu";
+
+/// What can go wrong while rendering.
+#[derive(Debug, Error)]
+pub enum RenderError {
+    /// No Vulkan or GL adapter exists on this machine.
+    #[error("no GPU adapter found: {INSTALL_HINT}")]
+    NoAdapter,
+    /// The adapter refused to create a device.
+    #[error("the GPU adapter {adapter} could not create a device: {reason}")]
+    Device {
+        /// The adapter's name.
+        adapter: String,
+        /// What it said.
+        reason: String,
+    },
+    /// wgpu reported a validation or out-of-memory error.
+    #[error("GPU error while {during}: {reason}")]
+    Gpu {
+        /// What the renderer was doing.
+        during: &'static str,
+        /// What wgpu said.
+        reason: String,
+    },
+    /// The GPU did not finish within the bounded wait.
+    #[error("the GPU did not finish the frame within {seconds} s")]
+    Timeout {
+        /// The bound that was exceeded.
+        seconds: u64,
+    },
+    /// The entity is not a camera with derived view state.
+    #[error("entity {entity} is not a camera ready to render: {missing} is missing (run the app's systems first)")]
+    NotACamera {
+        /// The entity.
+        entity: Entity,
+        /// The missing component.
+        missing: &'static str,
+    },
+    /// A drawable lacks a component or its mesh is not in the store.
+    #[error("drawable {entity}: {reason}")]
+    Drawable {
+        /// The entity.
+        entity: Entity,
+        /// What is missing.
+        reason: &'static str,
+    },
+    /// A shader failed to compose.
+    #[error("shader {name}: {reason}")]
+    Shader {
+        /// The shader file.
+        name: String,
+        /// What is wrong.
+        reason: String,
+    },
+}

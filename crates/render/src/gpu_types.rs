@@ -1,0 +1,174 @@
+//! The Rust mirrors of the WGSL structs in `shaders/`, and their conversion from the f64 scene data.
+
+use bytemuck::{Pod, Zeroable};
+use glam::{DMat4, DVec4, Mat3, Mat4};
+use glint_motion::ObjectView;
+use glint_scene::{EyeLight, Material, SpecularModel};
+
+/// Mirrors WGSL `Frame` (frame.inc.wgsl): projection, global ambient and the number of lights.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+pub struct FrameUniform {
+    /// Eye → clip.
+    pub projection: [[f32; 4]; 4],
+    /// Global ambient RGBA.
+    pub global_ambient: [f32; 4],
+    /// Number of valid entries in the light buffer.
+    pub light_count: u32,
+    /// Padding to 16 bytes.
+    pub pad: [u32; 3],
+}
+
+/// Mirrors WGSL `Light` (light_model.inc.wgsl): one eye-space light.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable, PartialEq)]
+pub struct LightData {
+    /// Ambient RGBA.
+    pub ambient: [f32; 4],
+    /// Diffuse RGBA.
+    pub diffuse: [f32; 4],
+    /// Specular RGBA.
+    pub specular: [f32; 4],
+    /// Eye-space homogeneous position (w = 0: unit direction towards the light).
+    pub position: [f32; 4],
+    /// (constant, linear, quadratic, 0).
+    pub attenuation: [f32; 4],
+    /// (unit cone axis, cos cut-off).
+    pub spot_direction: [f32; 4],
+    /// (exponent, 1 with a cone else 0, 0, 0).
+    pub spot_params: [f32; 4],
+}
+
+/// Mirrors WGSL `Material` (light_model.inc.wgsl).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable, PartialEq)]
+pub struct MaterialData {
+    /// Ambient RGBA.
+    pub ambient: [f32; 4],
+    /// Diffuse RGBA (alpha = opacity).
+    pub diffuse: [f32; 4],
+    /// Specular RGBA.
+    pub specular: [f32; 4],
+    /// (shininess, specular model: 0 Phong, 1 Blinn-Phong, 0, 0).
+    pub params: [f32; 4],
+}
+
+/// Mirrors WGSL `Object` (frame.inc.wgsl): one drawable as the current camera sees it.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable, PartialEq)]
+pub struct ObjectData {
+    /// Object → eye, cast from the f64 `V·G`.
+    pub model_view: [[f32; 4]; 4],
+    /// The normal matrix, columns padded to vec4 as WGSL's mat3x3 is.
+    pub normal_matrix: [[f32; 4]; 3],
+    /// The object's material.
+    pub material: MaterialData,
+}
+
+fn v4(v: DVec4) -> [f32; 4] {
+    v.as_vec4().to_array()
+}
+
+impl FrameUniform {
+    /// The frame constants for a camera's projection, the global ambient term and a light count.
+    pub fn new(projection: DMat4, global_ambient: DVec4, light_count: u32) -> Self {
+        Self {
+            projection: projection.as_mat4().to_cols_array_2d(),
+            global_ambient: v4(global_ambient),
+            light_count,
+            pad: [0; 3],
+        }
+    }
+}
+
+impl From<&EyeLight> for LightData {
+    fn from(light: &EyeLight) -> Self {
+        let a = light.attenuation;
+        let (spot_direction, spot_params) = match light.spot {
+            Some(s) => (s.direction.extend(s.cos_cutoff), [s.exponent as f32, 1.0, 0.0, 0.0]),
+            None => (DVec4::ZERO, [0.0; 4]),
+        };
+        Self {
+            ambient: v4(light.ambient),
+            diffuse: v4(light.diffuse),
+            specular: v4(light.specular),
+            position: v4(light.position),
+            attenuation: [a.constant as f32, a.linear as f32, a.quadratic as f32, 0.0],
+            spot_direction: v4(spot_direction),
+            spot_params,
+        }
+    }
+}
+
+impl From<&Material> for MaterialData {
+    fn from(m: &Material) -> Self {
+        let model = match m.specular_model() {
+            SpecularModel::Phong => 0.0,
+            SpecularModel::BlinnPhong => 1.0,
+        };
+        Self {
+            ambient: v4(m.ambient()),
+            diffuse: v4(m.diffuse()),
+            specular: v4(m.specular()),
+            params: [m.shininess() as f32, model, 0.0, 0.0],
+        }
+    }
+}
+
+impl ObjectData {
+    /// A drawable's GPU record: its f64 model-view and normal matrix cast to f32, and its material.
+    pub fn new(view: &ObjectView, material: &Material) -> Self {
+        let n: Mat3 = view.normal_matrix.as_mat3();
+        Self {
+            model_view: Mat4::from(view.model_view.as_affine3a()).to_cols_array_2d(),
+            normal_matrix: [n.x_axis.extend(0.0), n.y_axis.extend(0.0), n.z_axis.extend(0.0)].map(|c| c.to_array()),
+            material: MaterialData::from(material),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Size and alignment of each WGSL struct as naga lays it out, against the Rust mirror.
+    #[test]
+    fn rust_mirrors_match_the_wgsl_struct_layouts() {
+        let text = crate::shader::compose("shade_phong.wgsl").unwrap();
+        let module = naga::front::wgsl::parse_str(&text).unwrap();
+        let mut layouter = naga::proc::Layouter::default();
+        layouter.update(module.to_ctx()).unwrap();
+        let expected = [
+            ("Frame", size_of::<FrameUniform>()),
+            ("Light", size_of::<LightData>()),
+            ("Material", size_of::<MaterialData>()),
+            ("Object", size_of::<ObjectData>()),
+        ];
+        for (name, rust_size) in expected {
+            let (handle, _) = module
+                .types
+                .iter()
+                .find(|(_, t)| t.name.as_deref() == Some(name))
+                .unwrap();
+            let layout = layouter[handle];
+            assert_eq!(layout.size as usize, rust_size, "size of {name}");
+            assert!(layout.alignment.is_aligned(rust_size as u32), "{name} alignment");
+        }
+        // Member offsets of the struct with a matrix of padded columns.
+        let (_, object) = module
+            .types
+            .iter()
+            .find(|(_, t)| t.name.as_deref() == Some("Object"))
+            .unwrap();
+        let naga::TypeInner::Struct { members, .. } = &object.inner else {
+            panic!("Object is a struct")
+        };
+        let offsets: Vec<u32> = members.iter().map(|m| m.offset).collect();
+        let rust = [
+            std::mem::offset_of!(ObjectData, model_view),
+            std::mem::offset_of!(ObjectData, normal_matrix),
+            std::mem::offset_of!(ObjectData, material),
+        ];
+        assert_eq!(offsets, rust.map(|o| o as u32));
+    }
+}

@@ -1,0 +1,78 @@
+//! Meshes on the GPU: uploaded once per `MeshHandle` and shared by every object that draws them.
+
+use std::collections::HashMap;
+
+use glint_scene::{Mesh, MeshHandle};
+use wgpu::util::DeviceExt;
+
+/// One uploaded mesh.
+pub struct GpuMesh {
+    /// Positions, normals and indices, bound as group 1.
+    pub bind_group: wgpu::BindGroup,
+    /// The indices, also bound as the index buffer for the indexed (Gouraud, Phong) draws.
+    pub indices: wgpu::Buffer,
+    /// Number of indices (three per triangle).
+    pub index_count: u32,
+}
+
+/// Every mesh uploaded so far.
+#[derive(Default)]
+pub struct MeshStore {
+    meshes: HashMap<MeshHandle, GpuMesh>,
+}
+
+/// A storage buffer may not be empty: pad an empty slice to one element.
+fn non_empty(bytes: &[u8]) -> &[u8] {
+    if bytes.is_empty() { &[0; 16] } else { bytes }
+}
+
+impl MeshStore {
+    /// Uploads `mesh` under `handle` unless it is there already.
+    pub fn ensure(&mut self, device: &wgpu::Device, layout: &wgpu::BindGroupLayout, handle: MeshHandle, mesh: &Mesh) {
+        self.meshes.entry(handle).or_insert_with(|| {
+            let buffer = |label: &str, contents: &[u8], usage: wgpu::BufferUsages| {
+                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(label),
+                    contents: non_empty(contents),
+                    usage,
+                })
+            };
+            let storage = wgpu::BufferUsages::STORAGE;
+            let positions = buffer("positions", bytemuck::cast_slice(mesh.positions()), storage);
+            let normals = buffer("normals", bytemuck::cast_slice(mesh.normals()), storage);
+            let indices = buffer(
+                "indices",
+                bytemuck::cast_slice(mesh.indices()),
+                storage | wgpu::BufferUsages::INDEX,
+            );
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("glint mesh"),
+                layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: positions.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: normals.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: indices.as_entire_binding(),
+                    },
+                ],
+            });
+            GpuMesh {
+                bind_group,
+                indices,
+                index_count: mesh.indices().len() as u32,
+            }
+        });
+    }
+
+    /// The uploaded mesh for `handle`.
+    pub fn get(&self, handle: MeshHandle) -> Option<&GpuMesh> {
+        self.meshes.get(&handle)
+    }
+}

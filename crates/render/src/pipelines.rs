@@ -1,0 +1,180 @@
+//! The bind group layouts and the render pipelines: one per shading mode and winding.
+
+use std::collections::HashMap;
+
+use glint_scene::ShadingMode;
+
+use crate::{RenderError, shader};
+
+/// The depth buffer's format.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Which pipeline draws a batch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PipelineKey {
+    /// The shading mode.
+    pub mode: ShadingMode,
+    /// Front faces wind clockwise (the object's model-view mirrors).
+    pub mirrored: bool,
+}
+
+/// Layouts and pipelines for one colour format.
+pub struct Pipelines {
+    /// Group 0: frame uniform, lights, objects.
+    pub frame_layout: wgpu::BindGroupLayout,
+    /// Group 1: a mesh's positions, normals and indices.
+    pub mesh_layout: wgpu::BindGroupLayout,
+    pipelines: HashMap<(PipelineKey, wgpu::TextureFormat), wgpu::RenderPipeline>,
+    modules: HashMap<ShadingMode, wgpu::ShaderModule>,
+    layout: wgpu::PipelineLayout,
+}
+
+fn storage(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+fn shader_name(mode: ShadingMode) -> &'static str {
+    match mode {
+        ShadingMode::Flat => "shade_flat.wgsl",
+        ShadingMode::Gouraud => "shade_gouraud.wgsl",
+        ShadingMode::Phong => "shade_phong.wgsl",
+    }
+}
+
+impl Pipelines {
+    /// Compiles the three shading modes' shaders and the shared layouts.
+    pub fn new(device: &wgpu::Device) -> Result<Self, RenderError> {
+        let both = wgpu::ShaderStages::VERTEX_FRAGMENT;
+        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("glint frame"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: both,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+                storage(1, both),
+                storage(2, both),
+            ],
+        });
+        let vertex = wgpu::ShaderStages::VERTEX;
+        let mesh_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("glint mesh"),
+            entries: &[storage(0, vertex), storage(1, vertex), storage(2, vertex)],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("glint shading"),
+            bind_group_layouts: &[Some(&frame_layout), Some(&mesh_layout)],
+            immediate_size: 0,
+        });
+        let mut modules = HashMap::new();
+        for mode in ShadingMode::ALL {
+            let name = shader_name(mode);
+            let text = shader::compose(name)?;
+            let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(name),
+                source: wgpu::ShaderSource::Wgsl(text.into()),
+            });
+            if let Some(e) = pollster::block_on(scope.pop()) {
+                return Err(RenderError::Shader {
+                    name: name.into(),
+                    reason: e.to_string(),
+                });
+            }
+            modules.insert(mode, module);
+        }
+        Ok(Self {
+            frame_layout,
+            mesh_layout,
+            pipelines: HashMap::new(),
+            modules,
+            layout,
+        })
+    }
+
+    /// The pipeline for `key` drawing into `format`, created on first use.
+    pub fn get(
+        &mut self,
+        device: &wgpu::Device,
+        key: PipelineKey,
+        format: wgpu::TextureFormat,
+    ) -> Result<&wgpu::RenderPipeline, RenderError> {
+        if !self.pipelines.contains_key(&(key, format)) {
+            let pipeline = self.create(device, key, format)?;
+            self.pipelines.insert((key, format), pipeline);
+        }
+        Ok(&self.pipelines[&(key, format)])
+    }
+
+    fn create(
+        &self,
+        device: &wgpu::Device,
+        key: PipelineKey,
+        format: wgpu::TextureFormat,
+    ) -> Result<wgpu::RenderPipeline, RenderError> {
+        let module = &self.modules[&key.mode];
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(shader_name(key.mode)),
+            layout: Some(&self.layout),
+            vertex: wgpu::VertexState {
+                module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                front_face: if key.mirrored {
+                    wgpu::FrontFace::Cw
+                } else {
+                    wgpu::FrontFace::Ccw
+                },
+                cull_mode: Some(wgpu::Face::Back),
+                ..Default::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu {
+                during: "creating a pipeline",
+                reason: e.to_string(),
+            });
+        }
+        Ok(pipeline)
+    }
+}

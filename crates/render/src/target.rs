@@ -1,0 +1,150 @@
+//! The headless target: a colour and a depth texture, and the read-back of the colour into an `RgbaImage`.
+
+use std::time::Duration;
+
+use glint_scene::OutputEncoding;
+use image::RgbaImage;
+
+use crate::{RenderError, pipelines::DEPTH_FORMAT};
+
+/// The longest the renderer waits for the GPU to finish a frame and its copy. lavapipe on two cores renders a
+/// 1280×720 frame of a million triangles well inside this.
+pub const FRAME_TIMEOUT: Duration = Duration::from_secs(120);
+
+/// The colour format for an output encoding: sRGB targets encode in hardware.
+pub fn colour_format(encoding: OutputEncoding) -> wgpu::TextureFormat {
+    match encoding {
+        OutputEncoding::Classic => wgpu::TextureFormat::Rgba8Unorm,
+        OutputEncoding::Srgb => wgpu::TextureFormat::Rgba8UnormSrgb,
+    }
+}
+
+/// An offscreen colour + depth target of one size and format, with its read-back buffer.
+pub struct ImageTarget {
+    /// Width, pixels.
+    pub width: u32,
+    /// Height, pixels.
+    pub height: u32,
+    /// Colour format.
+    pub format: wgpu::TextureFormat,
+    colour: wgpu::Texture,
+    /// View of the colour texture.
+    pub colour_view: wgpu::TextureView,
+    /// View of the depth texture.
+    pub depth_view: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    padded_row: u32,
+}
+
+impl ImageTarget {
+    /// Textures and a read-back buffer for `width`×`height` pixels in `format`.
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, format: wgpu::TextureFormat) -> Self {
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |label, format, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let colour = texture(
+            "glint colour",
+            format,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let depth = texture("glint depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let padded_row = (4 * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("glint read-back"),
+            size: u64::from(padded_row) * u64::from(height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        Self {
+            width,
+            height,
+            format,
+            colour_view: colour.create_view(&Default::default()),
+            depth_view: depth.create_view(&Default::default()),
+            colour,
+            readback,
+            padded_row,
+        }
+    }
+
+    /// Records the copy of the colour texture into the read-back buffer.
+    pub fn encode_copy(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.copy_texture_to_buffer(
+            self.colour.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(self.padded_row),
+                    rows_per_image: Some(self.height),
+                },
+            },
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+
+    /// Waits (at most [`FRAME_TIMEOUT`]) for `submission` and returns the colour texture's pixels.
+    pub fn read(&self, device: &wgpu::Device, submission: wgpu::SubmissionIndex) -> Result<RgbaImage, RenderError> {
+        let slice = self.readback.slice(..);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |result| {
+            let _ = sender.send(result);
+        });
+        device
+            .poll(wgpu::PollType::Wait {
+                submission_index: Some(submission),
+                timeout: Some(FRAME_TIMEOUT),
+            })
+            .map_err(|e| match e {
+                wgpu::PollError::Timeout => RenderError::Timeout {
+                    seconds: FRAME_TIMEOUT.as_secs(),
+                },
+                other => RenderError::Gpu {
+                    during: "waiting for the frame",
+                    reason: other.to_string(),
+                },
+            })?;
+        receiver
+            .recv_timeout(FRAME_TIMEOUT)
+            .map_err(|_| RenderError::Timeout {
+                seconds: FRAME_TIMEOUT.as_secs(),
+            })?
+            .map_err(|e| RenderError::Gpu {
+                during: "mapping the read-back buffer",
+                reason: e.to_string(),
+            })?;
+        let mut pixels = Vec::with_capacity((4 * self.width * self.height) as usize);
+        {
+            let view = slice.get_mapped_range().map_err(|e| RenderError::Gpu {
+                during: "reading back the frame",
+                reason: e.to_string(),
+            })?;
+            for row in view.chunks_exact(self.padded_row as usize) {
+                pixels.extend_from_slice(&row[..(4 * self.width) as usize]);
+            }
+        }
+        self.readback.unmap();
+        RgbaImage::from_raw(self.width, self.height, pixels).ok_or(RenderError::Gpu {
+            during: "reading back the frame",
+            reason: "short read-back".into(),
+        })
+    }
+}
