@@ -1,1 +1,23 @@
+//! glint: an ECS scene engine for animated, lit 3D scenes on the classic lighting model.
+//!
+//! The workspace's crates, re-exported: [`scene`] (components, meshes, scene files, the f64 light model),
+//! [`motion`] (propagation and eye-space systems), [`render`] (the wgpu renderer) and [`reference`] (the CPU f64
+//! reference renderer and image metrics). [`DefaultPlugins`] adds every plugin to a `bevy_app::App`.
 
+pub mod backend;
+mod plugins;
+
+pub use backend::{Backend, FrameRenderer};
+pub use glint_motion as motion;
+pub use glint_reference as reference;
+pub use glint_render as render;
+pub use glint_scene as scene;
+pub use plugins::{DefaultPlugins, scene_app};
+
+/// Everything a typical program needs.
+pub mod prelude {
+    pub use crate::{Backend, DefaultPlugins, FrameRenderer, scene_app};
+    pub use glint_motion::prelude::*;
+    pub use glint_render::prelude::*;
+    pub use glint_scene::prelude::*;
+}

@@ -44,7 +44,11 @@ pub fn normal_matrix(m: DMat3) -> DMat3 {
     let cofactor = DMat3::from_cols(c1.cross(c2), c2.cross(c0), c0.cross(c1));
     let signed = if m.determinant() < 0.0 { -cofactor } else { cofactor };
     let largest = signed.to_cols_array().iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    if largest > 0.0 && largest.is_finite() { signed * (1.0 / largest) } else { signed }
+    if largest > 0.0 && largest.is_finite() {
+        signed * (1.0 / largest)
+    } else {
+        signed
+    }
 }
 
 /// Writes each camera's [`ViewMatrices`] from its world transform and projection.

@@ -76,7 +76,7 @@ pub(super) fn read_first_mesh(path: &Path) -> Result<Mesh, MeshError> {
         if let Some(&bad) = indices.iter().find(|&&i| i as usize >= positions.len()) {
             return Err(r.error(at(&format!("index {bad} is beyond the {} vertices", positions.len()))));
         }
-        if indices.len() % 3 != 0 {
+        if !indices.len().is_multiple_of(3) {
             return Err(r.error(at("index count is not a multiple of 3")));
         }
         merged

@@ -62,7 +62,7 @@ impl Mesh {
         if let Some(i) = normals.iter().position(|n| !n.is_finite()) {
             return Err(MeshError::Invalid(format!("normal {i} is not finite")));
         }
-        if indices.len() % 3 != 0 {
+        if !indices.len().is_multiple_of(3) {
             return Err(MeshError::Invalid(format!(
                 "{} indices is not a whole number of triangles",
                 indices.len()

@@ -10,7 +10,7 @@ use bevy_ecs::{entity::Entity, hierarchy::ChildOf, world::World};
 use thiserror::Error;
 
 use crate::mesh::primitives;
-use crate::{GlobalAmbient, Material, Mesh, MeshError, MeshHandle, Meshes};
+use crate::{GlobalAmbient, Mesh, MeshError, MeshHandle, Meshes};
 use desc::{MeshDesc, NodeDesc, SceneDesc};
 
 /// The embedded default scene: a sphere, a torus and a cube, one per shading mode, under a point light with
@@ -158,7 +158,7 @@ impl SceneFile {
             let here = format!("{at}[{i}]");
             if let Some(desc) = &node.mesh {
                 let key = format!("{desc:?}");
-                if !out.contains_key(&key) {
+                if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(key) {
                     let mesh = self.make_mesh(desc).map_err(|source| SceneError::Mesh {
                         path: self.path.clone(),
                         node: match &node.name {
@@ -167,7 +167,7 @@ impl SceneFile {
                         },
                         source,
                     })?;
-                    out.insert(key, mesh);
+                    slot.insert(mesh);
                 }
             }
             self.build_meshes(&node.children, &format!("{here}.children"), out)?;
@@ -206,7 +206,7 @@ impl SceneFile {
             entity.insert(ChildOf(parent));
         }
         if let Some(mesh) = &node.mesh {
-            let material = node.material.map(|m| m.0).unwrap_or_else(Material::default);
+            let material = node.material.map(|m| m.0).unwrap_or_default();
             entity.insert((handles[&format!("{mesh:?}")], material, node.shading));
         }
         if let Some(light) = node.light {

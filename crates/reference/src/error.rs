@@ -1,0 +1,53 @@
+//! What can go wrong when rendering a reference image or comparing images.
+
+use bevy_ecs::entity::Entity;
+use thiserror::Error;
+
+/// A reference render or comparison that cannot be done.
+#[derive(Debug, Error, PartialEq)]
+pub enum ReferenceError {
+    /// The entity does not exist in the world.
+    #[error("entity {0} does not exist")]
+    NoSuchEntity(Entity),
+    /// The entity lacks a component the reference renderer reads.
+    #[error("entity {entity} has no {component} component")]
+    MissingComponent {
+        /// The entity.
+        entity: Entity,
+        /// The component's type name.
+        component: &'static str,
+    },
+    /// The world has no `Meshes` resource (add `glint_scene::ScenePlugin`).
+    #[error("the world has no Meshes resource")]
+    MissingMeshes,
+    /// An object's `MeshHandle` is not in the world's `Meshes` store.
+    #[error("entity {entity} refers to mesh {mesh}, which is not in the Meshes store")]
+    MissingMesh {
+        /// The drawable entity.
+        entity: Entity,
+        /// The handle's index.
+        mesh: usize,
+    },
+    /// Two images (or an image and a mask) that must have the same size do not.
+    #[error("size mismatch: {expected_width}×{expected_height} against {found_width}×{found_height}")]
+    SizeMismatch {
+        /// Width of the first image, pixels.
+        expected_width: u32,
+        /// Height of the first image, pixels.
+        expected_height: u32,
+        /// Width of the other image or mask, pixels.
+        found_width: u32,
+        /// Height of the other image or mask, pixels.
+        found_height: u32,
+    },
+    /// A mask's bit vector does not hold one entry per pixel.
+    #[error("mask of {width}×{height} pixels given {found} entries")]
+    MaskLength {
+        /// Mask width, pixels.
+        width: u32,
+        /// Mask height, pixels.
+        height: u32,
+        /// Entries given.
+        found: usize,
+    },
+}

@@ -1,0 +1,120 @@
+//! The reference renderer's entry point: reads one camera's derived state from the world and rasterises every
+//! drawable it sees.
+
+use bevy_ecs::{component::Component, entity::Entity, world::World};
+use glam::DMat4;
+use glint_motion::{EyeLights, ModelViews, ObjectView, ViewMatrices};
+use glint_scene::mesh::normals::face_normal;
+use glint_scene::{Camera, GlobalAmbient, Material, Mesh, MeshHandle, Meshes, ShadingMode};
+
+use crate::clip::{ClipVertex, clip_triangle};
+use crate::raster::{FrontFace, ScreenVertex, TriangleId, fill_triangle};
+use crate::shading::ObjectShading;
+use crate::{ReferenceError, ReferenceImage};
+
+/// Renders what `camera` sees, as the GPU renderer's opaque pass would, in f64.
+///
+/// Reads the camera's `Camera`, `ViewMatrices`, `ModelViews` and `EyeLights` (so the app's systems must have run
+/// since the last change), the `Meshes` and `GlobalAmbient` resources (default ambient if absent) and each drawable's
+/// `MeshHandle`, `Material` and `ShadingMode`. Objects are drawn in `ModelViews` order, triangles in mesh order,
+/// without blending (a material's alpha is stored, not blended). A missing component, resource or mesh is an error.
+pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, ReferenceError> {
+    if !world.entities().contains(camera) {
+        return Err(ReferenceError::NoSuchEntity(camera));
+    }
+    let settings = component::<Camera>(world, camera)?;
+    let projection = component::<ViewMatrices>(world, camera)?.projection;
+    let objects = &component::<ModelViews>(world, camera)?.0;
+    let lights = &component::<EyeLights>(world, camera)?.0;
+    let global_ambient = world.get_resource::<GlobalAmbient>().copied().unwrap_or_default().0;
+    let meshes = world.get_resource::<Meshes>().ok_or(ReferenceError::MissingMeshes)?;
+
+    let mut image = ReferenceImage::cleared(
+        settings.width(),
+        settings.height(),
+        settings.encoding(),
+        settings.background(),
+    );
+    for (index, view) in objects.iter().enumerate() {
+        let handle = *component::<MeshHandle>(world, view.entity)?;
+        let mesh = meshes.get(handle).ok_or(ReferenceError::MissingMesh {
+            entity: view.entity,
+            mesh: handle.index(),
+        })?;
+        let shading = ObjectShading {
+            material: component::<Material>(world, view.entity)?,
+            mode: *component::<ShadingMode>(world, view.entity)?,
+            lights,
+            global_ambient,
+        };
+        let index = u32::try_from(index).unwrap_or(u32::MAX);
+        draw_object(&mut image, &projection, view, index, mesh, &shading);
+    }
+    Ok(image)
+}
+
+/// `entity`'s `T`, or the error naming what is missing.
+fn component<T: Component>(world: &World, entity: Entity) -> Result<&T, ReferenceError> {
+    world.get::<T>(entity).ok_or(ReferenceError::MissingComponent {
+        entity,
+        component: std::any::type_name::<T>(),
+    })
+}
+
+/// Rasterises one object's mesh: the vertex stage once per mesh vertex, then per triangle clipping, culling,
+/// coverage, depth test and shading.
+fn draw_object(
+    image: &mut ReferenceImage,
+    projection: &DMat4,
+    view: &ObjectView,
+    object: u32,
+    mesh: &Mesh,
+    shading: &ObjectShading,
+) {
+    let vertices: Vec<ClipVertex> = mesh
+        .positions()
+        .iter()
+        .zip(mesh.normals())
+        .map(|(p, n)| {
+            let eye = view.model_view.transform_point3(p.as_dvec3());
+            let normal = view.normal_matrix * n.as_dvec3();
+            ClipVertex {
+                clip: *projection * eye.extend(1.0),
+                eye,
+                normal,
+                colour: shading.vertex_colour(eye, normal),
+            }
+        })
+        .collect();
+    let front = if view.mirrored {
+        FrontFace::Clockwise
+    } else {
+        FrontFace::CounterClockwise
+    };
+    let (width, height) = (image.width, image.height);
+    for (triangle, indices) in mesh.triangles().enumerate() {
+        let corners = indices.map(|i| vertices[i as usize]);
+        let polygon = clip_triangle(corners);
+        let mut flat_colour = None;
+        let mut flat = || {
+            *flat_colour.get_or_insert_with(|| {
+                let p = indices.map(|i| mesh.positions()[i as usize]);
+                let face_normal = view.normal_matrix * face_normal(p);
+                shading.flat_colour(corners.map(|v| v.eye), face_normal)
+            })
+        };
+        let id = TriangleId {
+            object,
+            triangle: u32::try_from(triangle).unwrap_or(u32::MAX),
+        };
+        for fan in polygon.fan() {
+            let screen = fan.map(|v| ScreenVertex::from_clip(v.clip, width, height));
+            fill_triangle(image, &screen, front, id, |weights| {
+                shading.fragment_colour(&fan, weights, &mut flat)
+            });
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

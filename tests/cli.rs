@@ -1,0 +1,96 @@
+//! The command line: renders the default scene at the asked size; a malformed scene gives a clear error, a
+//! non-zero exit, and writes nothing.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn glint() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_glint"))
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("glint-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn render_writes_the_default_scene_at_the_asked_size_on_both_backends() {
+    let dir = temp_dir("size");
+    for backend in ["gpu", "cpu"] {
+        let out = dir.join(format!("default-{backend}.png"));
+        let result = glint()
+            .args(["render", "--size", "128x64", "--backend", backend, "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            result.status.success(),
+            "{backend}: {}",
+            String::from_utf8_lossy(&result.stderr)
+        );
+        assert_eq!(
+            String::from_utf8_lossy(&result.stdout).trim(),
+            out.display().to_string()
+        );
+        let image = image::open(&out).unwrap();
+        assert_eq!((image.width(), image.height()), (128, 64));
+    }
+}
+
+#[test]
+fn no_arguments_render_the_default_scene_into_out() {
+    let dir = temp_dir("default");
+    let result = glint().current_dir(&dir).output().unwrap();
+    assert!(result.status.success(), "{}", String::from_utf8_lossy(&result.stderr));
+    let image = image::open(dir.join("out/default.png")).unwrap();
+    assert_eq!((image.width(), image.height()), (768, 320));
+}
+
+fn assert_fails_cleanly(scene_text: &str, expect: &[&str]) {
+    let dir = temp_dir(&format!("bad{}", scene_text.len()));
+    let scene = dir.join("bad.ron");
+    std::fs::write(&scene, scene_text).unwrap();
+    let out = dir.join("bad.png");
+    std::fs::write(&out, b"an earlier file").unwrap();
+    let result = glint()
+        .arg("render")
+        .arg(&scene)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(!result.status.success(), "a bad scene fails");
+    for e in expect {
+        assert!(stderr.contains(e), "stderr names {e:?}: {stderr}");
+    }
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(
+        std::fs::read(&out).unwrap(),
+        b"an earlier file",
+        "the earlier file is untouched"
+    );
+    assert!(!Path::new(&out.with_extension("png.partial")).exists());
+}
+
+#[test]
+fn malformed_scene_gives_file_line_and_field_and_writes_nothing() {
+    assert_fails_cleanly(
+        "Scene(\n  nodes: [\n    (camera: (fov_y_degrees: 40.0, near: 0.1, far: 10.0)),\n    (mesh: Cube, shadding: Flat),\n  ],\n)",
+        &["bad.ron:4:", "shadding"],
+    );
+    assert_fails_cleanly(
+        "Scene(nodes: [(camera: (fov_y_degrees: 40.0, near: 0.1, far: 10.0)),\n (mesh: Sphere(sectors: 1, stacks: 4))])",
+        &["bad.ron", "sectors"],
+    );
+    assert_fails_cleanly("Scene(nodes: [", &["bad.ron:1:"]);
+}
+
+#[test]
+fn a_bad_size_is_rejected_before_anything_runs() {
+    let result = glint().args(["render", "--size", "0x10"]).output().unwrap();
+    assert!(!result.status.success());
+    assert!(String::from_utf8_lossy(&result.stderr).contains("1..=16384"));
+}

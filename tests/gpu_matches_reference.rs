@@ -1,0 +1,145 @@
+//! The GPU renderer against the f64 reference rasteriser on the same mesh, camera and lights, in each shading
+//! mode with the classic encoding: over covered pixels with a 1-pixel edge erosion, at least 99.5% within 1/255
+//! and none over 3/255.
+
+mod common;
+
+use common::*;
+use glam::{DQuat, DVec3, DVec4};
+use glint_reference::Mask;
+use glint_scene::mesh::primitives;
+use glint_scene::prelude::*;
+
+/// Lights of the comparison: a coloured point light with all three attenuation terms, and a directional light.
+fn spawn_lights(app: &mut bevy_app::App) {
+    let point = Light::point()
+        .with_colours(
+            DVec4::new(0.1, 0.1, 0.1, 1.0),
+            DVec4::new(1.0, 0.9, 0.7, 1.0),
+            DVec4::ONE,
+        )
+        .unwrap()
+        .with_attenuation(Attenuation::new(0.8, 0.05, 0.02).unwrap());
+    app.world_mut().spawn((point, Transform::from_xyz(1.5, 2.0, 3.0)));
+    let directional = Light::directional(DVec3::new(-1.0, 0.5, 0.8))
+        .unwrap()
+        .with_colours(
+            DVec4::ZERO,
+            DVec4::new(0.3, 0.35, 0.5, 1.0),
+            DVec4::new(0.5, 0.5, 0.5, 1.0),
+        )
+        .unwrap();
+    app.world_mut().spawn(directional);
+}
+
+/// `faceted`: the mesh's normals jump at some edges (a cube's), so triangle edges are eroded in every mode.
+fn check(mode: ShadingMode, model: SpecularModel, mesh: Mesh, transform: Transform, faceted: bool) {
+    let mut renderer = gpu();
+    let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.8, 4.5));
+    spawn_object(&mut app, mesh, transform, shiny(model, 24.0), mode);
+    spawn_lights(&mut app);
+    app.update();
+    let (gpu_image, reference) = render_both(&mut renderer, &app, camera);
+    // Flat shading changes colour at every triangle edge: there, GPU and reference may assign a pixel whose
+    // centre lies on the edge to different triangles, so triangle edges are eroded too.
+    let mask = if faceted || mode == ShadingMode::Flat {
+        Mask::triangle_interiors(&reference, 1)
+    } else {
+        Mask::object_interiors(&reference, 1)
+    };
+    let stats = compare(&format!("{mode:?} {model:?}"), &gpu_image, &reference, &mask);
+    assert!(
+        stats.pixels > 2000,
+        "the object covers enough pixels to judge ({})",
+        stats.pixels
+    );
+    assert!(stats.share_within(1.0) >= 0.995, "{mode:?} {model:?}: {stats}");
+    assert!(stats.max <= 3.0, "{mode:?} {model:?}: {stats}");
+}
+
+fn sphere() -> Mesh {
+    primitives::uv_sphere(24, 12).unwrap()
+}
+
+fn torus_transform() -> Transform {
+    Transform::IDENTITY.with_rotation(DQuat::from_rotation_x(1.0))
+}
+
+#[test]
+fn flat_phong_specular_sphere_matches_reference() {
+    check(
+        ShadingMode::Flat,
+        SpecularModel::Phong,
+        sphere(),
+        Transform::IDENTITY,
+        false,
+    );
+}
+
+#[test]
+fn flat_blinn_phong_torus_matches_reference() {
+    let torus = primitives::torus(1.0, 0.4, 32, 16).unwrap();
+    check(
+        ShadingMode::Flat,
+        SpecularModel::BlinnPhong,
+        torus,
+        torus_transform(),
+        false,
+    );
+}
+
+#[test]
+fn gouraud_phong_specular_sphere_matches_reference() {
+    check(
+        ShadingMode::Gouraud,
+        SpecularModel::Phong,
+        sphere(),
+        Transform::IDENTITY,
+        false,
+    );
+}
+
+#[test]
+fn gouraud_blinn_phong_torus_matches_reference() {
+    let torus = primitives::torus(1.0, 0.4, 32, 16).unwrap();
+    check(
+        ShadingMode::Gouraud,
+        SpecularModel::BlinnPhong,
+        torus,
+        torus_transform(),
+        false,
+    );
+}
+
+#[test]
+fn phong_phong_specular_sphere_matches_reference() {
+    check(
+        ShadingMode::Phong,
+        SpecularModel::Phong,
+        sphere(),
+        Transform::IDENTITY,
+        false,
+    );
+}
+
+#[test]
+fn phong_blinn_phong_torus_matches_reference() {
+    let torus = primitives::torus(1.0, 0.4, 32, 16).unwrap();
+    check(
+        ShadingMode::Phong,
+        SpecularModel::BlinnPhong,
+        torus,
+        torus_transform(),
+        false,
+    );
+}
+
+#[test]
+fn non_uniformly_scaled_and_mirrored_cube_matches_reference_in_every_mode() {
+    for mode in ShadingMode::ALL {
+        let t = Transform::IDENTITY
+            .with_rotation(DQuat::from_euler(glam::EulerRot::XYZ, 0.5, 0.7, 0.1))
+            .with_scale(DVec3::new(-0.9, 0.6, 0.8));
+        check(mode, SpecularModel::Phong, primitives::cube(), t, true);
+    }
+}
