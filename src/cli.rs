@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use clap::{Parser, Subcommand, ValueEnum};
 use glint::{Backend, FrameRenderer, scene_app};
-use glint_scene::scene_file::desc::{ImageSize, NodeDesc};
+use glint_scene::scene_file::desc::ImageSize;
 use glint_scene::{SceneFile, ShadingMode};
 
 /// glint: animated, lit 3D scenes on the classic lighting model, rendered headless.
@@ -82,13 +82,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
-fn override_shading(nodes: &mut [NodeDesc], mode: ShadingMode) {
-    for node in nodes {
-        node.shading = mode;
-        override_shading(&mut node.children, mode);
-    }
-}
-
 fn render(args: RenderArgs) -> anyhow::Result<()> {
     let mut scene = match &args.scene {
         Some(path) => SceneFile::load(path)?,
@@ -98,7 +91,7 @@ fn render(args: RenderArgs) -> anyhow::Result<()> {
         scene.desc_mut().image = size;
     }
     if let Some(shading) = args.shading {
-        override_shading(&mut scene.desc_mut().nodes, shading.into());
+        scene.desc_mut().override_shading(shading.into());
     }
     let out = args.out.unwrap_or_else(|| default_output(scene.path(), args.shading));
     let (app, spawned) = scene_app(&scene)?;

@@ -94,3 +94,31 @@ fn a_bad_size_is_rejected_before_anything_runs() {
     assert!(!result.status.success());
     assert!(String::from_utf8_lossy(&result.stderr).contains("1..=16384"));
 }
+
+/// With no usable adapter (here: only a backend this build lacks), `--backend gpu` fails with the install hint
+/// and `auto` says so once and renders on the CPU.
+#[test]
+fn without_a_gpu_adapter_the_cli_explains_and_falls_back_to_the_cpu() {
+    let dir = temp_dir("noadapter");
+    let out = dir.join("x.png");
+    let gpu = glint()
+        .env("WGPU_BACKEND", "metal")
+        .args(["render", "--size", "64x32", "--backend", "gpu", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&gpu.stderr);
+    assert!(!gpu.status.success());
+    assert!(stderr.contains("apt-get install mesa-vulkan-drivers"), "{stderr}");
+    assert!(!out.exists());
+    let auto = glint()
+        .env("WGPU_BACKEND", "metal")
+        .args(["render", "--size", "64x32", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&auto.stderr);
+    assert!(auto.status.success(), "{stderr}");
+    assert_eq!(stderr.matches("no GPU adapter found").count(), 1, "said once: {stderr}");
+    assert_eq!(image::open(&out).unwrap().width(), 64);
+}

@@ -143,3 +143,33 @@ fn non_uniformly_scaled_and_mirrored_cube_matches_reference_in_every_mode() {
         check(mode, SpecularModel::Phong, primitives::cube(), t, true);
     }
 }
+
+#[test]
+fn srgb_encoded_phong_sphere_matches_reference() {
+    let mut renderer = gpu();
+    let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.8, 4.5));
+    let srgb = app
+        .world()
+        .get::<Camera>(camera)
+        .unwrap()
+        .with_encoding(OutputEncoding::Srgb);
+    app.world_mut().entity_mut(camera).insert(srgb);
+    spawn_object(
+        &mut app,
+        sphere(),
+        Transform::IDENTITY,
+        shiny(SpecularModel::Phong, 24.0),
+        ShadingMode::Phong,
+    );
+    spawn_lights(&mut app);
+    app.update();
+    let (gpu_image, reference) = render_both(&mut renderer, &app, camera);
+    let stats = compare(
+        "Phong sRGB",
+        &gpu_image,
+        &reference,
+        &Mask::object_interiors(&reference, 1),
+    );
+    // Had the GPU stored linear values, the mid-tones would differ by dozens of levels from the sRGB reference.
+    assert!(stats.share_within(1.0) >= 0.995 && stats.max <= 3.0, "{stats}");
+}

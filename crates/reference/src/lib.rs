@@ -10,6 +10,7 @@ mod error;
 mod image;
 mod mask;
 mod metrics;
+mod plugin;
 mod raster;
 mod render;
 mod shading;
@@ -21,6 +22,7 @@ pub use error::ReferenceError;
 pub use image::{ReferenceImage, encode_rgba8};
 pub use mask::Mask;
 pub use metrics::{DiffStats, compare, pixel_difference};
+pub use plugin::{ReferenceFrame, ReferencePlugin, render_reference_frames};
 pub use render::render;
 
 /// The types most programs need, for `use glint_reference::prelude::*`.

@@ -36,15 +36,17 @@ impl std::fmt::Debug for GpuContext {
 }
 
 impl GpuContext {
-    /// Opens a device on the preferred adapter among Vulkan and GL ones. Fails with an installation hint where
+    /// Opens a device on the preferred adapter among Vulkan and GL ones (or the backends `WGPU_BACKEND` names). Fails with an installation hint where
     /// none exists. wgpu's uncaptured errors are logged, not panicked on; operations check error scopes.
     pub fn new(preference: AdapterPreference) -> Result<Self, RenderError> {
+        // Vulkan and GL unless the standard WGPU_BACKEND variable says otherwise.
         let descriptor = wgpu::InstanceDescriptor {
             backends: wgpu::Backends::VULKAN | wgpu::Backends::GL,
-            ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
-        };
+            ..wgpu::InstanceDescriptor::new_without_display_handle()
+        }
+        .with_env();
         let instance = wgpu::Instance::new(descriptor);
-        let adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::VULKAN | wgpu::Backends::GL));
+        let adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::all()));
         let adapter = adapters
             .into_iter()
             .min_by_key(|a| rank(&a.get_info(), preference))

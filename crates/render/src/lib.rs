@@ -6,15 +6,17 @@ mod error;
 pub mod gpu_types;
 mod mesh_store;
 mod pipelines;
+mod plugin;
 mod renderer;
 pub mod shader;
 mod target;
 
 pub use context::{AdapterPreference, GpuContext};
 pub use error::RenderError;
+pub use plugin::{GpuFrame, GpuRenderer, RenderPlugin, RenderUnavailable, render_gpu_frames};
 pub use renderer::Renderer;
 
 /// The types most programs need.
 pub mod prelude {
-    pub use crate::{AdapterPreference, GpuContext, RenderError, Renderer};
+    pub use crate::{AdapterPreference, GpuContext, GpuFrame, RenderError, RenderPlugin, Renderer};
 }

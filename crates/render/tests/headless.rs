@@ -58,3 +58,21 @@ fn a_lit_sphere_covers_the_centre_in_every_mode() {
         image.save(format!("/tmp/glint-smoke-{}.png", mode.name())).ok();
     }
 }
+
+#[test]
+fn render_plugin_fills_the_gpu_frame_of_a_camera_every_update() {
+    let (mut app, cam) = scene(ShadingMode::Gouraud, true);
+    app.add_plugins(glint_render::RenderPlugin::default());
+    app.world_mut()
+        .entity_mut(cam)
+        .insert(glint_render::GpuFrame::default());
+    app.update();
+    let frame = app.world().get::<glint_render::GpuFrame>(cam).unwrap();
+    assert_eq!(frame.error, None);
+    let direct = renderer().render(app.world(), cam).unwrap();
+    assert_eq!(
+        frame.image.as_ref(),
+        Some(&direct),
+        "the plugin renders what the renderer renders"
+    );
+}

@@ -39,6 +39,19 @@ pub struct SceneDesc {
     pub nodes: Vec<NodeDesc>,
 }
 
+impl SceneDesc {
+    /// Sets every node's shading mode to `mode` (the CLI's `--shading`).
+    pub fn override_shading(&mut self, mode: ShadingMode) {
+        fn walk(nodes: &mut [NodeDesc], mode: ShadingMode) {
+            for node in nodes {
+                node.shading = mode;
+                walk(&mut node.children, mode);
+            }
+        }
+        walk(&mut self.nodes, mode);
+    }
+}
+
 fn default_background() -> Colour {
     Colour(DVec4::new(0.0, 0.0, 0.0, 1.0))
 }
