@@ -1,5 +1,7 @@
 //! Per-camera derived state: the view matrix, each drawable's model-view and normal matrix, eye-space lights.
 
+use std::collections::HashMap;
+
 use bevy_ecs::prelude::*;
 use glam::{DAffine3, DMat3, DMat4};
 use glint_scene::{Camera, EyeLight, GlobalTransform, Light, MeshHandle};
@@ -27,9 +29,68 @@ pub struct ObjectView {
     pub mirrored: bool,
 }
 
-/// Every drawable's [`ObjectView`] for this camera.
+/// Every drawable's [`ObjectView`] for this camera, kept up to date incrementally: an entry is recomputed only
+/// when its object's world transform or the camera's view changed.
 #[derive(Component, Debug, Clone, Default)]
-pub struct ModelViews(pub Vec<ObjectView>);
+pub struct ModelViews {
+    views: Vec<ObjectView>,
+    slots: HashMap<Entity, usize>,
+    /// Indices into `views` written by the last update (all of them after a rebuild).
+    changed: Vec<usize>,
+}
+
+impl ModelViews {
+    /// The views, in no particular order.
+    pub fn views(&self) -> &[ObjectView] {
+        &self.views
+    }
+
+    /// The view of one drawable.
+    pub fn get(&self, entity: Entity) -> Option<&ObjectView> {
+        self.slots.get(&entity).map(|&i| &self.views[i])
+    }
+
+    /// Indices into [`Self::views`] written by the last update, for renderers that upload only what changed.
+    pub fn changed(&self) -> &[usize] {
+        &self.changed
+    }
+
+    fn upsert(&mut self, view: ObjectView) {
+        let slot = match self.slots.get(&view.entity) {
+            Some(&slot) => {
+                self.views[slot] = view;
+                slot
+            }
+            None => {
+                self.slots.insert(view.entity, self.views.len());
+                self.views.push(view);
+                self.views.len() - 1
+            }
+        };
+        self.changed.push(slot);
+    }
+
+    fn remove(&mut self, entity: Entity) {
+        let Some(slot) = self.slots.remove(&entity) else { return };
+        self.views.swap_remove(slot);
+        if let Some(moved) = self.views.get(slot) {
+            self.slots.insert(moved.entity, slot);
+            self.changed.push(slot);
+        }
+        self.changed.retain(|&i| i < self.views.len());
+    }
+}
+
+fn object_view(view: &DAffine3, entity: Entity, global: &GlobalTransform) -> ObjectView {
+    let model_view = *view * global.0;
+    let linear = model_view.matrix3;
+    ObjectView {
+        entity,
+        model_view,
+        normal_matrix: normal_matrix(linear),
+        mirrored: linear.determinant() < 0.0,
+    }
+}
 
 /// Every light in this camera's eye space, in entity order.
 #[derive(Component, Debug, Clone, Default)]
@@ -66,26 +127,38 @@ pub fn compute_view_matrices(mut cameras: Query<(&Camera, &GlobalTransform, &mut
     }
 }
 
-/// Writes each camera's [`ModelViews`]: `V · G` per drawable in f64, its normal matrix and mirror flag.
+/// Updates each camera's [`ModelViews`]: `V · G` per drawable in f64, its normal matrix and mirror flag. All
+/// entries are recomputed when the camera's view changed; otherwise only those of drawables whose world transform
+/// changed, were added, or were removed.
 ///
-/// Reads `ViewMatrices`, drawables' `GlobalTransform`; writes `ModelViews`. Set: `EyeSpace`, after
-/// [`compute_view_matrices`].
+/// Reads `ViewMatrices`, drawables' `GlobalTransform`, removed `MeshHandle`s; writes `ModelViews`. Set:
+/// `EyeSpace`, after [`compute_view_matrices`].
 pub fn compute_model_views(
-    mut cameras: Query<(&ViewMatrices, &mut ModelViews)>,
-    drawables: Query<(Entity, &GlobalTransform), With<MeshHandle>>,
+    mut cameras: Query<(Ref<ViewMatrices>, &mut ModelViews)>,
+    all: Query<(Entity, &GlobalTransform), With<MeshHandle>>,
+    moved: Query<(Entity, &GlobalTransform), (With<MeshHandle>, Or<(Changed<GlobalTransform>, Added<MeshHandle>)>)>,
+    mut removed: RemovedComponents<MeshHandle>,
 ) {
+    let removed: Vec<Entity> = removed.read().collect();
     for (matrices, mut views) in &mut cameras {
-        views.0.clear();
-        views.0.extend(drawables.iter().map(|(entity, global)| {
-            let model_view = matrices.view * global.0;
-            let linear = model_view.matrix3;
-            ObjectView {
-                entity,
-                model_view,
-                normal_matrix: normal_matrix(linear),
-                mirrored: linear.determinant() < 0.0,
+        let views = views.as_mut();
+        views.changed.clear();
+        if matrices.is_changed() {
+            views.views.clear();
+            views.slots.clear();
+            for (entity, global) in &all {
+                views.upsert(object_view(&matrices.view, entity, global));
             }
-        }));
+            continue;
+        }
+        for &entity in &removed {
+            if !all.contains(entity) {
+                views.remove(entity);
+            }
+        }
+        for (entity, global) in &moved {
+            views.upsert(object_view(&matrices.view, entity, global));
+        }
     }
 }
 

@@ -13,7 +13,7 @@ pub use eye_space::{
     normal_matrix,
 };
 pub use plugin::MotionPlugin;
-pub use propagate::propagate_transforms;
+pub use propagate::{TransformTreeState, mark_dirty_trees, propagate_transforms, reparent_keeping_world};
 pub use sets::MotionSystems;
 
 /// The types most programs need.

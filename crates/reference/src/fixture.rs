@@ -71,7 +71,7 @@ impl TestScene {
 
     /// The `index`-th object as the camera sees it, after a [`Self::render`].
     pub fn object_view(&self, index: usize) -> ObjectView {
-        self.app.world().get::<ModelViews>(self.camera).unwrap().0[index]
+        self.app.world().get::<ModelViews>(self.camera).unwrap().views()[index]
     }
 }
 

@@ -24,7 +24,7 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
     }
     let settings = component::<Camera>(world, camera)?;
     let projection = component::<ViewMatrices>(world, camera)?.projection;
-    let objects = &component::<ModelViews>(world, camera)?.0;
+    let objects = component::<ModelViews>(world, camera)?.views();
     let lights = &component::<EyeLights>(world, camera)?.0;
     let global_ambient = world.get_resource::<GlobalAmbient>().copied().unwrap_or_default().0;
     let meshes = world.get_resource::<Meshes>().ok_or(ReferenceError::MissingMeshes)?;

@@ -81,8 +81,8 @@ impl Renderer {
         let meshes = world.get_resource::<Meshes>();
 
         // Objects sorted by pipeline and mesh, so that each run of equal keys is one instanced draw.
-        let mut objects = Vec::with_capacity(views.0.len());
-        for view in &views.0 {
+        let mut objects = Vec::with_capacity(views.views().len());
+        for view in views.views() {
             let drawable = |reason| RenderError::Drawable {
                 entity: view.entity,
                 reason,
