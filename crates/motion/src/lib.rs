@@ -3,20 +3,29 @@
 //! One rule covers every light-motion mode: `p_eye = V · G_light · p_local`. A light that moves with an object is
 //! its child; a headlight is a child of the camera; animated lights and objects just have changing `Transform`s.
 
+pub mod animation;
 mod eye_space;
 mod plugin;
+mod procedural;
 mod propagate;
 mod sets;
+mod time;
 
+pub use animation::{AnimationClip, AnimationPlayer, Repeat};
 pub use eye_space::{
     EyeLights, ModelViews, ObjectView, ViewMatrices, collect_eye_lights, compute_model_views, compute_view_matrices,
     normal_matrix,
 };
 pub use plugin::MotionPlugin;
+pub use procedural::{Bob, MotionError, Orbit, Spin, apply_procedural_motion};
 pub use propagate::{TransformTreeState, mark_dirty_trees, propagate_transforms, reparent_keeping_world};
 pub use sets::MotionSystems;
+pub use time::{SceneTime, TimeStep, advance_scene_time};
 
 /// The types most programs need.
 pub mod prelude {
-    pub use crate::{EyeLights, ModelViews, MotionPlugin, MotionSystems, ViewMatrices};
+    pub use crate::{
+        AnimationClip, AnimationPlayer, Bob, EyeLights, ModelViews, MotionPlugin, MotionSystems, Orbit, Repeat,
+        SceneTime, Spin, TimeStep, ViewMatrices,
+    };
 }

@@ -1,16 +1,17 @@
 //! The motion crate's plugin.
 
-use bevy_app::{App, Plugin, PostUpdate};
+use bevy_app::{App, First, Plugin, PostUpdate};
 use bevy_ecs::schedule::IntoScheduleConfigs;
 use glint_scene::{Camera, Transform};
 
 use crate::{
-    EyeLights, ModelViews, MotionSystems, TransformTreeState, ViewMatrices, collect_eye_lights, compute_model_views,
-    compute_view_matrices, mark_dirty_trees, propagate_transforms,
+    EyeLights, ModelViews, MotionSystems, SceneTime, TransformTreeState, ViewMatrices, advance_scene_time, animation,
+    apply_procedural_motion, collect_eye_lights, compute_model_views, compute_view_matrices, mark_dirty_trees,
+    propagate_transforms,
 };
 
-/// Adds propagation and the per-camera eye-space systems to `PostUpdate`, ordered
-/// `Animate → Propagate → EyeSpace`, and makes every `Camera` carry its derived components.
+/// Adds the scene clock (`First`), animation and procedural motion, propagation and the per-camera eye-space
+/// systems to `PostUpdate`, ordered `Animate → Propagate → EyeSpace`, and makes every `Camera` carry its derived components.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct MotionPlugin;
 
@@ -28,6 +29,14 @@ impl Plugin for MotionPlugin {
                     MotionSystems::EyeSpace,
                 )
                     .chain(),
+            )
+            .init_resource::<SceneTime>()
+            .add_systems(First, advance_scene_time)
+            .add_systems(
+                PostUpdate,
+                (animation::play_animations, apply_procedural_motion)
+                    .chain()
+                    .in_set(MotionSystems::Animate),
             )
             .add_systems(
                 PostUpdate,
