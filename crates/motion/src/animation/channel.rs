@@ -264,13 +264,7 @@ mod tests {
         let v = translations();
         // glTF: v = (1 − s)·v_k + s·v_k+1 with s = (t − t_k)/(t_k+1 − t_k).
         for t in [0.5, 0.9, 1.5, 2.0, 3.2, 3.5] {
-            let k = if t < 1.5 {
-                0
-            } else if t < 3.5 {
-                1
-            } else {
-                1
-            };
+            let k = usize::from(t >= 1.5);
             let s = ((t - TIMES[k]) / (TIMES[k + 1] - TIMES[k])).clamp(0.0, 1.0);
             let expected = (1.0 - s) * v[k] + s * v[k + 1];
             assert!((vector(c.sample(t)) - expected).length() < 1e-12, "t = {t}");
