@@ -40,6 +40,14 @@ pub enum ReferenceError {
         /// Height of the other image or mask, pixels.
         found_height: u32,
     },
+    /// A drawable's exact surface cannot be ray cast: bad parameters or a model-view that is not invertible.
+    #[error("entity {entity}: {reason}")]
+    InvalidSurface {
+        /// The drawable entity.
+        entity: Entity,
+        /// What is wrong.
+        reason: String,
+    },
     /// A mask's bit vector does not hold one entry per pixel.
     #[error("mask of {width}×{height} pixels given {found} entries")]
     MaskLength {

@@ -1,5 +1,6 @@
 //! glint_reference: a CPU rasteriser in f64 that produces what the GPU renderer produces, up to rounding, and the
-//! image-difference metrics that compare the two.
+//! image-difference metrics that compare the two; and the exact references ([`render_exact`]): analytic surfaces
+//! ray cast per pixel, the truth every tessellation and shading mode approximates.
 //!
 //! Conventions shared with `glint_render`: wgpu clip space (y up, depth 0..1), near/far clipping in clip space,
 //! counter-clockwise front faces in NDC (clockwise for mirroring model-views), top-left coverage at pixel centres,
@@ -7,6 +8,7 @@
 
 mod clip;
 mod error;
+mod exact;
 mod image;
 mod mask;
 mod metrics;
@@ -19,6 +21,7 @@ mod shading;
 mod fixture;
 
 pub use error::ReferenceError;
+pub use exact::{ExactHits, ExactSurface, SurfaceHit, exact_hits, render_exact};
 pub use image::{ReferenceImage, encode_rgba8};
 pub use mask::Mask;
 pub use metrics::{DiffStats, compare, pixel_difference};
@@ -27,5 +30,5 @@ pub use render::render;
 
 /// The types most programs need, for `use glint_reference::prelude::*`.
 pub mod prelude {
-    pub use crate::{DiffStats, Mask, ReferenceError, ReferenceImage, compare, render};
+    pub use crate::{DiffStats, ExactSurface, Mask, ReferenceError, ReferenceImage, compare, render, render_exact};
 }

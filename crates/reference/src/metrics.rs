@@ -70,6 +70,14 @@ impl DiffStats {
         self.sorted.partition_point(|&d| d <= threshold) as f64 / self.pixels as f64
     }
 
+    /// The root mean square of the compared pixels' differences (1/255 units); 0 for an empty mask.
+    pub fn rmse(&self) -> f64 {
+        if self.pixels == 0 {
+            return 0.0;
+        }
+        (self.sorted.iter().map(|d| d * d).sum::<f64>() / self.pixels as f64).sqrt()
+    }
+
     /// Every compared pixel's difference, ascending.
     pub fn sorted_diffs(&self) -> &[f64] {
         &self.sorted
@@ -147,6 +155,8 @@ mod tests {
         assert_eq!(stats.share_over(1.0), 0.98);
         assert_eq!(stats.share_within(1.0), 0.02);
         assert_eq!(stats.share_over(99.0), 0.0);
+        // √(Σ i² / 100) for i in 0..100 = √3283.5
+        assert!((stats.rmse() - 3283.5f64.sqrt()).abs() < 1e-12);
         assert_eq!(
             stats.to_string(),
             "100 px: max 99/255, mean 49.500/255, p99 98/255, 98.00% over 1/255"

@@ -78,7 +78,7 @@ fn pixel_span(lo: f64, hi: f64, size: u32) -> std::ops::Range<u32> {
 }
 
 /// Clamps a shaded colour for storage: RGB and alpha to [0, 1], NaN to 0.
-fn clamp_colour(c: DVec4) -> DVec4 {
+pub(crate) fn clamp_colour(c: DVec4) -> DVec4 {
     let c = DVec4::select(c.is_nan_mask(), DVec4::ZERO, c);
     c.clamp(DVec4::ZERO, DVec4::ONE)
 }

@@ -1,0 +1,176 @@
+//! Casting one ray per pixel through a camera's objects, and shading the hits.
+
+use bevy_ecs::{component::Component, entity::Entity, world::World};
+use glam::{DMat4, DVec3, DVec4};
+use glint_motion::{EyeLights, ModelViews, ObjectView, ViewMatrices};
+use glint_scene::{Camera, GlobalAmbient, Material, SurfacePoint, shade};
+
+use super::ExactSurface;
+use crate::raster::clamp_colour;
+use crate::{ReferenceError, ReferenceImage};
+
+/// The visible surface point under one pixel centre.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceHit {
+    /// Index of the object in the camera's `ModelViews`, as [`ReferenceImage::object`] counts.
+    pub object: u32,
+    /// Eye-space position of the hit.
+    pub position: DVec3,
+    /// Unit outward eye-space normal: the object-space gradient under the model-view's normal matrix.
+    pub normal: DVec3,
+    /// NDC depth z/w in [0, 1), 0 at the near plane.
+    pub depth: f64,
+}
+
+/// What every pixel of a camera's image sees: row-major, top row first, `width · height` entries, `None` where
+/// the ray meets no front face between the clip planes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactHits {
+    /// Width, pixels.
+    pub width: u32,
+    /// Height, pixels.
+    pub height: u32,
+    /// The nearest visible hit per pixel.
+    pub hits: Vec<Option<SurfaceHit>>,
+}
+
+impl ExactHits {
+    /// The hit at pixel (x, y); `None` where uncovered or outside the image.
+    pub fn at(&self, x: u32, y: u32) -> Option<&SurfaceHit> {
+        if x >= self.width || y >= self.height {
+            return None;
+        }
+        self.hits[y as usize * self.width as usize + x as usize].as_ref()
+    }
+}
+
+/// `entity`'s `T`, or the error naming what is missing.
+fn component<T: Component>(world: &World, entity: Entity) -> Result<&T, ReferenceError> {
+    world.get::<T>(entity).ok_or(ReferenceError::MissingComponent {
+        entity,
+        component: std::any::type_name::<T>(),
+    })
+}
+
+/// One object prepared for casting: its inverse model-view and surface.
+struct Target<'a> {
+    view: &'a ObjectView,
+    eye_to_object: glam::DAffine3,
+    surface: ExactSurface,
+}
+
+/// Casts the ray through every pixel centre of `camera` against every drawable's [`ExactSurface`].
+///
+/// Reads the camera's `Camera`, `ViewMatrices` and `ModelViews` (run the app's systems first) and each
+/// drawable's `ExactSurface`. Every drawable must carry one: a missing `ExactSurface` is an error, as is an
+/// invalid one or a model-view that is not finite and invertible.
+pub fn exact_hits(world: &World, camera: Entity) -> Result<ExactHits, ReferenceError> {
+    if !world.entities().contains(camera) {
+        return Err(ReferenceError::NoSuchEntity(camera));
+    }
+    let settings = component::<Camera>(world, camera)?;
+    let projection = component::<ViewMatrices>(world, camera)?.projection;
+    let views = component::<ModelViews>(world, camera)?.views();
+    let mut targets = Vec::with_capacity(views.len());
+    for view in views {
+        let surface = *component::<ExactSurface>(world, view.entity)?;
+        surface.check().map_err(|reason| ReferenceError::InvalidSurface {
+            entity: view.entity,
+            reason,
+        })?;
+        let eye_to_object = view.model_view.inverse();
+        if !(view.model_view.is_finite() && eye_to_object.is_finite()) {
+            return Err(ReferenceError::InvalidSurface {
+                entity: view.entity,
+                reason: "its model-view is not finite and invertible".into(),
+            });
+        }
+        targets.push(Target {
+            view,
+            eye_to_object,
+            surface,
+        });
+    }
+    let (width, height) = (settings.width(), settings.height());
+    let unproject = projection.inverse();
+    let mut hits = Vec::with_capacity(width as usize * height as usize);
+    for y in 0..height {
+        for x in 0..width {
+            let direction = pixel_ray(&unproject, width, height, x, y);
+            hits.push(nearest_hit(&targets, &projection, direction));
+        }
+    }
+    Ok(ExactHits { width, height, hits })
+}
+
+/// The eye-space point on the near plane under the centre of pixel (x, y): the ray from the eye origin through
+/// the pixel centre, with the rasteriser's viewport mapping inverted.
+fn pixel_ray(unproject: &DMat4, width: u32, height: u32, x: u32, y: u32) -> DVec3 {
+    let ndc_x = (f64::from(x) + 0.5) / f64::from(width) * 2.0 - 1.0;
+    let ndc_y = 1.0 - (f64::from(y) + 0.5) / f64::from(height) * 2.0;
+    let p = *unproject * DVec4::new(ndc_x, ndc_y, 0.0, 1.0);
+    p.truncate() / p.w
+}
+
+/// The nearest front-facing hit along `direction` (eye space, from the origin) with depth in [0, 1); the first
+/// object wins ties, as the rasteriser's less-than test keeps the first fragment.
+fn nearest_hit(targets: &[Target], projection: &DMat4, direction: DVec3) -> Option<SurfaceHit> {
+    let mut best: Option<SurfaceHit> = None;
+    for (index, target) in targets.iter().enumerate() {
+        let origin = target.eye_to_object.translation;
+        let object_direction = target.eye_to_object.transform_vector3(direction);
+        for hit in target.surface.intersect(origin, object_direction) {
+            let position = hit.t * direction;
+            let clip = *projection * position.extend(1.0);
+            let depth = clip.z / clip.w;
+            if !(0.0..1.0).contains(&depth) || best.is_some_and(|b| depth >= b.depth) {
+                continue;
+            }
+            let normal = (target.view.normal_matrix * hit.normal).normalize_or_zero();
+            // Back faces are culled: the ray goes on to the next hit.
+            if normal.dot(-position) <= 0.0 {
+                continue;
+            }
+            best = Some(SurfaceHit {
+                object: u32::try_from(index).unwrap_or(u32::MAX),
+                position,
+                normal,
+                depth,
+            });
+            break;
+        }
+    }
+    best
+}
+
+/// Renders what `camera` sees of the drawables' exact surfaces, lit per pixel at the exact hit by
+/// `glint_scene::shade` with the camera's `EyeLights` and the `GlobalAmbient` resource (default if absent); the
+/// drawable's `ShadingMode` is ignored (this is what every mode approximates). Covered pixels store the object
+/// index and triangle 0 (the surface is one patch), so [`crate::Mask`] and [`crate::compare`] work unchanged.
+pub fn render_exact(world: &World, camera: Entity) -> Result<ReferenceImage, ReferenceError> {
+    let hits = exact_hits(world, camera)?;
+    let settings = component::<Camera>(world, camera)?;
+    let views = component::<ModelViews>(world, camera)?.views();
+    let lights = &component::<EyeLights>(world, camera)?.0;
+    let global_ambient = world.get_resource::<GlobalAmbient>().copied().unwrap_or_default().0;
+    let materials = views
+        .iter()
+        .map(|view| component::<Material>(world, view.entity))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut image = ReferenceImage::cleared(
+        settings.width(),
+        settings.height(),
+        settings.encoding(),
+        settings.background(),
+    );
+    for (i, hit) in hits.hits.iter().enumerate() {
+        let Some(hit) = hit else { continue };
+        let material = materials[hit.object as usize];
+        let point = SurfacePoint::local_viewer(hit.position, hit.normal);
+        image.colour[i] = clamp_colour(shade(&point, material, lights, global_ambient));
+        image.depth[i] = hit.depth;
+        image.object[i] = Some(hit.object);
+        image.triangle[i] = 0;
+    }
+    Ok(image)
+}
