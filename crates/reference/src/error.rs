@@ -48,6 +48,14 @@ pub enum ReferenceError {
         /// What is wrong.
         reason: String,
     },
+    /// A camera's view, a drawable's model-view or an eye-space light holds NaN or infinity.
+    #[error("entity {entity}: {what} is not finite (a NaN, infinite or singular transform)")]
+    NonFinite {
+        /// The drawable, or the camera for its view and its lights.
+        entity: Entity,
+        /// What is not finite.
+        what: &'static str,
+    },
     /// A mask's bit vector does not hold one entry per pixel.
     #[error("mask of {width}×{height} pixels given {found} entries")]
     MaskLength {

@@ -5,7 +5,7 @@ use bevy_ecs::{component::Component, entity::Entity, world::World};
 use glam::DMat4;
 use glint_motion::{EyeLights, ModelViews, ObjectView, ViewMatrices};
 use glint_scene::mesh::normals::face_normal;
-use glint_scene::{Camera, GlobalAmbient, Material, Mesh, MeshHandle, Meshes, ShadingMode};
+use glint_scene::{Camera, EyeLight, GlobalAmbient, Material, Mesh, MeshHandle, Meshes, ShadingMode};
 
 use crate::clip::{ClipVertex, clip_triangle};
 use crate::raster::{FrontFace, ScreenVertex, TriangleId, fill_triangle};
@@ -28,6 +28,7 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
     let lights = &component::<EyeLights>(world, camera)?.0;
     let global_ambient = world.get_resource::<GlobalAmbient>().copied().unwrap_or_default().0;
     let meshes = world.get_resource::<Meshes>().ok_or(ReferenceError::MissingMeshes)?;
+    check_finite(world, camera, objects, lights)?;
 
     let mut image = ReferenceImage::cleared(
         settings.width(),
@@ -51,6 +52,42 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
         draw_object(&mut image, &projection, view, index, mesh, &shading);
     }
     Ok(image)
+}
+
+/// An error unless the camera's view, every model-view and every eye-space light is finite: NaN or infinity in a
+/// transform stops at the renderer's boundary instead of becoming pixels.
+pub(crate) fn check_finite(
+    world: &World,
+    camera: Entity,
+    objects: &[ObjectView],
+    lights: &[EyeLight],
+) -> Result<(), ReferenceError> {
+    let matrices = component::<ViewMatrices>(world, camera)?;
+    if !(matrices.view.is_finite() && matrices.projection.is_finite()) {
+        return Err(ReferenceError::NonFinite {
+            entity: camera,
+            what: "the camera's view or projection",
+        });
+    }
+    if let Some(view) = objects
+        .iter()
+        .find(|v| !(v.model_view.is_finite() && v.normal_matrix.is_finite()))
+    {
+        return Err(ReferenceError::NonFinite {
+            entity: view.entity,
+            what: "the model-view",
+        });
+    }
+    if !lights
+        .iter()
+        .all(|l| l.position.is_finite() && l.spot.is_none_or(|s| s.direction.is_finite()))
+    {
+        return Err(ReferenceError::NonFinite {
+            entity: camera,
+            what: "an eye-space light's position or direction",
+        });
+    }
+    Ok(())
 }
 
 /// `entity`'s `T`, or the error naming what is missing.

@@ -51,6 +51,15 @@ pub enum RenderError {
         /// What is missing.
         reason: &'static str,
     },
+    /// A camera's view, a drawable's model-view or an eye-space light holds NaN or infinity: a transform upstream
+    /// is not finite (or a camera's is singular).
+    #[error("entity {entity}: {what} is not finite (a NaN, infinite or singular transform)")]
+    NonFinite {
+        /// The drawable, or the camera for its view and its lights.
+        entity: Entity,
+        /// What is not finite.
+        what: &'static str,
+    },
     /// A shader failed to compose.
     #[error("shader {name}: {reason}")]
     Shader {

@@ -2,6 +2,7 @@
 
 use std::collections::HashMap;
 
+use bevy_ecs::world::WorldId;
 use glint_scene::{Mesh, MeshHandle};
 use wgpu::util::DeviceExt;
 
@@ -15,10 +16,12 @@ pub struct GpuMesh {
     pub index_count: u32,
 }
 
-/// Every mesh uploaded so far.
+/// Every mesh uploaded so far, from one world: a `MeshHandle` is an index into that world's `Meshes`, so another
+/// world's handle 0 is another mesh.
 #[derive(Default)]
 pub struct MeshStore {
     meshes: HashMap<MeshHandle, GpuMesh>,
+    world: Option<WorldId>,
 }
 
 /// A storage buffer may not be empty: pad an empty slice to one element.
@@ -27,6 +30,14 @@ fn non_empty(bytes: &[u8]) -> &[u8] {
 }
 
 impl MeshStore {
+    /// Makes the store hold meshes of `world`: switching worlds drops every mesh uploaded for the previous one.
+    pub fn use_world(&mut self, world: WorldId) {
+        if self.world != Some(world) {
+            self.meshes.clear();
+            self.world = Some(world);
+        }
+    }
+
     /// Uploads `mesh` under `handle` unless it is there already.
     pub fn ensure(&mut self, device: &wgpu::Device, layout: &wgpu::BindGroupLayout, handle: MeshHandle, mesh: &Mesh) {
         self.meshes.entry(handle).or_insert_with(|| {

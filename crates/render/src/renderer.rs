@@ -79,6 +79,24 @@ impl Renderer {
         let lights = world.get::<EyeLights>(camera).ok_or(missing("EyeLights"))?;
         let ambient = world.get_resource::<GlobalAmbient>().copied().unwrap_or_default();
         let meshes = world.get_resource::<Meshes>();
+        self.meshes.use_world(world.id());
+        // NaN or infinity in a transform stops here, at the GPU's boundary, instead of becoming pixels.
+        if !(matrices.view.is_finite() && matrices.projection.is_finite()) {
+            return Err(RenderError::NonFinite {
+                entity: camera,
+                what: "the camera's view or projection",
+            });
+        }
+        if !lights
+            .0
+            .iter()
+            .all(|l| l.position.is_finite() && l.spot.is_none_or(|s| s.direction.is_finite()))
+        {
+            return Err(RenderError::NonFinite {
+                entity: camera,
+                what: "an eye-space light's position or direction",
+            });
+        }
 
         // Objects sorted by pipeline and mesh, so that each run of equal keys is one instanced draw.
         let mut objects = Vec::with_capacity(views.views().len());
@@ -87,6 +105,12 @@ impl Renderer {
                 entity: view.entity,
                 reason,
             };
+            if !(view.model_view.is_finite() && view.normal_matrix.is_finite()) {
+                return Err(RenderError::NonFinite {
+                    entity: view.entity,
+                    what: "the model-view",
+                });
+            }
             let handle = *world.get::<MeshHandle>(view.entity).ok_or(drawable("no MeshHandle"))?;
             let material = world.get::<Material>(view.entity).ok_or(drawable("no Material"))?;
             let mode = *world

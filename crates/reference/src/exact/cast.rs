@@ -63,7 +63,7 @@ struct Target<'a> {
 ///
 /// Reads the camera's `Camera`, `ViewMatrices` and `ModelViews` (run the app's systems first) and each
 /// drawable's `ExactSurface`. Every drawable must carry one: a missing `ExactSurface` is an error, as is an
-/// invalid one or a model-view that is not finite and invertible.
+/// invalid one, a singular model-view, or NaN or infinity in the camera's state.
 pub fn exact_hits(world: &World, camera: Entity) -> Result<ExactHits, ReferenceError> {
     if !world.entities().contains(camera) {
         return Err(ReferenceError::NoSuchEntity(camera));
@@ -71,6 +71,7 @@ pub fn exact_hits(world: &World, camera: Entity) -> Result<ExactHits, ReferenceE
     let settings = component::<Camera>(world, camera)?;
     let projection = component::<ViewMatrices>(world, camera)?.projection;
     let views = component::<ModelViews>(world, camera)?.views();
+    crate::render::check_finite(world, camera, views, &component::<EyeLights>(world, camera)?.0)?;
     let mut targets = Vec::with_capacity(views.len());
     for view in views {
         let surface = *component::<ExactSurface>(world, view.entity)?;
@@ -79,10 +80,10 @@ pub fn exact_hits(world: &World, camera: Entity) -> Result<ExactHits, ReferenceE
             reason,
         })?;
         let eye_to_object = view.model_view.inverse();
-        if !(view.model_view.is_finite() && eye_to_object.is_finite()) {
+        if !eye_to_object.is_finite() {
             return Err(ReferenceError::InvalidSurface {
                 entity: view.entity,
-                reason: "its model-view is not finite and invertible".into(),
+                reason: "its model-view is singular (a zero scale): no surface to cast rays at".into(),
             });
         }
         targets.push(Target {
