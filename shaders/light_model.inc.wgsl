@@ -3,6 +3,8 @@
 
 // The smallest attenuation denominator (glint_scene::light_model::MIN_ATTENUATION_DENOMINATOR).
 const MIN_ATTENUATION_DENOMINATOR: f32 = 1e-6;
+// |l + v|^2 at or below which the halfway vector is zero (glint_scene::light_model::MIN_HALFWAY_LENGTH_SQUARED).
+const MIN_HALFWAY_LENGTH_SQUARED: f32 = 1e-8;
 const SPECULAR_PHONG: u32 = 0u;
 const SPECULAR_BLINN_PHONG: u32 = 1u;
 
@@ -50,6 +52,16 @@ fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(0.0);
 }
 
+// The Blinn-Phong halfway vector (l + v)/|l + v| of unit l and v, or zero where |l + v|^2 <= MIN_HALFWAY_LENGTH_SQUARED.
+fn halfway(l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let s = l + v;
+    let length_squared = dot(s, s);
+    if length_squared > MIN_HALFWAY_LENGTH_SQUARED {
+        return s * inverseSqrt(length_squared);
+    }
+    return vec3<f32>(0.0);
+}
+
 fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, light: Light) -> vec3<f32> {
     var l: vec3<f32>;
     var attenuation = 1.0;
@@ -77,7 +89,7 @@ fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, lig
     var specular = 0.0;
     if n_dot_l > 0.0 {
         if u32(m.params.y) == SPECULAR_BLINN_PHONG {
-            let h = safe_normalize(l + v);
+            let h = halfway(l, v);
             specular = safe_pow(max(dot(n, h), 0.0), m.params.x);
         } else {
             let r = 2.0 * n_dot_l * n - l;

@@ -14,6 +14,9 @@ pub enum LightError {
     /// A colour component is negative.
     #[error("light {0} colour has a negative component")]
     NegativeColour(&'static str),
+    /// A colour component is above [`MAX_COLOUR_COMPONENT`](crate::light_model::MAX_COLOUR_COMPONENT).
+    #[error("light {0} colour has a component above 1e18")]
+    ColourTooLarge(&'static str),
     /// The homogeneous w is neither 0 (directional) nor 1 (point).
     #[error("light position w = {0} is neither 0 (directional) nor 1 (point)")]
     PositionW(f64),
@@ -131,7 +134,7 @@ impl Light {
         Self::point().with_position(towards_light.extend(0.0))
     }
 
-    /// This light with new RGBA colours for its ambient, diffuse and specular terms (each ≥ 0, finite).
+    /// This light with new RGBA colours for its ambient, diffuse and specular terms (each finite, ≥ 0 and ≤ 10¹⁸).
     pub fn with_colours(self, ambient: DVec4, diffuse: DVec4, specular: DVec4) -> Result<Self, LightError> {
         for (name, c) in [("ambient", ambient), ("diffuse", diffuse), ("specular", specular)] {
             if !c.is_finite() {
@@ -139,6 +142,9 @@ impl Light {
             }
             if c.min_element() < 0.0 {
                 return Err(LightError::NegativeColour(name));
+            }
+            if c.max_element() > crate::light_model::MAX_COLOUR_COMPONENT {
+                return Err(LightError::ColourTooLarge(name));
             }
         }
         Ok(Self {
@@ -235,6 +241,10 @@ mod tests {
             Light::point()
                 .with_colours(DVec4::ZERO, DVec4::splat(f64::NAN), DVec4::ZERO)
                 .is_err()
+        );
+        assert_eq!(
+            Light::point().with_colours(DVec4::ZERO, DVec4::splat(1e19), DVec4::ZERO),
+            Err(LightError::ColourTooLarge("diffuse"))
         );
         let spot = Spot::new(DVec3::NEG_Z, 0.3, 2.0).unwrap();
         assert!(Light::directional(DVec3::Z).unwrap().with_spot(spot).is_err());

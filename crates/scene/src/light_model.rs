@@ -11,14 +11,16 @@
 //!                                              + [n·l > 0] · s_i · L_i.specular·m.specular )
 //! alpha  = m.diffuse.a
 //! Phong:        s = max(r·v, 0)^α,  r = 2(n·l)n − l
-//! Blinn-Phong:  s = max(n·h, 0)^β,  h = (l + v)/|l + v|
+//! Blinn-Phong:  s = max(n·h, 0)^β,  h = (l + v)/|l + v|, or 0 where |l + v|² ≤ MIN_HALFWAY_LENGTH_SQUARED
 //! att   = 1 / max(a + b·d + c·d², MIN_ATTENUATION_DENOMINATOR)   for point lights, 1 for directional ones
 //! spot  = max(−l·s_dir, 0)^exponent inside the cone (−l·s_dir ≥ cos cut-off), 0 outside, 1 without a cone
 //! ```
 //!
 //! Defined results for the hard cases (so that no NaN or inf ever reaches a pixel): a zero vector normalises to
 //! zero; `x^0 = 1` for every x (shininess 0 gives specular 1 wherever n·l > 0) and `x^e = 0` for x ≤ 0, e > 0;
-//! l + v = 0 gives h = 0; the attenuation denominator is clamped below at `MIN_ATTENUATION_DENOMINATOR`.
+//! l + v ≈ 0 (|l + v|² ≤ `MIN_HALFWAY_LENGTH_SQUARED`: the light straight behind the point as the viewer sees it,
+//! lit only through a shading normal that faces away from the viewer) gives h = 0, where rounding would otherwise
+//! give h an arbitrary direction (differently in f32 and f64); the attenuation denominator is clamped below at `MIN_ATTENUATION_DENOMINATOR`.
 
 use glam::{DAffine3, DVec3, DVec4};
 
@@ -27,6 +29,15 @@ use crate::{Attenuation, Light, Material, SpecularModel};
 /// The smallest attenuation denominator used: a light exactly on a surface with attenuation (0, 0, 1) gives a
 /// finite factor of 10⁶, not infinity.
 pub const MIN_ATTENUATION_DENOMINATOR: f64 = 1e-6;
+
+/// The largest colour component a light or material accepts. The GPU evaluates the light model in f32: with every
+/// component at most 10¹⁸, a product of two colours stays below 10³⁶ < f32::MAX, so no term overflows to infinity
+/// and no `0 · ∞` (a spot cone's outside, a zero diffuse factor) makes a NaN.
+pub const MAX_COLOUR_COMPONENT: f64 = 1e18;
+
+/// |l + v|² at or below which the Blinn-Phong halfway vector is zero: within 10⁻⁴ rad of l = −v, where the
+/// direction of l + v is rounding noise. Far above the rounding of two unit f32 vectors (|l + v|² ~ 10⁻¹³).
+pub const MIN_HALFWAY_LENGTH_SQUARED: f64 = 1e-8;
 
 /// A spot cone in eye space.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -124,6 +135,18 @@ pub fn safe_normalize(v: DVec3) -> DVec3 {
     v.normalize_or_zero()
 }
 
+/// The Blinn-Phong halfway vector (l + v)/|l + v| of unit l and v, or zero where |l + v|² ≤
+/// [`MIN_HALFWAY_LENGTH_SQUARED`].
+pub fn halfway(l: DVec3, v: DVec3) -> DVec3 {
+    let s = l + v;
+    let length_squared = s.length_squared();
+    if length_squared > MIN_HALFWAY_LENGTH_SQUARED {
+        s / length_squared.sqrt()
+    } else {
+        DVec3::ZERO
+    }
+}
+
 /// Ambient + diffuse + specular at `point` for `material` under `lights` and the scene's global ambient term.
 /// Returns linear RGBA, not clamped; alpha is the material's diffuse alpha.
 pub fn shade(point: &SurfacePoint, material: &Material, lights: &[EyeLight], global_ambient: DVec4) -> DVec4 {
@@ -170,7 +193,7 @@ fn light_contribution(p: DVec3, n: DVec3, v: DVec3, m: &Material, light: &EyeLig
                 safe_pow(r.dot(v).max(0.0), m.shininess())
             }
             SpecularModel::BlinnPhong => {
-                let h = safe_normalize(l + v);
+                let h = halfway(l, v);
                 safe_pow(n.dot(h).max(0.0), m.shininess())
             }
         }
@@ -256,6 +279,16 @@ mod tests {
             let c = shade(&p, &shiny(SpecularModel::BlinnPhong, shininess), &lights, DVec4::ZERO);
             assert!(c.is_finite());
         }
+    }
+
+    #[test]
+    fn halfway_vector_is_zero_near_l_equal_minus_v_and_unit_elsewhere() {
+        let v = DVec3::new(0.0, 0.6, 0.8);
+        let almost_opposite = (-v + DVec3::new(1e-9, 0.0, 0.0)).normalize();
+        assert_eq!(halfway(almost_opposite, v), DVec3::ZERO);
+        assert_eq!(halfway(-v, v), DVec3::ZERO);
+        let h = halfway(DVec3::Z, v);
+        assert!((h.length() - 1.0).abs() < 1e-15 && (h - (DVec3::Z + v).normalize()).length() < 1e-15);
     }
 
     #[test]

@@ -8,8 +8,9 @@ use thiserror::Error;
 /// A bad material parameter.
 #[derive(Debug, Error, PartialEq)]
 pub enum MaterialError {
-    /// A colour is not finite or has a negative component.
-    #[error("material {0} colour must be finite and non-negative")]
+    /// A colour is not finite, has a negative component or one above
+    /// [`MAX_COLOUR_COMPONENT`](crate::light_model::MAX_COLOUR_COMPONENT).
+    #[error("material {0} colour must be finite, non-negative and at most 1e18")]
     Colour(&'static str),
     /// The diffuse alpha is outside [0, 1].
     #[error("material alpha {0} is not in [0, 1]")]
@@ -54,7 +55,7 @@ impl Default for Material {
 }
 
 impl Material {
-    /// A checked material: colours finite and ≥ 0, diffuse alpha in [0, 1], shininess finite and ≥ 0.
+    /// A checked material: colours finite, ≥ 0 and ≤ 10¹⁸ (`MAX_COLOUR_COMPONENT`), diffuse alpha in [0, 1], shininess finite and ≥ 0.
     pub fn new(
         ambient: DVec4,
         diffuse: DVec4,
@@ -63,7 +64,7 @@ impl Material {
         specular_model: SpecularModel,
     ) -> Result<Self, MaterialError> {
         for (name, c) in [("ambient", ambient), ("diffuse", diffuse), ("specular", specular)] {
-            if !c.is_finite() || c.min_element() < 0.0 {
+            if !c.is_finite() || c.min_element() < 0.0 || c.max_element() > crate::light_model::MAX_COLOUR_COMPONENT {
                 return Err(MaterialError::Colour(name));
             }
         }
