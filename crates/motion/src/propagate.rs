@@ -11,6 +11,7 @@
 //! use [`reparent_keeping_world`].
 
 use bevy_ecs::prelude::*;
+use bevy_tasks::{ComputeTaskPool, TaskPool};
 use glam::DAffine3;
 use glint_scene::{GlobalTransform, Transform};
 
@@ -56,7 +57,7 @@ fn mark_path(mut entity: Entity, parents: &Query<&ChildOf>, states: &mut Query<&
     }
 }
 
-/// One pending visit of the propagation walk (the reusable stack of [`propagate_transforms`]).
+/// One pending visit of the propagation walk.
 #[derive(Debug, Clone, Copy)]
 pub struct Visit {
     entity: Entity,
@@ -65,61 +66,110 @@ pub struct Visit {
     forced: bool,
 }
 
+type Nodes<'w, 's> = Query<
+    'w,
+    's,
+    (
+        Ref<'static, Transform>,
+        Option<Ref<'static, ChildOf>>,
+        &'static mut GlobalTransform,
+        &'static mut TransformTreeState,
+        Option<&'static Children>,
+    ),
+>;
+
+/// Visits one entity: recomputes its world transform if it or an ancestor changed, clears its flags, and pushes
+/// the children that need a visit.
+///
+/// # Safety
+/// No other reference to `visit.entity`'s components may be alive, here or on another thread.
+unsafe fn visit(nodes: &Nodes, visit: Visit, out: &mut Vec<Visit>) {
+    // SAFETY: the caller guarantees exclusive access to this entity.
+    let Ok((local, child_of, mut global, mut state, children)) = (unsafe { nodes.get_unchecked(visit.entity) }) else {
+        return;
+    };
+    if !visit.forced && !state.subtree_dirty {
+        return;
+    }
+    let changed =
+        visit.forced || state.self_dirty || local.is_changed() || child_of.as_ref().is_some_and(|c| c.is_changed());
+    *state.bypass_change_detection() = TransformTreeState::default();
+    let world = if changed {
+        let world = visit.parent * local.to_affine();
+        if global.0 != world {
+            global.0 = world;
+        }
+        world
+    } else {
+        global.0
+    };
+    if let Some(children) = children {
+        out.extend(children.iter().map(|child| Visit {
+            entity: child,
+            parent: world,
+            forced: changed,
+        }));
+    }
+}
+
 /// Writes `GlobalTransform = G_parent · T_local` for every entity on a flagged path that changed, and for the
-/// whole subtree below it. Iterative (an explicit stack), so hierarchy depth is bounded by memory, not by the call
+/// whole subtree below it. Iterative (explicit stacks), so hierarchy depth is bounded by memory, not by the call
 /// stack; an entity without a `Transform` ends its branch. A `GlobalTransform` is written only when its value
 /// changes, so change detection downstream sees real changes only.
+///
+/// The upper levels are walked breadth-first on this thread until there are a few independent subtrees per
+/// worker of the compute task pool; those subtrees are then walked in parallel.
 ///
 /// Reads `Transform`, `ChildOf`, `Children`, `TransformTreeState`; writes `GlobalTransform`,
 /// `TransformTreeState`. Set: `Propagate`, after [`mark_dirty_trees`].
 pub fn propagate_transforms(
     roots: Query<Entity, (With<Transform>, Without<ChildOf>)>,
-    mut nodes: Query<(
-        Ref<Transform>,
-        Option<Ref<ChildOf>>,
-        &mut GlobalTransform,
-        &mut TransformTreeState,
-        Option<&Children>,
-    )>,
-    mut stack: Local<Vec<Visit>>,
+    nodes: Nodes,
+    mut frontier: Local<Vec<Visit>>,
+    mut next: Local<Vec<Visit>>,
 ) {
-    stack.clear();
-    for root in &roots {
-        stack.push(Visit {
-            entity: root,
-            parent: DAffine3::IDENTITY,
-            forced: false,
-        });
-        while let Some(visit) = stack.pop() {
-            let Ok((local, child_of, mut global, mut state, children)) = nodes.get_mut(visit.entity) else {
-                continue;
-            };
-            if !visit.forced && !state.subtree_dirty {
-                continue;
-            }
-            let changed = visit.forced
-                || state.self_dirty
-                || local.is_changed()
-                || child_of.as_ref().is_some_and(|c| c.is_changed());
-            *state.bypass_change_detection() = TransformTreeState::default();
-            let world = if changed {
-                let world = visit.parent * local.to_affine();
-                if global.0 != world {
-                    global.0 = world;
-                }
-                world
-            } else {
-                global.0
-            };
-            if let Some(children) = children {
-                stack.extend(children.iter().map(|child| Visit {
-                    entity: child,
-                    parent: world,
-                    forced: changed,
-                }));
+    let pool = ComputeTaskPool::get_or_init(TaskPool::default);
+    let workers = pool.thread_num().max(1);
+    let wanted = if workers > 1 { 8 * workers } else { 1 };
+    frontier.clear();
+    // Only roots with something dirty below them (mark_dirty_trees flags every changed entity's own state too).
+    let dirty = |root: &Entity| nodes.get(*root).is_ok_and(|(.., state, _)| state.subtree_dirty);
+    frontier.extend(roots.iter().filter(dirty).map(|root| Visit {
+        entity: root,
+        parent: DAffine3::IDENTITY,
+        forced: false,
+    }));
+    // SAFETY (both phases): the hierarchy is a forest — every entity is one root or in exactly one parent's
+    // `Children` — so the visits in `frontier` reach disjoint sets of entities, and each entity is visited once.
+    while !frontier.is_empty() && frontier.len() < wanted {
+        next.clear();
+        for &v in frontier.iter() {
+            unsafe { visit(&nodes, v, &mut next) };
+        }
+        std::mem::swap(&mut *frontier, &mut *next);
+    }
+    if frontier.is_empty() {
+        return;
+    }
+    let walk = |subtrees: &[Visit]| {
+        let mut stack = Vec::new();
+        for &v in subtrees {
+            stack.push(v);
+            while let Some(v) = stack.pop() {
+                unsafe { visit(&nodes, v, &mut stack) };
             }
         }
+    };
+    if workers == 1 {
+        walk(&frontier);
+        return;
     }
+    let chunk = frontier.len().div_ceil(4 * workers);
+    pool.scope(|scope| {
+        for subtrees in frontier.chunks(chunk) {
+            scope.spawn(async move { walk(subtrees) });
+        }
+    });
 }
 
 /// Moves `child` under `new_parent` (or makes it a root for `None`) and rewrites its local `Transform` so that its
