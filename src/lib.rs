@@ -6,17 +6,19 @@
 
 pub mod backend;
 mod plugins;
+pub mod sequence;
 
 pub use backend::{Backend, FrameRenderer};
 pub use glint_motion as motion;
 pub use glint_reference as reference;
 pub use glint_render as render;
 pub use glint_scene as scene;
-pub use plugins::{DefaultPlugins, scene_app};
+pub use plugins::{DefaultPlugins, headless_app, scene_app, spawn_drawable};
+pub use sequence::render_sequence;
 
 /// Everything a typical program needs.
 pub mod prelude {
-    pub use crate::{Backend, DefaultPlugins, FrameRenderer, scene_app};
+    pub use crate::{Backend, DefaultPlugins, FrameRenderer, headless_app, render_sequence, scene_app, spawn_drawable};
     pub use glint_motion::prelude::*;
     pub use glint_render::prelude::*;
     pub use glint_scene::prelude::*;
