@@ -20,6 +20,19 @@ pub struct Cli {
 enum Command {
     /// Render a scene file (or the embedded default scene) to a PNG and print the path written.
     Render(RenderArgs),
+    /// Measure frame time against error for every shading mode, tessellation and specular model, and write
+    /// speed_vs_error.md, .csv and .png.
+    Report(ReportArgs),
+}
+
+#[derive(Debug, clap::Args)]
+struct ReportArgs {
+    /// The short version (two scenes, three tessellations, 128×128 pixels): seconds, not minutes.
+    #[arg(long)]
+    quick: bool,
+    /// The folder to write the report into.
+    #[arg(long, default_value = "report")]
+    out: PathBuf,
 }
 
 #[derive(Debug, Default, clap::Args)]
@@ -78,6 +91,7 @@ fn parse_size(text: &str) -> Result<ImageSize, String> {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Some(Command::Render(args)) => render(args),
+        Some(Command::Report(args)) => report(args),
         None => render(RenderArgs::default()),
     }
 }
@@ -101,6 +115,23 @@ fn render(args: RenderArgs) -> anyhow::Result<()> {
     let image = renderer.render(app.world(), camera)?;
     write_png(&image, &out)?;
     println!("{}", out.display());
+    Ok(())
+}
+
+fn report(args: ReportArgs) -> anyhow::Result<()> {
+    let command = if args.quick {
+        "glint report --quick"
+    } else {
+        "glint report"
+    };
+    let options = crate::report::ReportOptions {
+        out_dir: args.out,
+        quick: args.quick,
+        command: command.to_string(),
+    };
+    for path in crate::report::run(&options)? {
+        println!("{}", path.display());
+    }
     Ok(())
 }
 

@@ -1,6 +1,7 @@
-//! The `glint` command line: renders scene files headless to PNG.
+//! The `glint` command line: renders scene files headless to PNG, and measures speed against error (`report`).
 
 mod cli;
+mod report;
 
 use clap::Parser;
 

@@ -1,0 +1,164 @@
+//! `glint report`: speed against error. For a shiny sphere and a torus under 1, 8 and 64 point or directional
+//! lights, every shading mode × tessellation × specular model is timed on the GPU and compared with the exact
+//! reference; the results go to `speed_vs_error.md` (tables and findings), `.csv` and `.png` (the plot).
+
+mod analysis;
+mod glyphs;
+mod measure;
+mod plot;
+mod scenes;
+mod write;
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use anyhow::Context;
+use glint_render::{AdapterPreference, Renderer};
+use glint_scene::{ShadingMode, SpecularModel};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use measure::{Timing, exact_reference, measure};
+use scenes::{Config, Group, LightKind, Shape};
+use write::Provenance;
+
+/// What to measure and where to write it.
+#[derive(Debug, Clone)]
+pub struct ReportOptions {
+    /// The folder the three files go to (created if missing).
+    pub out_dir: PathBuf,
+    /// The short version: fewer scenes, tessellations and frames, smaller images.
+    pub quick: bool,
+    /// The command line, for the report's header.
+    pub command: String,
+}
+
+/// The measurement plan of a full or quick report.
+struct Plan {
+    groups: Vec<Group>,
+    tessellations: Vec<(u32, u32)>,
+    size: u32,
+    timing: Timing,
+}
+
+impl Plan {
+    fn new(quick: bool) -> Self {
+        let group = |shape, lights, kind, specular| Group {
+            shape,
+            lights,
+            kind,
+            specular,
+        };
+        if quick {
+            return Self {
+                groups: vec![
+                    group(Shape::Sphere, 1, LightKind::Point, SpecularModel::Phong),
+                    group(Shape::Torus, 1, LightKind::Point, SpecularModel::Phong),
+                ],
+                tessellations: vec![(8, 4), (32, 16), (128, 64)],
+                size: 128,
+                timing: Timing {
+                    warm_up: 1,
+                    min_frames: 3,
+                    max_frames: 3,
+                    budget: Duration::ZERO,
+                },
+            };
+        }
+        let mut groups = Vec::new();
+        for shape in [Shape::Sphere, Shape::Torus] {
+            for lights in [1, 8, 64] {
+                for kind in [LightKind::Point, LightKind::Directional] {
+                    for specular in [SpecularModel::Phong, SpecularModel::BlinnPhong] {
+                        groups.push(group(shape, lights, kind, specular));
+                    }
+                }
+            }
+        }
+        Self {
+            groups,
+            tessellations: vec![(8, 4), (16, 8), (32, 16), (64, 32), (128, 64), (256, 128), (512, 256)],
+            size: 256,
+            timing: Timing {
+                warm_up: 2,
+                min_frames: 3,
+                max_frames: 9,
+                budget: Duration::from_millis(1500),
+            },
+        }
+    }
+
+    fn configs(&self, group: &Group) -> Vec<Config> {
+        let mut out = Vec::new();
+        for mode in ShadingMode::ALL {
+            for &tessellation in &self.tessellations {
+                out.push(Config {
+                    group: *group,
+                    mode,
+                    tessellation,
+                });
+            }
+        }
+        out
+    }
+}
+
+/// Runs the report and writes its files; returns the paths written.
+pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
+    let plan = Plan::new(options.quick);
+    let mut renderer = Renderer::new(AdapterPreference::Cpu)?;
+    let adapter = renderer.context().describe();
+    tracing::info!("report on {adapter}");
+    let total: usize = plan.groups.iter().map(|g| plan.configs(g).len()).sum();
+    let progress = ProgressBar::new(total as u64);
+    progress.set_style(
+        ProgressStyle::with_template("{msg:40} [{bar:30}] {pos}/{len} {elapsed_precise} (eta {eta})")
+            .context("progress bar template")?
+            .progress_chars("=> "),
+    );
+    let mut measurements = Vec::with_capacity(total);
+    for group in &plan.groups {
+        let configs = plan.configs(group);
+        progress.set_message(format!("{group} (exact)"));
+        let exact = exact_reference(&configs[0], plan.size)?;
+        for config in &configs {
+            progress.set_message(format!(
+                "{} {} {}",
+                group.shape.name(),
+                config.mode.name(),
+                analysis::tessellation_text(config.tessellation)
+            ));
+            measurements.push(measure(&mut renderer, config, plan.size, plan.timing, &exact)?);
+            progress.inc(1);
+        }
+    }
+    progress.finish_and_clear();
+
+    let pareto = analysis::pareto_front(&measurements);
+    let headline: Vec<Group> = plan
+        .groups
+        .iter()
+        .filter(|g| g.lights == 1 && g.kind == LightKind::Point && g.specular == SpecularModel::Phong)
+        .copied()
+        .collect();
+    std::fs::create_dir_all(&options.out_dir)
+        .with_context(|| format!("{}: cannot create the folder", options.out_dir.display()))?;
+    let provenance = Provenance {
+        adapter,
+        size: plan.size,
+        command: options.command.clone(),
+        profile: if cfg!(debug_assertions) { "debug" } else { "release" },
+    };
+    let md = options.out_dir.join("speed_vs_error.md");
+    let csv = options.out_dir.join("speed_vs_error.csv");
+    let png = options.out_dir.join("speed_vs_error.png");
+    write::write_file(&csv, write::csv(&measurements, &pareto).as_bytes())?;
+    plot::write_plot(&png, &measurements, &pareto, &headline)?;
+    let text = write::markdown(&measurements, &pareto, &plan.groups, &headline, &provenance);
+    write::write_file(&md, text.as_bytes())?;
+    for group in &headline {
+        for sentence in analysis::bound_sentences(&measurements, group) {
+            println!("{sentence}");
+        }
+    }
+    Ok(vec![md, csv, png])
+}

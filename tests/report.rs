@@ -1,0 +1,94 @@
+//! `glint report --quick` writes its Markdown, CSV and PNG; every row has finite numbers, each scene has a Pareto
+//! front, and the error against the exact reference falls as the tessellation rises for Gouraud and Phong.
+
+use std::collections::BTreeMap;
+use std::process::Command;
+
+/// One CSV row, by column name.
+type Row = BTreeMap<String, String>;
+
+fn run_quick_report() -> (std::path::PathBuf, Vec<Row>) {
+    let dir = std::env::temp_dir().join(format!("glint-report-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let output = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(["report", "--quick", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let csv = std::fs::read_to_string(dir.join("speed_vs_error.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows = lines
+        .map(|line| {
+            let cells: Vec<&str> = line.split(',').collect();
+            assert_eq!(cells.len(), header.len(), "{line}");
+            header
+                .iter()
+                .zip(cells)
+                .map(|(h, c)| (h.to_string(), c.to_string()))
+                .collect()
+        })
+        .collect();
+    (dir, rows)
+}
+
+fn number(row: &Row, column: &str) -> f64 {
+    row[column].parse().unwrap_or(f64::NAN)
+}
+
+#[test]
+fn quick_report_writes_finite_rows_a_pareto_front_and_error_that_falls_with_tessellation() {
+    let (dir, rows) = run_quick_report();
+    for file in ["speed_vs_error.md", "speed_vs_error.csv", "speed_vs_error.png"] {
+        let bytes = std::fs::metadata(dir.join(file)).map(|m| m.len()).unwrap_or(0);
+        assert!(bytes > 100, "{file} written ({bytes} bytes)");
+    }
+    let plot = image::open(dir.join("speed_vs_error.png")).unwrap();
+    assert!(plot.width() > 600 && plot.height() > 300);
+    let markdown = std::fs::read_to_string(dir.join("speed_vs_error.md")).unwrap();
+    assert!(markdown.contains("p99 ≤ 2/255 on the sphere"), "{markdown}");
+
+    assert_eq!(rows.len(), 2 * 3 * 3, "two scenes × three modes × three tessellations");
+    for row in &rows {
+        for column in [
+            "triangles",
+            "frame_ms",
+            "rmse",
+            "p99",
+            "max",
+            "share_over_2",
+            "compared_px",
+            "missed_share",
+        ] {
+            let v = number(row, column);
+            assert!(v.is_finite() && v >= 0.0, "{column} = {:?} in {row:?}", row[column]);
+        }
+        assert!(
+            number(row, "frame_ms") > 0.0 && number(row, "compared_px") > 500.0,
+            "{row:?}"
+        );
+    }
+    for shape in ["sphere", "torus"] {
+        let of_shape: Vec<&Row> = rows.iter().filter(|r| r["shape"] == shape).collect();
+        assert!(
+            of_shape.iter().any(|r| r["pareto"] == "true"),
+            "{shape}: the Pareto front is not empty"
+        );
+        for mode in ["gouraud", "phong"] {
+            let mut series: Vec<(f64, f64)> = of_shape
+                .iter()
+                .filter(|r| r["mode"] == mode)
+                .map(|r| (number(r, "triangles"), number(r, "rmse")))
+                .collect();
+            series.sort_by(|a, b| a.0.total_cmp(&b.0));
+            assert_eq!(series.len(), 3);
+            for pair in series.windows(2) {
+                assert!(
+                    pair[1].1 < pair[0].1,
+                    "{shape} {mode}: error falls as tessellation rises: {series:?}"
+                );
+            }
+        }
+    }
+}
