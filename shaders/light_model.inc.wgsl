@@ -7,6 +7,8 @@ const MIN_ATTENUATION_DENOMINATOR: f32 = 1e-6;
 const MIN_HALFWAY_LENGTH_SQUARED: f32 = 1e-8;
 const SPECULAR_PHONG: u32 = 0u;
 const SPECULAR_BLINN_PHONG: u32 = 1u;
+// Blinn-Phong with the exponent matched to the Phong shininess: β = 2α·|l + v|.
+const SPECULAR_BLINN_PHONG_MATCHED: u32 = 2u;
 
 // Mirrors glint_render::gpu_types::LightData.
 struct Light {
@@ -28,7 +30,7 @@ struct Material {
     ambient: vec4<f32>,
     diffuse: vec4<f32>,
     specular: vec4<f32>,
-    // (shininess, specular model as f32: 0 Phong, 1 Blinn-Phong, unused, unused)
+    // (shininess, specular model as f32: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched, unused, unused)
     params: vec4<f32>,
 }
 
@@ -88,9 +90,13 @@ fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, lig
     let diffuse = max(n_dot_l, 0.0);
     var specular = 0.0;
     if n_dot_l > 0.0 {
-        if u32(m.params.y) == SPECULAR_BLINN_PHONG {
+        let model = u32(m.params.y);
+        if model == SPECULAR_BLINN_PHONG {
             let h = halfway(l, v);
             specular = safe_pow(max(dot(n, h), 0.0), m.params.x);
+        } else if model == SPECULAR_BLINN_PHONG_MATCHED {
+            let h = halfway(l, v);
+            specular = safe_pow(max(dot(n, h), 0.0), 2.0 * m.params.x * length(l + v));
         } else {
             let r = 2.0 * n_dot_l * n - l;
             specular = safe_pow(max(dot(r, v), 0.0), m.params.x);

@@ -173,3 +173,26 @@ fn srgb_encoded_phong_sphere_matches_reference() {
     // Had the GPU stored linear values, the mid-tones would differ by dozens of levels from the sRGB reference.
     assert!(stats.share_within(1.0) >= 0.995 && stats.max <= 3.0, "{stats}");
 }
+
+#[test]
+fn phong_matched_blinn_phong_sphere_matches_reference() {
+    check(
+        ShadingMode::Phong,
+        SpecularModel::BlinnPhongMatched,
+        sphere(),
+        Transform::IDENTITY,
+        false,
+    );
+}
+
+#[test]
+fn gouraud_matched_blinn_phong_torus_matches_reference() {
+    let torus = primitives::torus(1.0, 0.4, 32, 16).unwrap();
+    check(
+        ShadingMode::Gouraud,
+        SpecularModel::BlinnPhongMatched,
+        torus,
+        torus_transform(),
+        false,
+    );
+}

@@ -49,7 +49,7 @@ pub struct MaterialData {
     pub diffuse: [f32; 4],
     /// Specular RGBA.
     pub specular: [f32; 4],
-    /// (shininess, specular model: 0 Phong, 1 Blinn-Phong, 0, 0).
+    /// (shininess, specular model: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched, 0).
     pub params: [f32; 4],
 }
 
@@ -105,6 +105,7 @@ impl From<&Material> for MaterialData {
         let model = match m.specular_model() {
             SpecularModel::Phong => 0.0,
             SpecularModel::BlinnPhong => 1.0,
+            SpecularModel::BlinnPhongMatched => 2.0,
         };
         Self {
             ambient: v4(m.ambient()),

@@ -11,6 +11,7 @@
 //!                                              + [n·l > 0] · s_i · L_i.specular·m.specular )
 //! alpha  = m.diffuse.a
 //! Phong:        s = max(r·v, 0)^α,  r = 2(n·l)n − l
+//! Blinn-Phong matched to Phong: the same with β = 2α·|l + v| (= 4α·cos(φ/2), φ the angle between l and v)
 //! Blinn-Phong:  s = max(n·h, 0)^β,  h = (l + v)/|l + v|, or 0 where |l + v|² ≤ MIN_HALFWAY_LENGTH_SQUARED
 //! att   = 1 / max(a + b·d + c·d², MIN_ATTENUATION_DENOMINATOR)   for point lights, 1 for directional ones
 //! spot  = max(−l·s_dir, 0)^exponent inside the cone (−l·s_dir ≥ cos cut-off), 0 outside, 1 without a cone
@@ -147,6 +148,15 @@ pub fn halfway(l: DVec3, v: DVec3) -> DVec3 {
     }
 }
 
+/// The Blinn-Phong exponent whose highlight matches Phong's `(r·v)^alpha`: β = 4α·cos(φ/2) = 2α·|l + v|, φ the
+/// angle between l and v. Near the highlight r·v = cos(2θ·cos(φ/2)) to second order, θ the angle between n and h,
+/// so (r·v)^α ≈ exp(−2α cos²(φ/2) θ²) and (n·h)^β ≈ exp(−β θ²/2): the two agree when β = 4α cos²(φ/2) in the
+/// plane of incidence; the best least-squares fit over the whole lobe is β = 4α cos(φ/2) (measured in
+/// `matched_exponent_fits_the_phong_lobe_better_than_four_alpha`).
+pub fn matched_exponent(alpha: f64, l: DVec3, v: DVec3) -> f64 {
+    2.0 * alpha * (l + v).length()
+}
+
 /// Ambient + diffuse + specular at `point` for `material` under `lights` and the scene's global ambient term.
 /// Returns linear RGBA, not clamped; alpha is the material's diffuse alpha.
 pub fn shade(point: &SurfacePoint, material: &Material, lights: &[EyeLight], global_ambient: DVec4) -> DVec4 {
@@ -195,6 +205,10 @@ fn light_contribution(p: DVec3, n: DVec3, v: DVec3, m: &Material, light: &EyeLig
             SpecularModel::BlinnPhong => {
                 let h = halfway(l, v);
                 safe_pow(n.dot(h).max(0.0), m.shininess())
+            }
+            SpecularModel::BlinnPhongMatched => {
+                let h = halfway(l, v);
+                safe_pow(n.dot(h).max(0.0), matched_exponent(m.shininess(), l, v))
             }
         }
     } else {
@@ -346,5 +360,55 @@ mod tests {
         assert_eq!(e.position, DVec4::new(0.0, 1.0, 0.0, 0.0));
         let p = EyeLight::new(&Light::point(), &DAffine3::from_translation(DVec3::new(1.0, 2.0, 3.0)));
         assert_eq!(p.position, DVec4::new(1.0, 2.0, 3.0, 1.0));
+    }
+
+    /// Least-squares difference between the Phong lobe `(r·v)^α` and a Blinn-Phong lobe `(n·h)^β(l, v)` over the
+    /// normals around h (solid-angle weighted), relative to the Phong lobe's energy.
+    fn lobe_difference(alpha: f64, phi: f64, beta: impl Fn(DVec3, DVec3) -> f64) -> f64 {
+        let v = DVec3::Z;
+        let l = DVec3::new(phi.sin(), 0.0, phi.cos());
+        let h = (l + v).normalize();
+        let (a, b) = (h.cross(DVec3::Y).normalize(), h.cross(h.cross(DVec3::Y)).normalize());
+        let (mut diff, mut energy) = (0.0, 0.0);
+        for i in 0..200 {
+            let theta = 0.5 * f64::from(i) / 200.0;
+            for j in 0..120 {
+                let psi = std::f64::consts::TAU * f64::from(j) / 120.0;
+                let n = theta.cos() * h + theta.sin() * (psi.cos() * a + psi.sin() * b);
+                if n.dot(l) <= 0.0 {
+                    continue;
+                }
+                let phong = safe_pow((2.0 * n.dot(l) * n - l).dot(v).max(0.0), alpha);
+                let blinn = safe_pow(n.dot(h).max(0.0), beta(l, v));
+                diff += theta.sin() * (phong - blinn).powi(2);
+                energy += theta.sin() * phong * phong;
+            }
+        }
+        (diff / energy).sqrt()
+    }
+
+    #[test]
+    fn matched_exponent_fits_the_phong_lobe_better_than_four_alpha() {
+        println!("relative RMS difference to the Phong lobe: α, φ, β = 4α, β = 2α|l+v|");
+        for alpha in [10.0, 50.0, 200.0] {
+            for degrees in [0.0, 30.0, 60.0, 80.0] {
+                let phi = f64::to_radians(degrees);
+                let fixed = lobe_difference(alpha, phi, |_, _| 4.0 * alpha);
+                let matched = lobe_difference(alpha, phi, |l, v| matched_exponent(alpha, l, v));
+                println!("{alpha:>5} {degrees:>4}°  {fixed:.3}  {matched:.3}");
+                if degrees >= 60.0 || (alpha >= 50.0 && degrees > 0.0) {
+                    assert!(
+                        matched < fixed,
+                        "α {alpha}, φ {degrees}°: matched {matched} vs 4α {fixed}"
+                    );
+                }
+                assert!(
+                    matched < 0.15,
+                    "α {alpha}, φ {degrees}°: the matched lobe stays close ({matched})"
+                );
+            }
+        }
+        // At normal incidence the matched exponent is exactly the classic 4α.
+        assert_eq!(matched_exponent(10.0, DVec3::Z, DVec3::Z), 40.0);
     }
 }

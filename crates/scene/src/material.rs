@@ -28,6 +28,10 @@ pub enum SpecularModel {
     Phong,
     /// Blinn-Phong: `max(n·h, 0)^shininess`, h = (l + v)/|l + v| the halfway vector.
     BlinnPhong,
+    /// Blinn-Phong with its exponent matched to a Phong shininess α, so that the highlight has Phong's size:
+    /// `max(n·h, 0)^β` with β = 2α·|l + v| = 4α·cos(φ/2), φ the angle between l and v
+    /// (`glint_scene::light_model::matched_exponent`).
+    BlinnPhongMatched,
 }
 
 /// Ambient, diffuse and specular reflectances (RGBA), a shininess exponent and the specular model.
