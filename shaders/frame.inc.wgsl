@@ -6,7 +6,8 @@ struct Frame {
     projection: mat4x4<f32>,
     global_ambient: vec4<f32>,
     light_count: u32,
-    pad0: u32,
+    // 1: the viewer is at infinity along +Z (v = (0, 0, 1)); 0: at the eye (v = -p).
+    viewer_infinite: u32,
     pad1: u32,
     pad2: u32,
 }
@@ -44,4 +45,17 @@ fn to_eye(object: Object, p: vec3<f32>) -> vec3<f32> {
 // Lit colour with RGB clamped to [0, 1], as the classic pipeline clamps per-vertex colours.
 fn clamp_colour(c: vec4<f32>) -> vec4<f32> {
     return vec4<f32>(clamp(c.rgb, vec3<f32>(0.0), vec3<f32>(1.0)), clamp(c.a, 0.0, 1.0));
+}
+
+// The direction towards the light model's viewer from eye-space point p (normalised by `shade`).
+fn view_direction(p: vec3<f32>) -> vec3<f32> {
+    if frame.viewer_infinite != 0u {
+        return vec3<f32>(0.0, 0.0, 1.0);
+    }
+    return -p;
+}
+
+// Back faces are lit with the flipped normal.
+fn is_two_sided(m: Material) -> bool {
+    return m.params.z != 0.0;
 }

@@ -30,7 +30,7 @@ struct Material {
     ambient: vec4<f32>,
     diffuse: vec4<f32>,
     specular: vec4<f32>,
-    // (shininess, specular model as f32: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched, unused, unused)
+    // (shininess, specular model as f32: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0; unused)
     params: vec4<f32>,
 }
 

@@ -6,6 +6,8 @@
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) @interpolate(flat) colour: vec4<f32>,
+    // The colour of the back face: lit with the flipped normal when the material is two-sided.
+    @location(1) @interpolate(flat) back_colour: vec4<f32>,
 }
 
 @vertex
@@ -16,16 +18,21 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     let b = vertex_position(indices[first + 1u]);
     let c = vertex_position(indices[first + 2u]);
     let centroid = to_eye(object, (a + b + c) / 3.0);
-    // Right-hand rule on the counter-clockwise front face; the cofactor maps it to the eye-space face normal.
+    // Right-hand rule on the counter-clockwise front face; the normal matrix maps it to the eye-space face normal.
     let face_normal = object.normal_matrix * cross(b - a, c - a);
     var out: VertexOut;
     let corner = to_eye(object, vertex_position(indices[vertex]));
     out.clip = frame.projection * vec4<f32>(corner, 1.0);
-    out.colour = clamp_colour(shade(centroid, face_normal, -centroid, object.material));
+    let view = view_direction(centroid);
+    out.colour = clamp_colour(shade(centroid, face_normal, view, object.material));
+    out.back_colour = out.colour;
+    if is_two_sided(object.material) {
+        out.back_colour = clamp_colour(shade(centroid, -face_normal, view, object.material));
+    }
     return out;
 }
 
 @fragment
-fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-    return in.colour;
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    return select(in.back_colour, in.colour, front);
 }

@@ -5,6 +5,8 @@
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) colour: vec4<f32>,
+    // The vertex lit with the flipped normal, used on back faces when the material is two-sided.
+    @location(1) back_colour: vec4<f32>,
 }
 
 @vertex
@@ -14,11 +16,16 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     let normal = object.normal_matrix * vertex_normal(vertex);
     var out: VertexOut;
     out.clip = frame.projection * vec4<f32>(eye, 1.0);
-    out.colour = clamp_colour(shade(eye, normal, -eye, object.material));
+    let view = view_direction(eye);
+    out.colour = clamp_colour(shade(eye, normal, view, object.material));
+    out.back_colour = out.colour;
+    if is_two_sided(object.material) {
+        out.back_colour = clamp_colour(shade(eye, -normal, view, object.material));
+    }
     return out;
 }
 
 @fragment
-fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-    return in.colour;
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    return select(in.back_colour, in.colour, front);
 }

@@ -23,7 +23,11 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
 }
 
 @fragment
-fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     let material = objects[in.instance].material;
-    return clamp_colour(shade(in.eye, in.normal, -in.eye, material));
+    var normal = in.normal;
+    if is_two_sided(material) && !front {
+        normal = -normal;
+    }
+    return clamp_colour(shade(in.eye, normal, view_direction(in.eye), material));
 }

@@ -16,6 +16,8 @@ pub(crate) struct ClipVertex {
     pub normal: DVec3,
     /// Lit, clamped vertex colour, linear RGBA (Gouraud).
     pub colour: DVec4,
+    /// The same lit with the flipped normal (Gouraud, back faces of two-sided materials).
+    pub back_colour: DVec4,
 }
 
 impl ClipVertex {
@@ -26,6 +28,7 @@ impl ClipVertex {
             eye: self.eye.lerp(other.eye, t),
             normal: self.normal.lerp(other.normal, t),
             colour: self.colour.lerp(other.colour, t),
+            back_colour: self.back_colour.lerp(other.back_colour, t),
         }
     }
 }
@@ -144,6 +147,7 @@ mod tests {
             eye: DVec3::splat(colour),
             normal: DVec3::ZERO,
             colour: DVec4::splat(colour),
+            back_colour: DVec4::splat(colour),
         }
     }
 

@@ -87,12 +87,26 @@ pub(crate) fn clamp_colour(c: DVec4) -> DVec4 {
 /// area. For every covered pixel centre whose interpolated depth is less than the stored one, calls `shade` with
 /// the perspective-correct barycentric weights of `vertices` (in their order, summing to 1) and stores the
 /// clamped colour, the depth and `id`. Returns the number of fragments written.
+#[cfg(test)]
 pub(crate) fn fill_triangle(
     image: &mut ReferenceImage,
     vertices: &[ScreenVertex; 3],
     front: FrontFace,
     id: TriangleId,
     mut shade: impl FnMut([f64; 3]) -> DVec4,
+) -> usize {
+    fill_triangle_faces(image, vertices, front, true, id, |weights, _| shade(weights))
+}
+
+/// [`fill_triangle`] with back faces drawn too unless `cull_back`; `shade` is told whether the triangle is
+/// front-facing (as WGSL's `front_facing`).
+pub(crate) fn fill_triangle_faces(
+    image: &mut ReferenceImage,
+    vertices: &[ScreenVertex; 3],
+    front: FrontFace,
+    cull_back: bool,
+    id: TriangleId,
+    mut shade: impl FnMut([f64; 3], bool) -> DVec4,
 ) -> usize {
     let [p0, p1, p2] = vertices.map(|v| v.position);
     let signed_area = edge(p0, p1, p2);
@@ -101,7 +115,11 @@ pub(crate) fn fill_triangle(
         FrontFace::CounterClockwise => signed_area < 0.0,
         FrontFace::Clockwise => signed_area > 0.0,
     };
-    if !front_facing || !signed_area.is_finite() || vertices.iter().any(|v| v.inv_w.is_nan() || v.inv_w <= 0.0) {
+    if (cull_back && !front_facing)
+        || signed_area == 0.0
+        || !signed_area.is_finite()
+        || vertices.iter().any(|v| v.inv_w.is_nan() || v.inv_w <= 0.0)
+    {
         return 0;
     }
     // Orient clockwise on screen so that every edge function is ≥ 0 inside; `order` maps back to `vertices`.
@@ -137,7 +155,7 @@ pub(crate) fn fill_triangle(
             for k in 0..3 {
                 weights[order[k]] = q[k] / sum;
             }
-            image.colour[i] = clamp_colour(shade(weights));
+            image.colour[i] = clamp_colour(shade(weights, front_facing));
             image.depth[i] = depth;
             image.object[i] = Some(id.object);
             image.triangle[i] = id.triangle;

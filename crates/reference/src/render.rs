@@ -8,7 +8,7 @@ use glint_scene::mesh::normals::face_normal;
 use glint_scene::{Camera, EyeLight, GlobalAmbient, Material, Mesh, MeshHandle, Meshes, ShadingMode};
 
 use crate::clip::{ClipVertex, clip_triangle};
-use crate::raster::{FrontFace, ScreenVertex, TriangleId, fill_triangle};
+use crate::raster::{FrontFace, ScreenVertex, TriangleId, fill_triangle_faces};
 use crate::shading::ObjectShading;
 use crate::{ReferenceError, ReferenceImage};
 
@@ -47,6 +47,7 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
             mode: *component::<ShadingMode>(world, view.entity)?,
             lights,
             global_ambient,
+            viewer: settings.viewer(),
         };
         let index = u32::try_from(index).unwrap_or(u32::MAX);
         draw_object(&mut image, &projection, view, index, mesh, &shading);
@@ -120,6 +121,7 @@ fn draw_object(
                 eye,
                 normal,
                 colour: shading.vertex_colour(eye, normal),
+                back_colour: shading.vertex_colour(eye, -normal),
             }
         })
         .collect();
@@ -132,12 +134,13 @@ fn draw_object(
     for (triangle, indices) in mesh.triangles().enumerate() {
         let corners = indices.map(|i| vertices[i as usize]);
         let polygon = clip_triangle(corners);
-        let mut flat_colour = None;
-        let mut flat = || {
-            *flat_colour.get_or_insert_with(|| {
+        // The triangle's colour per side, computed on the first fragment that needs it.
+        let mut flat_colours = [None, None];
+        let mut flat = |front: bool| {
+            *flat_colours[usize::from(front)].get_or_insert_with(|| {
                 let p = indices.map(|i| mesh.positions()[i as usize]);
                 let face_normal = view.normal_matrix * face_normal(p);
-                shading.flat_colour(corners.map(|v| v.eye), face_normal)
+                shading.flat_colour(corners.map(|v| v.eye), face_normal, front)
             })
         };
         let id = TriangleId {
@@ -146,8 +149,9 @@ fn draw_object(
         };
         for fan in polygon.fan() {
             let screen = fan.map(|v| ScreenVertex::from_clip(v.clip, width, height));
-            fill_triangle(image, &screen, front, id, |weights| {
-                shading.fragment_colour(&fan, weights, &mut flat)
+            let cull_back = shading.material.cull_back_faces();
+            fill_triangle_faces(image, &screen, front, cull_back, id, |weights, front_facing| {
+                shading.fragment_colour(&fan, weights, front_facing, &mut flat)
             });
         }
     }

@@ -1,7 +1,7 @@
 //! The three shading modes as the GPU pipelines compute them, on top of the f64 light model `glint_scene::shade`.
 
 use glam::{DVec3, DVec4};
-use glint_scene::{EyeLight, Material, ShadingMode, SurfacePoint, shade};
+use glint_scene::{EyeLight, Material, ShadingMode, SurfacePoint, Viewer, shade};
 
 use crate::clip::ClipVertex;
 
@@ -20,6 +20,8 @@ pub(crate) struct ObjectShading<'a> {
     pub lights: &'a [EyeLight],
     /// Global ambient RGBA.
     pub global_ambient: DVec4,
+    /// Where the light model's viewer is.
+    pub viewer: Viewer,
 }
 
 /// RGB and alpha clamped to [0, 1], as the classic pipeline clamps per-vertex colours (`clamp_colour` in WGSL).
@@ -36,10 +38,14 @@ where
 }
 
 impl ObjectShading<'_> {
-    /// The light model at an eye-space point and (unnormalised) normal, seen by a viewer at the eye origin.
+    /// The light model at an eye-space point and (unnormalised) normal, seen by the camera's viewer.
     fn lit(&self, position: DVec3, normal: DVec3) -> DVec4 {
         shade(
-            &SurfacePoint::local_viewer(position, normal),
+            &SurfacePoint {
+                position,
+                normal,
+                view: self.viewer.direction(position),
+            },
             self.material,
             self.lights,
             self.global_ambient,
@@ -54,27 +60,40 @@ impl ObjectShading<'_> {
         }
     }
 
-    /// Flat shading's triangle colour: lit once at the eye-space centroid of the (unclipped) triangle with its
-    /// eye-space face normal, clamped.
-    pub fn flat_colour(&self, eye: [DVec3; 3], face_normal: DVec3) -> DVec4 {
-        let centroid = (eye[0] + eye[1] + eye[2]) / 3.0;
-        clamp_colour(self.lit(centroid, face_normal))
+    /// The normal a fragment is lit with: flipped on the back faces of a two-sided material.
+    fn sided(&self, normal: DVec3, front_facing: bool) -> DVec3 {
+        if self.material.two_sided() && !front_facing {
+            -normal
+        } else {
+            normal
+        }
     }
 
-    /// A fragment's colour from the three (clipped) vertices of its screen triangle and its perspective-correct
-    /// weights; `flat` is the triangle's colour, computed on the first fragment that needs it.
+    /// Flat shading's triangle colour: lit once at the eye-space centroid of the (unclipped) triangle with its
+    /// eye-space face normal (flipped for the back side of a two-sided material), clamped.
+    pub fn flat_colour(&self, eye: [DVec3; 3], face_normal: DVec3, front_facing: bool) -> DVec4 {
+        let centroid = (eye[0] + eye[1] + eye[2]) / 3.0;
+        clamp_colour(self.lit(centroid, self.sided(face_normal, front_facing)))
+    }
+
+    /// A fragment's colour from the three (clipped) vertices of its screen triangle, its perspective-correct
+    /// weights and the side it shows; `flat` gives the triangle's colour for a side.
     pub fn fragment_colour(
         &self,
         vertices: &[ClipVertex; 3],
         weights: [f64; 3],
-        flat: &mut impl FnMut() -> DVec4,
+        front_facing: bool,
+        flat: &mut impl FnMut(bool) -> DVec4,
     ) -> DVec4 {
         match self.mode {
-            ShadingMode::Flat => flat(),
+            ShadingMode::Flat => flat(front_facing),
+            ShadingMode::Gouraud if self.material.two_sided() && !front_facing => {
+                interpolate(vertices.map(|v| v.back_colour), weights)
+            }
             ShadingMode::Gouraud => interpolate(vertices.map(|v| v.colour), weights),
             ShadingMode::Phong => self.lit(
                 interpolate(vertices.map(|v| v.eye), weights),
-                interpolate(vertices.map(|v| v.normal), weights),
+                self.sided(interpolate(vertices.map(|v| v.normal), weights), front_facing),
             ),
         }
     }

@@ -3,7 +3,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec4, Mat3, Mat4};
 use glint_motion::ObjectView;
-use glint_scene::{EyeLight, Material, SpecularModel};
+use glint_scene::{EyeLight, Material, SpecularModel, Viewer};
 
 /// Mirrors WGSL `Frame` (frame.inc.wgsl): projection, global ambient and the number of lights.
 #[repr(C)]
@@ -15,8 +15,10 @@ pub struct FrameUniform {
     pub global_ambient: [f32; 4],
     /// Number of valid entries in the light buffer.
     pub light_count: u32,
+    /// 1 for a viewer at infinity (v = +Z), 0 for a local viewer (v = −p).
+    pub viewer_infinite: u32,
     /// Padding to 16 bytes.
-    pub pad: [u32; 3],
+    pub pad: [u32; 2],
 }
 
 /// Mirrors WGSL `Light` (light_model.inc.wgsl): one eye-space light.
@@ -49,7 +51,7 @@ pub struct MaterialData {
     pub diffuse: [f32; 4],
     /// Specular RGBA.
     pub specular: [f32; 4],
-    /// (shininess, specular model: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched, 0).
+    /// (shininess, specular model: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0; 0).
     pub params: [f32; 4],
 }
 
@@ -70,13 +72,14 @@ fn v4(v: DVec4) -> [f32; 4] {
 }
 
 impl FrameUniform {
-    /// The frame constants for a camera's projection, the global ambient term and a light count.
-    pub fn new(projection: DMat4, global_ambient: DVec4, light_count: u32) -> Self {
+    /// The frame constants for a camera's projection, the global ambient term, a light count and the viewer.
+    pub fn new(projection: DMat4, global_ambient: DVec4, light_count: u32, viewer: Viewer) -> Self {
         Self {
             projection: projection.as_mat4().to_cols_array_2d(),
             global_ambient: v4(global_ambient),
             light_count,
-            pad: [0; 3],
+            viewer_infinite: u32::from(viewer == Viewer::Infinite),
+            pad: [0; 2],
         }
     }
 }
@@ -111,7 +114,7 @@ impl From<&Material> for MaterialData {
             ambient: v4(m.ambient()),
             diffuse: v4(m.diffuse()),
             specular: v4(m.specular()),
-            params: [m.shininess() as f32, model, 0.0, 0.0],
+            params: [m.shininess() as f32, model, if m.two_sided() { 1.0 } else { 0.0 }, 0.0],
         }
     }
 }

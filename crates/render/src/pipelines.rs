@@ -16,6 +16,8 @@ pub struct PipelineKey {
     pub mode: ShadingMode,
     /// Front faces wind clockwise (the object's model-view mirrors).
     pub mirrored: bool,
+    /// Back faces are culled (the material's choice).
+    pub cull_back_faces: bool,
 }
 
 /// Layouts and pipelines for one colour format.
@@ -145,7 +147,7 @@ impl Pipelines {
                 } else {
                     wgpu::FrontFace::Ccw
                 },
-                cull_mode: Some(wgpu::Face::Back),
+                cull_mode: key.cull_back_faces.then_some(wgpu::Face::Back),
                 ..Default::default()
             },
             depth_stencil: Some(wgpu::DepthStencilState {

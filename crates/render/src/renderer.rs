@@ -124,6 +124,7 @@ impl Renderer {
             let key = PipelineKey {
                 mode,
                 mirrored: view.mirrored,
+                cull_back_faces: material.cull_back_faces(),
             };
             objects.push((key, handle, ObjectData::new(view, material)));
         }
@@ -133,7 +134,7 @@ impl Renderer {
         let light_data: Vec<LightData> = lights.0.iter().map(LightData::from).collect();
 
         let device = &self.context.device;
-        let frame = FrameUniform::new(matrices.projection, ambient.0, light_data.len() as u32);
+        let frame = FrameUniform::new(matrices.projection, ambient.0, light_data.len() as u32, cam.viewer());
         let frame_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("glint frame"),
             contents: bytemuck::bytes_of(&frame),

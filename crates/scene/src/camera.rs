@@ -34,6 +34,26 @@ pub enum CameraError {
     Background,
 }
 
+/// Where the light model's viewer is, for a camera.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum Viewer {
+    /// At the eye: v points from each surface point towards the eye-space origin (OpenGL's local viewer).
+    #[default]
+    Local,
+    /// Infinitely far along +Z: v = (0, 0, 1) in eye space everywhere (OpenGL's default).
+    Infinite,
+}
+
+impl Viewer {
+    /// The unit-or-zero-normalisable direction towards the viewer from eye-space point `p`.
+    pub fn direction(self, p: glam::DVec3) -> glam::DVec3 {
+        match self {
+            Self::Local => -p,
+            Self::Infinite => glam::DVec3::Z,
+        }
+    }
+}
+
 /// Largest accepted image side, in pixels.
 pub const MAX_IMAGE_SIDE: u32 = 16_384;
 
@@ -47,6 +67,7 @@ pub struct Camera {
     height: u32,
     encoding: OutputEncoding,
     background: DVec4,
+    viewer: Viewer,
 }
 
 impl Camera {
@@ -68,12 +89,23 @@ impl Camera {
             height,
             encoding: OutputEncoding::Classic,
             background: DVec4::new(0.0, 0.0, 0.0, 1.0),
+            viewer: Viewer::Local,
         })
     }
 
     /// This camera with another output encoding.
     pub fn with_encoding(self, encoding: OutputEncoding) -> Self {
         Self { encoding, ..self }
+    }
+
+    /// This camera with the light model's viewer local (the default) or at infinity.
+    pub fn with_viewer(self, viewer: Viewer) -> Self {
+        Self { viewer, ..self }
+    }
+
+    /// Where the light model's viewer is.
+    pub fn viewer(&self) -> Viewer {
+        self.viewer
     }
 
     /// This camera with another clear colour (RGBA, in the output's linear space).

@@ -14,7 +14,7 @@ pub mod scene_file;
 pub mod shading;
 pub mod transform;
 
-pub use camera::{Camera, CameraError};
+pub use camera::{Camera, CameraError, Viewer};
 pub use encoding::OutputEncoding;
 pub use light::{Attenuation, GlobalAmbient, Light, LightError, Spot};
 pub use light_model::{EyeLight, SurfacePoint, shade};
@@ -29,6 +29,6 @@ pub use transform::{GlobalTransform, Transform, TransformError};
 pub mod prelude {
     pub use crate::{
         Attenuation, Camera, GlobalAmbient, GlobalTransform, Light, Material, Mesh, MeshHandle, Meshes, OutputEncoding,
-        ScenePlugin, ShadingMode, SpecularModel, Spot, Transform,
+        ScenePlugin, ShadingMode, SpecularModel, Spot, Transform, Viewer,
     };
 }

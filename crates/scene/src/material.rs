@@ -43,6 +43,8 @@ pub struct Material {
     specular: DVec4,
     shininess: f64,
     specular_model: SpecularModel,
+    cull_back_faces: bool,
+    two_sided: bool,
 }
 
 impl Default for Material {
@@ -54,6 +56,8 @@ impl Default for Material {
             specular: DVec4::new(0.0, 0.0, 0.0, 1.0),
             shininess: 0.0,
             specular_model: SpecularModel::Phong,
+            cull_back_faces: true,
+            two_sided: false,
         }
     }
 }
@@ -84,7 +88,31 @@ impl Material {
             specular,
             shininess,
             specular_model,
+            cull_back_faces: true,
+            two_sided: false,
         })
+    }
+
+    /// This material with back faces culled (`true`, the default: closed meshes) or drawn (`false`), and with
+    /// two-sided lighting on or off (off by default): a back face drawn with two-sided lighting is lit with its
+    /// normal flipped, as OpenGL's `GL_LIGHT_MODEL_TWO_SIDE` does; without it a back face is lit with the normal as
+    /// it is (so it usually gets only ambient light).
+    pub fn with_faces(self, cull_back_faces: bool, two_sided: bool) -> Self {
+        Self {
+            cull_back_faces,
+            two_sided,
+            ..self
+        }
+    }
+
+    /// Back faces are culled.
+    pub fn cull_back_faces(&self) -> bool {
+        self.cull_back_faces
+    }
+
+    /// Back faces are lit with the flipped normal.
+    pub fn two_sided(&self) -> bool {
+        self.two_sided
     }
 
     /// Ambient reflectance, RGBA.

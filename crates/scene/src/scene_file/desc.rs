@@ -269,6 +269,14 @@ struct RawMaterial {
     shininess: f64,
     #[serde(default)]
     specular_model: SpecularModel,
+    #[serde(default = "yes")]
+    cull_back_faces: bool,
+    #[serde(default)]
+    two_sided: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 fn black() -> Rgba {
@@ -285,7 +293,7 @@ impl TryFrom<RawMaterial> for MaterialDesc {
             m.shininess,
             m.specular_model,
         )
-        .map(Self)
+        .map(|material| Self(material.with_faces(m.cull_back_faces, m.two_sided)))
         .map_err(|e| format!("material: {e}"))
     }
 }
@@ -358,13 +366,15 @@ struct RawCamera {
     fov_y_degrees: f64,
     near: f64,
     far: f64,
+    #[serde(default)]
+    viewer: crate::Viewer,
 }
 
 impl TryFrom<RawCamera> for CameraDesc {
     type Error = String;
     fn try_from(c: RawCamera) -> Result<Self, String> {
         crate::Camera::perspective(c.fov_y_degrees.to_radians(), c.near, c.far, 1, 1)
-            .map(Self)
+            .map(|camera| Self(camera.with_viewer(c.viewer)))
             .map_err(|e| format!("camera: {e}"))
     }
 }
