@@ -10,6 +10,7 @@ mod procedural;
 mod propagate;
 mod sets;
 mod time;
+mod translucency;
 
 pub use animation::{AnimationClip, AnimationPlayer, Repeat};
 pub use eye_space::{
@@ -21,6 +22,7 @@ pub use procedural::{Bob, MotionError, Orbit, Spin, apply_procedural_motion};
 pub use propagate::{TransformTreeState, mark_dirty_trees, propagate_transforms, reparent_keeping_world};
 pub use sets::MotionSystems;
 pub use time::{SceneTime, TimeStep, advance_scene_time};
+pub use translucency::{Shell, ShellSide, TranslucentShells, is_translucent, sort_translucent_shells};
 
 /// The types most programs need.
 pub mod prelude {

@@ -5,9 +5,9 @@ use bevy_ecs::schedule::IntoScheduleConfigs;
 use glint_scene::{Camera, Transform};
 
 use crate::{
-    EyeLights, ModelViews, MotionSystems, SceneTime, TransformTreeState, ViewMatrices, advance_scene_time, animation,
-    apply_procedural_motion, collect_eye_lights, compute_model_views, compute_view_matrices, mark_dirty_trees,
-    propagate_transforms,
+    EyeLights, ModelViews, MotionSystems, SceneTime, TransformTreeState, TranslucentShells, ViewMatrices,
+    advance_scene_time, animation, apply_procedural_motion, collect_eye_lights, compute_model_views,
+    compute_view_matrices, mark_dirty_trees, propagate_transforms, sort_translucent_shells,
 };
 
 /// Adds the scene clock (`First`), animation and procedural motion, propagation and the per-camera eye-space
@@ -21,6 +21,7 @@ impl Plugin for MotionPlugin {
             .register_required_components::<Camera, ViewMatrices>()
             .register_required_components::<Camera, ModelViews>()
             .register_required_components::<Camera, EyeLights>()
+            .register_required_components::<Camera, TranslucentShells>()
             .configure_sets(
                 PostUpdate,
                 (
@@ -46,7 +47,11 @@ impl Plugin for MotionPlugin {
             )
             .add_systems(
                 PostUpdate,
-                (compute_view_matrices, (compute_model_views, collect_eye_lights))
+                (
+                    compute_view_matrices,
+                    (compute_model_views, collect_eye_lights),
+                    sort_translucent_shells,
+                )
                     .chain()
                     .in_set(MotionSystems::EyeSpace),
             );

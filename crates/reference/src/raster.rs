@@ -95,16 +95,31 @@ pub(crate) fn fill_triangle(
     id: TriangleId,
     mut shade: impl FnMut([f64; 3]) -> DVec4,
 ) -> usize {
-    fill_triangle_faces(image, vertices, front, true, id, |weights, _| shade(weights))
+    fill_triangle_faces(image, vertices, front, Sides::Front, false, id, |weights, _| {
+        shade(weights)
+    })
 }
 
-/// [`fill_triangle`] with back faces drawn too unless `cull_back`; `shade` is told whether the triangle is
-/// front-facing (as WGSL's `front_facing`).
+/// Which faces a draw keeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Sides {
+    /// Front faces only (back faces culled).
+    Front,
+    /// Back faces only (front faces culled): the far side of a translucent object.
+    Back,
+    /// Both.
+    Both,
+}
+
+/// [`fill_triangle`] keeping the faces `sides` says; `shade` is told whether the triangle is front-facing (as
+/// WGSL's `front_facing`). With `blend`, the fragment is composited over the stored colour (colour = src·α +
+/// dst·(1 − α), alpha = α + dst·(1 − α)) and the depth is tested but not written, as in the translucent passes.
 pub(crate) fn fill_triangle_faces(
     image: &mut ReferenceImage,
     vertices: &[ScreenVertex; 3],
     front: FrontFace,
-    cull_back: bool,
+    sides: Sides,
+    blend: bool,
     id: TriangleId,
     mut shade: impl FnMut([f64; 3], bool) -> DVec4,
 ) -> usize {
@@ -115,7 +130,12 @@ pub(crate) fn fill_triangle_faces(
         FrontFace::CounterClockwise => signed_area < 0.0,
         FrontFace::Clockwise => signed_area > 0.0,
     };
-    if (cull_back && !front_facing)
+    let kept = match sides {
+        Sides::Front => front_facing,
+        Sides::Back => !front_facing,
+        Sides::Both => true,
+    };
+    if !kept
         || signed_area == 0.0
         || !signed_area.is_finite()
         || vertices.iter().any(|v| v.inv_w.is_nan() || v.inv_w <= 0.0)
@@ -155,8 +175,15 @@ pub(crate) fn fill_triangle_faces(
             for k in 0..3 {
                 weights[order[k]] = q[k] / sum;
             }
-            image.colour[i] = clamp_colour(shade(weights, front_facing));
-            image.depth[i] = depth;
+            let src = clamp_colour(shade(weights, front_facing));
+            if blend {
+                let dst = image.colour[i];
+                let a = src.w;
+                image.colour[i] = (src * a + dst * (1.0 - a)).truncate().extend(a + dst.w * (1.0 - a));
+            } else {
+                image.colour[i] = src;
+                image.depth[i] = depth;
+            }
             image.object[i] = Some(id.object);
             image.triangle[i] = id.triangle;
             written += 1;

@@ -3,12 +3,12 @@
 
 use bevy_ecs::{component::Component, entity::Entity, world::World};
 use glam::DMat4;
-use glint_motion::{EyeLights, ModelViews, ObjectView, ViewMatrices};
+use glint_motion::{EyeLights, ModelViews, ObjectView, ShellSide, TranslucentShells, ViewMatrices, is_translucent};
 use glint_scene::mesh::normals::face_normal;
 use glint_scene::{Camera, EyeLight, GlobalAmbient, Material, Mesh, MeshHandle, Meshes, ShadingMode};
 
 use crate::clip::{ClipVertex, clip_triangle};
-use crate::raster::{FrontFace, ScreenVertex, TriangleId, fill_triangle_faces};
+use crate::raster::{FrontFace, ScreenVertex, Sides, TriangleId, fill_triangle_faces};
 use crate::shading::ObjectShading;
 use crate::{ReferenceError, ReferenceImage};
 
@@ -36,7 +36,12 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
         settings.encoding(),
         settings.background(),
     );
-    for (index, view) in objects.iter().enumerate() {
+    // Opaque objects in ModelViews order, then the translucent shells farthest first, blended (as the GPU does).
+    let shells = world
+        .get::<TranslucentShells>(camera)
+        .map(|s| s.0.as_slice())
+        .unwrap_or_default();
+    let mut pass = |index: usize, view: &ObjectView, draw: Option<ShellSide>| -> Result<(), ReferenceError> {
         let handle = *component::<MeshHandle>(world, view.entity)?;
         let mesh = meshes.get(handle).ok_or(ReferenceError::MissingMesh {
             entity: view.entity,
@@ -49,8 +54,26 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
             global_ambient,
             viewer: settings.viewer(),
         };
+        let opaque = !is_translucent(shading.material);
+        let (sides, blend) = match draw {
+            None if !opaque => return Ok(()),
+            None if shading.material.cull_back_faces() => (Sides::Front, false),
+            None => (Sides::Both, false),
+            Some(_) if opaque => return Ok(()),
+            Some(ShellSide::Back) => (Sides::Back, true),
+            Some(ShellSide::Front) => (Sides::Front, true),
+        };
         let index = u32::try_from(index).unwrap_or(u32::MAX);
-        draw_object(&mut image, &projection, view, index, mesh, &shading);
+        draw_object(&mut image, &projection, view, index, mesh, &shading, sides, blend);
+        Ok(())
+    };
+    for (index, view) in objects.iter().enumerate() {
+        pass(index, view, None)?;
+    }
+    for shell in shells {
+        if let Some(index) = objects.iter().position(|v| v.entity == shell.entity) {
+            pass(index, &objects[index], Some(shell.side))?;
+        }
     }
     Ok(image)
 }
@@ -101,6 +124,7 @@ fn component<T: Component>(world: &World, entity: Entity) -> Result<&T, Referenc
 
 /// Rasterises one object's mesh: the vertex stage once per mesh vertex, then per triangle clipping, culling,
 /// coverage, depth test and shading.
+#[allow(clippy::too_many_arguments)]
 fn draw_object(
     image: &mut ReferenceImage,
     projection: &DMat4,
@@ -108,6 +132,8 @@ fn draw_object(
     object: u32,
     mesh: &Mesh,
     shading: &ObjectShading,
+    sides: Sides,
+    blend: bool,
 ) {
     let vertices: Vec<ClipVertex> = mesh
         .positions()
@@ -149,8 +175,7 @@ fn draw_object(
         };
         for fan in polygon.fan() {
             let screen = fan.map(|v| ScreenVertex::from_clip(v.clip, width, height));
-            let cull_back = shading.material.cull_back_faces();
-            fill_triangle_faces(image, &screen, front, cull_back, id, |weights, front_facing| {
+            fill_triangle_faces(image, &screen, front, sides, blend, id, |weights, front_facing| {
                 shading.fragment_colour(&fan, weights, front_facing, &mut flat)
             });
         }

@@ -2,7 +2,10 @@
 //! the flat, Gouraud and Phong pipelines. It only reads the ECS.
 
 mod context;
+mod draw_plan;
 mod error;
+mod frame_stats;
+mod gpu_buffers;
 pub mod gpu_types;
 mod mesh_store;
 mod pipelines;
@@ -13,6 +16,7 @@ mod target;
 
 pub use context::{AdapterPreference, GpuContext};
 pub use error::RenderError;
+pub use frame_stats::FrameStats;
 pub use plugin::{GpuFrame, GpuRenderer, RenderPlugin, RenderUnavailable, render_gpu_frames};
 pub use renderer::Renderer;
 

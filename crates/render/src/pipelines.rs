@@ -9,6 +9,17 @@ use crate::{RenderError, shader};
 /// The depth buffer's format.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
+/// Which pass of the frame a pipeline draws in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Pass {
+    /// Opaque objects: depth test and write, no blending, back faces culled as the material says.
+    Opaque,
+    /// A translucent object's back faces: blended over what is behind, depth tested, not written.
+    TranslucentBack,
+    /// A translucent object's front faces, after its back faces.
+    TranslucentFront,
+}
+
 /// Which pipeline draws a batch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct PipelineKey {
@@ -16,8 +27,10 @@ pub struct PipelineKey {
     pub mode: ShadingMode,
     /// Front faces wind clockwise (the object's model-view mirrors).
     pub mirrored: bool,
-    /// Back faces are culled (the material's choice).
+    /// Back faces are culled (the material's choice; opaque pass only).
     pub cull_back_faces: bool,
+    /// The pass.
+    pub pass: Pass,
 }
 
 /// Layouts and pipelines for one colour format.
@@ -147,12 +160,16 @@ impl Pipelines {
                 } else {
                     wgpu::FrontFace::Ccw
                 },
-                cull_mode: key.cull_back_faces.then_some(wgpu::Face::Back),
+                cull_mode: match key.pass {
+                    Pass::Opaque => key.cull_back_faces.then_some(wgpu::Face::Back),
+                    Pass::TranslucentBack => Some(wgpu::Face::Front),
+                    Pass::TranslucentFront => Some(wgpu::Face::Back),
+                },
                 ..Default::default()
             },
             depth_stencil: Some(wgpu::DepthStencilState {
                 format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
+                depth_write_enabled: Some(key.pass == Pass::Opaque),
                 depth_compare: Some(wgpu::CompareFunction::Less),
                 stencil: Default::default(),
                 bias: Default::default(),
@@ -164,7 +181,19 @@ impl Pipelines {
                 compilation_options: Default::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format,
-                    blend: None,
+                    // Translucent: colour = src·α + dst·(1 − α); alpha composites "over".
+                    blend: (key.pass != Pass::Opaque).then_some(wgpu::BlendState {
+                        color: wgpu::BlendComponent {
+                            src_factor: wgpu::BlendFactor::SrcAlpha,
+                            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                            operation: wgpu::BlendOperation::Add,
+                        },
+                        alpha: wgpu::BlendComponent {
+                            src_factor: wgpu::BlendFactor::One,
+                            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                            operation: wgpu::BlendOperation::Add,
+                        },
+                    }),
                     write_mask: wgpu::ColorWrites::ALL,
                 })],
             }),

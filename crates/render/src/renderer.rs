@@ -1,47 +1,36 @@
 //! The renderer: reads a camera's derived state from the ECS, uploads what the frame needs and draws it.
 
-use bevy_ecs::{entity::Entity, world::World};
-use glint_motion::{EyeLights, ModelViews, ViewMatrices};
-use glint_scene::{Camera, GlobalAmbient, Material, MeshHandle, Meshes, ShadingMode};
-use image::RgbaImage;
-use wgpu::util::DeviceExt;
+use std::time::Instant;
 
-use crate::gpu_types::{FrameUniform, LightData, ObjectData};
+use bevy_ecs::{entity::Entity, world::World};
+use glint_motion::{EyeLights, ModelViews, TranslucentShells, ViewMatrices};
+use glint_scene::{Camera, GlobalAmbient, Meshes, ShadingMode};
+use image::RgbaImage;
+
+use crate::draw_plan::DrawPlan;
+use crate::frame_stats::FrameStats;
+use crate::gpu_buffers::FrameBindings;
+use crate::gpu_types::{FrameUniform, LightData};
 use crate::mesh_store::MeshStore;
-use crate::pipelines::{PipelineKey, Pipelines};
+use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::{AdapterPreference, GpuContext, RenderError};
 
-/// A run of objects drawn with one pipeline and one mesh: instances `first..first + count` of the object buffer.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Batch {
-    key: PipelineKey,
-    mesh: MeshHandle,
-    first: u32,
-    count: u32,
-}
-
-/// Renders cameras of a world to images. Owns the GPU context, pipelines, uploaded meshes and the target.
+/// Renders cameras of a world to images. Owns the GPU context, pipelines, uploaded meshes, the frame's buffers and
+/// the target, all kept from frame to frame.
 pub struct Renderer {
     context: GpuContext,
     pipelines: Pipelines,
     meshes: MeshStore,
+    bindings: FrameBindings,
     target: Option<ImageTarget>,
+    stats: FrameStats,
 }
 
 impl std::fmt::Debug for Renderer {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "Renderer({:?})", self.context)
     }
-}
-
-fn storage_buffer(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buffer {
-    let contents: &[u8] = if bytes.is_empty() { &[0; 256] } else { bytes };
-    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some(label),
-        contents,
-        usage: wgpu::BufferUsages::STORAGE,
-    })
 }
 
 impl Renderer {
@@ -53,11 +42,14 @@ impl Renderer {
     /// A renderer on an existing device.
     pub fn with_context(context: GpuContext) -> Result<Self, RenderError> {
         let pipelines = Pipelines::new(&context.device)?;
+        let bindings = FrameBindings::new(&context.device);
         Ok(Self {
             context,
             pipelines,
             meshes: MeshStore::default(),
+            bindings,
             target: None,
+            stats: FrameStats::default(),
         })
     }
 
@@ -66,9 +58,15 @@ impl Renderer {
         &self.context
     }
 
+    /// What the last frame cost.
+    pub fn last_stats(&self) -> FrameStats {
+        self.stats
+    }
+
     /// Renders what `camera` sees, from the state the motion systems derived (run the app's systems first),
-    /// and reads the image back.
+    /// and reads the image back: opaque objects first, then translucent ones back to front, blended.
     pub fn render(&mut self, world: &World, camera: Entity) -> Result<RgbaImage, RenderError> {
+        let start = Instant::now();
         let missing = |missing| RenderError::NotACamera {
             entity: camera,
             missing,
@@ -78,8 +76,6 @@ impl Renderer {
         let views = world.get::<ModelViews>(camera).ok_or(missing("ModelViews"))?;
         let lights = world.get::<EyeLights>(camera).ok_or(missing("EyeLights"))?;
         let ambient = world.get_resource::<GlobalAmbient>().copied().unwrap_or_default();
-        let meshes = world.get_resource::<Meshes>();
-        self.meshes.use_world(world.id());
         // NaN or infinity in a transform stops here, at the GPU's boundary, instead of becoming pixels.
         if !(matrices.view.is_finite() && matrices.projection.is_finite()) {
             return Err(RenderError::NonFinite {
@@ -97,70 +93,27 @@ impl Renderer {
                 what: "an eye-space light's position or direction",
             });
         }
-
-        // Objects sorted by pipeline and mesh, so that each run of equal keys is one instanced draw.
-        let mut objects = Vec::with_capacity(views.views().len());
-        for view in views.views() {
-            let drawable = |reason| RenderError::Drawable {
-                entity: view.entity,
-                reason,
-            };
-            if !(view.model_view.is_finite() && view.normal_matrix.is_finite()) {
-                return Err(RenderError::NonFinite {
-                    entity: view.entity,
-                    what: "the model-view",
-                });
-            }
-            let handle = *world.get::<MeshHandle>(view.entity).ok_or(drawable("no MeshHandle"))?;
-            let material = world.get::<Material>(view.entity).ok_or(drawable("no Material"))?;
-            let mode = *world
-                .get::<ShadingMode>(view.entity)
-                .ok_or(drawable("no ShadingMode"))?;
-            let mesh = meshes
-                .and_then(|m| m.get(handle))
-                .ok_or(drawable("its mesh is not in the Meshes store"))?;
-            self.meshes
-                .ensure(&self.context.device, &self.pipelines.mesh_layout, handle, mesh);
-            let key = PipelineKey {
-                mode,
-                mirrored: view.mirrored,
-                cull_back_faces: material.cull_back_faces(),
-            };
-            objects.push((key, handle, ObjectData::new(view, material)));
-        }
-        objects.sort_by_key(|(key, mesh, _)| (*key, *mesh));
-        let batches = batches(objects.iter().map(|(k, m, _)| (*k, *m)));
-        let object_data: Vec<ObjectData> = objects.iter().map(|(_, _, d)| *d).collect();
+        let plan = DrawPlan::new(world, views, world.get::<TranslucentShells>(camera))?;
         let light_data: Vec<LightData> = lights.0.iter().map(LightData::from).collect();
+        let frame = FrameUniform::new(matrices.projection, ambient.0, light_data.len() as u32, cam.viewer());
+        let extracted = Instant::now();
 
         let device = &self.context.device;
-        let frame = FrameUniform::new(matrices.projection, ambient.0, light_data.len() as u32, cam.viewer());
-        let frame_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("glint frame"),
-            contents: bytemuck::bytes_of(&frame),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let light_buffer = storage_buffer(device, "glint lights", bytemuck::cast_slice(&light_data));
-        let object_buffer = storage_buffer(device, "glint objects", bytemuck::cast_slice(&object_data));
-        let frame_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("glint frame"),
-            layout: &self.pipelines.frame_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: frame_buffer.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: light_buffer.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: object_buffer.as_entire_binding(),
-                },
-            ],
-        });
-
+        self.meshes.use_world(world.id());
+        if let Some(store) = world.get_resource::<Meshes>() {
+            for &handle in &plan.meshes {
+                let mesh = store.get(handle).expect("the plan checked every mesh");
+                self.meshes.ensure(device, &self.pipelines.mesh_layout, handle, mesh);
+            }
+        }
+        let group = self.bindings.upload(
+            device,
+            &self.context.queue,
+            &self.pipelines.frame_layout,
+            bytemuck::bytes_of(&frame),
+            bytemuck::cast_slice(&light_data),
+            bytemuck::cast_slice(&plan.objects),
+        );
         let format = colour_format(cam.encoding());
         let (width, height) = (cam.width(), cam.height());
         if !self
@@ -170,16 +123,18 @@ impl Renderer {
         {
             self.target = Some(ImageTarget::new(device, width, height, format));
         }
-        for batch in &batches {
-            self.pipelines.get(device, batch.key, format)?;
+        for draw in &plan.draws {
+            self.pipelines.get(device, draw.key, format)?;
         }
+        let uploaded = Instant::now();
+
         let target = self.target.as_ref().expect("target was just created");
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("glint") });
         {
             let bg = cam.background();
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("glint opaque"),
+                label: Some("glint frame"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                     view: &target.colour_view,
                     depth_slice: None,
@@ -206,17 +161,23 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            pass.set_bind_group(0, &frame_group, &[]);
-            for batch in &batches {
-                let pipeline = self.pipelines.get(device, batch.key, format)?;
+            pass.set_bind_group(0, group, &[]);
+            // Opaque draws come first in the plan, translucent shells after them, farthest first.
+            debug_assert!(
+                plan.draws
+                    .windows(2)
+                    .all(|w| w[0].key.pass == Pass::Opaque || w[1].key.pass != Pass::Opaque)
+            );
+            for draw in &plan.draws {
+                let pipeline = self.pipelines.get(device, draw.key, format)?;
                 let mesh = self
                     .meshes
-                    .get(batch.mesh)
-                    .expect("every batch's mesh was uploaded above");
-                let instances = batch.first..batch.first + batch.count;
+                    .get(draw.mesh)
+                    .expect("every mesh of the plan was uploaded above");
+                let instances = draw.first..draw.first + draw.count;
                 pass.set_pipeline(pipeline);
                 pass.set_bind_group(1, &mesh.bind_group, &[]);
-                if batch.key.mode == ShadingMode::Flat {
+                if draw.key.mode == ShadingMode::Flat {
                     pass.draw(0..mesh.index_count, instances);
                 } else {
                     pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
@@ -232,23 +193,17 @@ impl Renderer {
                 reason: e.to_string(),
             });
         }
-        target.read(device, submission)
+        let submitted = Instant::now();
+        let image = target.read(device, submission)?;
+        self.stats = FrameStats {
+            extract: extracted - start,
+            upload: uploaded - extracted,
+            encode: submitted - uploaded,
+            gpu_and_readback: submitted.elapsed(),
+            objects: plan.objects.len(),
+            draws: plan.draws.len(),
+            lights: light_data.len(),
+        };
+        Ok(image)
     }
-}
-
-/// Runs of equal (pipeline, mesh) in a sorted sequence.
-fn batches(keys: impl Iterator<Item = (PipelineKey, MeshHandle)>) -> Vec<Batch> {
-    let mut out: Vec<Batch> = Vec::new();
-    for (i, (key, mesh)) in keys.enumerate() {
-        match out.last_mut() {
-            Some(b) if b.key == key && b.mesh == mesh => b.count += 1,
-            _ => out.push(Batch {
-                key,
-                mesh,
-                first: i as u32,
-                count: 1,
-            }),
-        }
-    }
-    out
 }

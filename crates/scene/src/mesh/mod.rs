@@ -141,6 +141,21 @@ impl Mesh {
         self.indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]])
     }
 
+    /// A sphere containing every vertex: the centre of the bounding box and the largest distance from it (zero
+    /// radius for an empty mesh).
+    pub fn bounding_sphere(&self) -> (Vec3, f32) {
+        let Some(first) = self.positions.first() else {
+            return (Vec3::ZERO, 0.0);
+        };
+        let (lo, hi) = self
+            .positions
+            .iter()
+            .fold((*first, *first), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let centre = (lo + hi) * 0.5;
+        let radius = self.positions.iter().map(|p| p.distance(centre)).fold(0.0, f32::max);
+        (centre, radius)
+    }
+
     /// Number of triangles.
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3

@@ -1,0 +1,29 @@
+//! What the last frame cost.
+
+use std::time::Duration;
+
+/// Timings of the last rendered frame, measured side by side (wall-clock; the GPU part includes the read-back).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct FrameStats {
+    /// CPU: reading the camera's derived state and building the draw plan (object records, batches, order).
+    pub extract: Duration,
+    /// CPU: uploading meshes not yet on the GPU, object records, lights and the frame uniform.
+    pub upload: Duration,
+    /// CPU: recording and submitting the command buffer.
+    pub encode: Duration,
+    /// Wall time from submission until the image was read back (the GPU's work plus the copy).
+    pub gpu_and_readback: Duration,
+    /// Objects drawn.
+    pub objects: usize,
+    /// Draw calls issued.
+    pub draws: usize,
+    /// Lights evaluated.
+    pub lights: usize,
+}
+
+impl FrameStats {
+    /// The CPU's part of the frame: extract + upload + encode.
+    pub fn cpu(&self) -> Duration {
+        self.extract + self.upload + self.encode
+    }
+}

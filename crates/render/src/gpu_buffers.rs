@@ -1,0 +1,104 @@
+//! Buffers kept from frame to frame: rewritten in place, reallocated only when they must grow.
+
+/// A storage or uniform buffer that grows by doubling.
+pub struct GrowBuffer {
+    label: &'static str,
+    usage: wgpu::BufferUsages,
+    buffer: wgpu::Buffer,
+}
+
+impl GrowBuffer {
+    /// An empty buffer of 256 bytes.
+    pub fn new(device: &wgpu::Device, label: &'static str, usage: wgpu::BufferUsages) -> Self {
+        let usage = usage | wgpu::BufferUsages::COPY_DST;
+        Self {
+            label,
+            usage,
+            buffer: Self::allocate(device, label, usage, 256),
+        }
+    }
+
+    fn allocate(device: &wgpu::Device, label: &str, usage: wgpu::BufferUsages, size: u64) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage,
+            mapped_at_creation: false,
+        })
+    }
+
+    /// Writes `bytes` at the start, reallocating (and returning true) when they do not fit.
+    pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) -> bool {
+        let needed = (bytes.len() as u64).max(16).next_multiple_of(16);
+        let grown = needed > self.buffer.size();
+        if grown {
+            let size = needed.next_power_of_two().max(256);
+            self.buffer = Self::allocate(device, self.label, self.usage, size);
+        }
+        if !bytes.is_empty() {
+            queue.write_buffer(&self.buffer, 0, bytes);
+        }
+        grown
+    }
+
+    /// The buffer.
+    pub fn buffer(&self) -> &wgpu::Buffer {
+        &self.buffer
+    }
+}
+
+/// Group 0 of every pipeline: the frame uniform, the lights and the object records, and their bind group.
+pub struct FrameBindings {
+    frame: GrowBuffer,
+    lights: GrowBuffer,
+    objects: GrowBuffer,
+    group: Option<wgpu::BindGroup>,
+}
+
+impl FrameBindings {
+    /// Empty buffers; the bind group is made on the first upload.
+    pub fn new(device: &wgpu::Device) -> Self {
+        Self {
+            frame: GrowBuffer::new(device, "glint frame", wgpu::BufferUsages::UNIFORM),
+            lights: GrowBuffer::new(device, "glint lights", wgpu::BufferUsages::STORAGE),
+            objects: GrowBuffer::new(device, "glint objects", wgpu::BufferUsages::STORAGE),
+            group: None,
+        }
+    }
+
+    /// Uploads the frame's data, rebuilding the bind group when a buffer was reallocated; returns the group.
+    pub fn upload(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        layout: &wgpu::BindGroupLayout,
+        frame: &[u8],
+        lights: &[u8],
+        objects: &[u8],
+    ) -> &wgpu::BindGroup {
+        let grown = self.frame.write(device, queue, frame)
+            | self.lights.write(device, queue, lights)
+            | self.objects.write(device, queue, objects);
+        if grown || self.group.is_none() {
+            self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("glint frame"),
+                layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: self.frame.buffer().as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: self.lights.buffer().as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: self.objects.buffer().as_entire_binding(),
+                    },
+                ],
+            }));
+        }
+        self.group.as_ref().expect("made above")
+    }
+}
