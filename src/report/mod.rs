@@ -1,5 +1,5 @@
 //! `glint report`: speed against error. For a shiny sphere and a torus under 1, 8 and 64 point or directional
-//! lights, every shading mode × tessellation × specular model is timed on the GPU and compared with the exact
+//! lights, every shading mode × tessellation × specular model (Phong, Blinn-Phong, Blinn-Phong matched) is timed on the GPU and compared with the exact
 //! reference; the results go to `speed_vs_error.md` (tables and findings), `.csv` and `.png` (the plot).
 
 mod analysis;
@@ -68,7 +68,11 @@ impl Plan {
         for shape in [Shape::Sphere, Shape::Torus] {
             for lights in [1, 8, 64] {
                 for kind in [LightKind::Point, LightKind::Directional] {
-                    for specular in [SpecularModel::Phong, SpecularModel::BlinnPhong] {
+                    for specular in [
+                        SpecularModel::Phong,
+                        SpecularModel::BlinnPhong,
+                        SpecularModel::BlinnPhongMatched,
+                    ] {
                         groups.push(group(shape, lights, kind, specular));
                     }
                 }
@@ -130,6 +134,8 @@ pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
             measurements.push(measure(&mut renderer, config, plan.size, plan.timing, &exact)?);
             progress.inc(1);
         }
+        // Where no terminal shows the bar (CI, a log file), RUST_LOG=info still shows the progress.
+        tracing::info!("{}/{} measured: {group}", measurements.len(), total);
     }
     progress.finish_and_clear();
 

@@ -96,6 +96,7 @@ impl Group {
         match self.specular {
             SpecularModel::Phong => "Phong",
             SpecularModel::BlinnPhong => "Blinn-Phong",
+            SpecularModel::BlinnPhongMatched => "Blinn-Phong matched",
         }
     }
 }
@@ -129,7 +130,7 @@ pub struct Config {
 fn material(specular: SpecularModel) -> anyhow::Result<Material> {
     // Blinn-Phong's lobe is about four times wider at the same exponent; 4× keeps the highlights comparable.
     let shininess = match specular {
-        SpecularModel::Phong => 60.0,
+        SpecularModel::Phong | SpecularModel::BlinnPhongMatched => 60.0,
         SpecularModel::BlinnPhong => 240.0,
     };
     Ok(Material::new(
