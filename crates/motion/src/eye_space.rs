@@ -4,7 +4,7 @@ use std::collections::HashMap;
 
 use bevy_ecs::prelude::*;
 use glam::{DAffine3, DMat3, DMat4};
-use glint_scene::{Camera, EyeLight, GlobalTransform, Light, MeshHandle};
+use glint_scene::{Camera, EyeLight, GlobalTransform, Light, Material, MeshHandle, ShadingMode};
 
 /// A camera's view (world → eye, the inverse of its world transform) and projection (eye → clip), both f64.
 #[derive(Component, Debug, Clone, Copy, PartialEq, Default)]
@@ -30,13 +30,19 @@ pub struct ObjectView {
 }
 
 /// Every drawable's [`ObjectView`] for this camera, kept up to date incrementally: an entry is recomputed only
-/// when its object's world transform or the camera's view changed.
+/// when its object's world transform, material, shading mode or mesh, or the camera's view changed.
+///
+/// Two counters let renderers reuse what they uploaded: [`Self::generation`] moves whenever any entry changed,
+/// [`Self::layout_generation`] only when entries were added, removed or all rebuilt (the camera moved).
 #[derive(Component, Debug, Clone, Default)]
 pub struct ModelViews {
     views: Vec<ObjectView>,
     slots: HashMap<Entity, usize>,
     /// Indices into `views` written by the last update (all of them after a rebuild).
     changed: Vec<usize>,
+    generation: u64,
+    layout_generation: u64,
+    layout_changed: bool,
 }
 
 impl ModelViews {
@@ -55,6 +61,17 @@ impl ModelViews {
         &self.changed
     }
 
+    /// Moves on every update that changed, added or removed an entry.
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// Moves on every update that added or removed entries or rebuilt them all; between two equal values the
+    /// entries are the same drawables, and only [`Self::changed`] ones changed in each update.
+    pub fn layout_generation(&self) -> u64 {
+        self.layout_generation
+    }
+
     fn upsert(&mut self, view: ObjectView) {
         let slot = match self.slots.get(&view.entity) {
             Some(&slot) => {
@@ -64,6 +81,7 @@ impl ModelViews {
             None => {
                 self.slots.insert(view.entity, self.views.len());
                 self.views.push(view);
+                self.layout_changed = true;
                 self.views.len() - 1
             }
         };
@@ -72,6 +90,7 @@ impl ModelViews {
 
     fn remove(&mut self, entity: Entity) {
         let Some(slot) = self.slots.remove(&entity) else { return };
+        self.layout_changed = true;
         self.views.swap_remove(slot);
         if let Some(moved) = self.views.get(slot) {
             self.slots.insert(moved.entity, slot);
@@ -128,36 +147,55 @@ pub fn compute_view_matrices(mut cameras: Query<(&Camera, &GlobalTransform, &mut
 }
 
 /// Updates each camera's [`ModelViews`]: `V · G` per drawable in f64, its normal matrix and mirror flag. All
-/// entries are recomputed when the camera's view changed; otherwise only those of drawables whose world transform
-/// changed, were added, or were removed.
+/// entries are recomputed when the camera's view changed; otherwise only those of drawables whose world transform,
+/// mesh, material or shading mode changed, or that were added or removed.
 ///
 /// Reads `ViewMatrices`, drawables' `GlobalTransform`, removed `MeshHandle`s; writes `ModelViews`. Set:
 /// `EyeSpace`, after [`compute_view_matrices`].
 pub fn compute_model_views(
     mut cameras: Query<(Ref<ViewMatrices>, &mut ModelViews)>,
     all: Query<(Entity, &GlobalTransform), With<MeshHandle>>,
-    moved: Query<(Entity, &GlobalTransform), (With<MeshHandle>, Or<(Changed<GlobalTransform>, Added<MeshHandle>)>)>,
+    moved: Query<
+        (Entity, &GlobalTransform),
+        (
+            With<MeshHandle>,
+            Or<(
+                Changed<GlobalTransform>,
+                Changed<MeshHandle>,
+                Changed<Material>,
+                Changed<ShadingMode>,
+            )>,
+        ),
+    >,
     mut removed: RemovedComponents<MeshHandle>,
 ) {
     let removed: Vec<Entity> = removed.read().collect();
     for (matrices, mut views) in &mut cameras {
         let views = views.as_mut();
         views.changed.clear();
+        views.layout_changed = false;
         if matrices.is_changed() {
             views.views.clear();
             views.slots.clear();
+            views.layout_changed = true;
             for (entity, global) in &all {
                 views.upsert(object_view(&matrices.view, entity, global));
             }
-            continue;
-        }
-        for &entity in &removed {
-            if !all.contains(entity) {
-                views.remove(entity);
+        } else {
+            for &entity in &removed {
+                if !all.contains(entity) {
+                    views.remove(entity);
+                }
+            }
+            for (entity, global) in &moved {
+                views.upsert(object_view(&matrices.view, entity, global));
             }
         }
-        for (entity, global) in &moved {
-            views.upsert(object_view(&matrices.view, entity, global));
+        if views.layout_changed {
+            views.layout_generation += 1;
+        }
+        if views.layout_changed || !views.changed.is_empty() {
+            views.generation += 1;
         }
     }
 }

@@ -1,6 +1,8 @@
 //! What one frame draws, read from a camera's derived state: the object records in upload order and the draws —
 //! opaque runs of (pipeline, mesh) as instanced draws, then the translucent shells back to front.
 
+use std::collections::HashMap;
+
 use bevy_ecs::{entity::Entity, world::World};
 use glint_motion::{ModelViews, ShellSide, TranslucentShells, is_translucent};
 use glint_scene::{Material, MeshHandle, Meshes, ShadingMode};
@@ -22,6 +24,17 @@ pub struct Draw {
     pub count: u32,
 }
 
+/// What decides where an object's record goes and which draw uses it: a change here needs a new plan.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Placement {
+    slot: u32,
+    /// The opaque pipeline, or `None` for a translucent object.
+    key: Option<PipelineKey>,
+    mesh: MeshHandle,
+    mirrored: bool,
+    mode: ShadingMode,
+}
+
 /// The object records and the draws of one frame.
 #[derive(Debug, Default)]
 pub struct DrawPlan {
@@ -31,10 +44,28 @@ pub struct DrawPlan {
     pub draws: Vec<Draw>,
     /// Meshes the frame uses.
     pub meshes: Vec<MeshHandle>,
+    placements: HashMap<Entity, Placement>,
+    /// Number of opaque draws at the start of `draws`.
+    opaque_draws: usize,
+}
+
+fn placement(d: &Drawable, mirrored: bool, slot: u32) -> Placement {
+    let key = (!is_translucent(d.material)).then_some(PipelineKey {
+        mode: d.mode,
+        mirrored,
+        cull_back_faces: d.material.cull_back_faces(),
+        pass: Pass::Opaque,
+    });
+    Placement {
+        slot,
+        key,
+        mesh: d.mesh,
+        mirrored,
+        mode: d.mode,
+    }
 }
 
 struct Drawable<'w> {
-    entity: Entity,
     mesh: MeshHandle,
     material: &'w Material,
     mode: ShadingMode,
@@ -48,16 +79,11 @@ fn drawable<'w>(world: &'w World, entity: Entity, meshes: Option<&Meshes>) -> Re
     meshes
         .and_then(|m| m.get(mesh))
         .ok_or(error("its mesh is not in the Meshes store"))?;
-    Ok(Drawable {
-        entity,
-        mesh,
-        material,
-        mode,
-    })
+    Ok(Drawable { mesh, material, mode })
 }
 
 impl DrawPlan {
-    /// The plan for `camera`, whose `ModelViews` (and `TranslucentShells`, if any) are current. Fails on a
+    /// The plan for a camera whose `ModelViews` (and `TranslucentShells`, if any) are current. Fails on a
     /// drawable without its components or mesh, or with a non-finite model-view.
     pub fn new(world: &World, views: &ModelViews, shells: Option<&TranslucentShells>) -> Result<Self, RenderError> {
         let meshes = world.get_resource::<Meshes>();
@@ -72,60 +98,98 @@ impl DrawPlan {
             }
             let d = drawable(world, view.entity, meshes)?;
             let record = ObjectData::new(view, d.material);
-            if is_translucent(d.material) {
-                translucent.push((d, record, view.mirrored));
+            let place = placement(&d, view.mirrored, 0);
+            if place.key.is_some() {
+                opaque.push((view.entity, place, record));
             } else {
-                let key = PipelineKey {
-                    mode: d.mode,
-                    mirrored: view.mirrored,
-                    cull_back_faces: d.material.cull_back_faces(),
-                    pass: Pass::Opaque,
-                };
-                opaque.push((key, d.mesh, record));
+                translucent.push((view.entity, place, record));
             }
         }
-        opaque.sort_by_key(|(key, mesh, _)| (*key, *mesh));
+        opaque.sort_by_key(|(_, p, _)| (p.key, p.mesh));
         let mut plan = Self::default();
-        for (key, mesh, record) in opaque {
-            let first = plan.objects.len() as u32;
+        for (entity, mut place, record) in opaque.into_iter().chain(translucent) {
+            place.slot = plan.objects.len() as u32;
             plan.objects.push(record);
+            plan.placements.insert(entity, place);
+            plan.meshes.push(place.mesh);
+            let Some(key) = place.key else { continue };
             match plan.draws.last_mut() {
-                Some(d) if d.key == key && d.mesh == mesh => d.count += 1,
+                Some(d) if d.key == key && d.mesh == place.mesh => d.count += 1,
                 _ => plan.draws.push(Draw {
                     key,
-                    mesh,
-                    first,
+                    mesh: place.mesh,
+                    first: place.slot,
                     count: 1,
                 }),
             }
         }
-        let base = plan.objects.len() as u32;
-        plan.objects.extend(translucent.iter().map(|(_, record, _)| *record));
+        plan.opaque_draws = plan.draws.len();
+        plan.meshes.sort();
+        plan.meshes.dedup();
+        plan.order_translucent(shells);
+        Ok(plan)
+    }
+
+    /// Rebuilds the translucent draws (after the opaque ones) in the order of `shells`.
+    fn order_translucent(&mut self, shells: Option<&TranslucentShells>) {
+        self.draws.truncate(self.opaque_draws);
         for shell in shells.map(|s| s.0.as_slice()).unwrap_or_default() {
-            let Some(k) = translucent.iter().position(|(d, _, _)| d.entity == shell.entity) else {
+            let Some(p) = self.placements.get(&shell.entity).filter(|p| p.key.is_none()) else {
                 continue;
             };
-            let (d, _, mirrored) = &translucent[k];
             let pass = match shell.side {
                 ShellSide::Back => Pass::TranslucentBack,
                 ShellSide::Front => Pass::TranslucentFront,
             };
             let key = PipelineKey {
-                mode: d.mode,
-                mirrored: *mirrored,
+                mode: p.mode,
+                mirrored: p.mirrored,
                 cull_back_faces: true,
                 pass,
             };
-            plan.draws.push(Draw {
+            self.draws.push(Draw {
                 key,
-                mesh: d.mesh,
-                first: base + k as u32,
+                mesh: p.mesh,
+                first: p.slot,
                 count: 1,
             });
         }
-        plan.meshes = plan.draws.iter().map(|d| d.mesh).collect();
-        plan.meshes.sort();
-        plan.meshes.dedup();
-        Ok(plan)
+    }
+
+    /// Brings the plan up to date with the entries of `views` listed in `changed`, in place: their records are
+    /// rewritten and the translucent order redone. Returns the slots rewritten, or `None` when a change moves an
+    /// object to another draw (another mesh, mode, winding, culling or translucency) or an entry is unknown: then
+    /// a new plan is needed.
+    pub fn update(
+        &mut self,
+        world: &World,
+        views: &ModelViews,
+        changed: &[usize],
+        shells: Option<&TranslucentShells>,
+    ) -> Result<Option<Vec<u32>>, RenderError> {
+        let meshes = world.get_resource::<Meshes>();
+        let mut slots = Vec::with_capacity(changed.len());
+        for &index in changed {
+            let Some(view) = views.views().get(index) else {
+                return Ok(None);
+            };
+            if !(view.model_view.is_finite() && view.normal_matrix.is_finite()) {
+                return Err(RenderError::NonFinite {
+                    entity: view.entity,
+                    what: "the model-view",
+                });
+            }
+            let d = drawable(world, view.entity, meshes)?;
+            let Some(old) = self.placements.get(&view.entity).copied() else {
+                return Ok(None);
+            };
+            if placement(&d, view.mirrored, old.slot) != old {
+                return Ok(None);
+            }
+            self.objects[old.slot as usize] = ObjectData::new(view, d.material);
+            slots.push(old.slot);
+        }
+        self.order_translucent(shells);
+        Ok(Some(slots))
     }
 }

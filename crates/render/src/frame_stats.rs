@@ -19,6 +19,9 @@ pub struct FrameStats {
     pub draws: usize,
     /// Lights evaluated.
     pub lights: usize,
+    /// Object records uploaded (all of them after a layout change, the changed ones otherwise, none when nothing
+    /// changed).
+    pub records_uploaded: usize,
 }
 
 impl FrameStats {

@@ -41,10 +41,30 @@ impl GrowBuffer {
         grown
     }
 
+    /// Writes `bytes` at byte `offset` of the existing buffer (the caller keeps it within what was written).
+    pub fn write_at(&self, queue: &wgpu::Queue, offset: u64, bytes: &[u8]) {
+        queue.write_buffer(&self.buffer, offset, bytes);
+    }
+
     /// The buffer.
     pub fn buffer(&self) -> &wgpu::Buffer {
         &self.buffer
     }
+}
+
+/// Which object records an upload writes.
+pub enum ObjectUpload<'a> {
+    /// All of them, from the start of the buffer.
+    All(&'a [u8]),
+    /// Records of `record_size` bytes at the given slots (the buffer already holds the others).
+    Slots {
+        /// Every record, of which only `slots` are written.
+        records: &'a [u8],
+        /// Size of one record.
+        record_size: usize,
+        /// Which records.
+        slots: &'a [u32],
+    },
 }
 
 /// Group 0 of every pipeline: the frame uniform, the lights and the object records, and their bind group.
@@ -74,11 +94,23 @@ impl FrameBindings {
         layout: &wgpu::BindGroupLayout,
         frame: &[u8],
         lights: &[u8],
-        objects: &[u8],
+        objects: ObjectUpload,
     ) -> &wgpu::BindGroup {
-        let grown = self.frame.write(device, queue, frame)
-            | self.lights.write(device, queue, lights)
-            | self.objects.write(device, queue, objects);
+        let mut grown = self.frame.write(device, queue, frame) | self.lights.write(device, queue, lights);
+        match objects {
+            ObjectUpload::All(bytes) => grown |= self.objects.write(device, queue, bytes),
+            ObjectUpload::Slots {
+                records,
+                record_size,
+                slots,
+            } => {
+                for &slot in slots {
+                    let start = slot as usize * record_size;
+                    self.objects
+                        .write_at(queue, start as u64, &records[start..start + record_size]);
+                }
+            }
+        }
         if grown || self.group.is_none() {
             self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("glint frame"),

@@ -2,19 +2,29 @@
 
 use std::time::Instant;
 
-use bevy_ecs::{entity::Entity, world::World};
+use bevy_ecs::{
+    entity::Entity,
+    world::{World, WorldId},
+};
 use glint_motion::{EyeLights, ModelViews, TranslucentShells, ViewMatrices};
 use glint_scene::{Camera, GlobalAmbient, Meshes, ShadingMode};
 use image::RgbaImage;
 
 use crate::draw_plan::DrawPlan;
 use crate::frame_stats::FrameStats;
-use crate::gpu_buffers::FrameBindings;
+use crate::gpu_buffers::{FrameBindings, ObjectUpload};
 use crate::gpu_types::{FrameUniform, LightData};
 use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::{AdapterPreference, GpuContext, RenderError};
+
+/// Which object records a frame uploads.
+enum Upload {
+    All,
+    Slots(Vec<u32>),
+    Nothing,
+}
 
 /// Renders cameras of a world to images. Owns the GPU context, pipelines, uploaded meshes, the frame's buffers and
 /// the target, all kept from frame to frame.
@@ -25,6 +35,17 @@ pub struct Renderer {
     bindings: FrameBindings,
     target: Option<ImageTarget>,
     stats: FrameStats,
+    /// The plan whose records the object buffer holds, and whose `ModelViews` state it reflects.
+    cached: Option<CachedPlan>,
+}
+
+/// A draw plan kept between frames, valid for one camera of one world.
+struct CachedPlan {
+    world: WorldId,
+    camera: Entity,
+    generation: u64,
+    layout_generation: u64,
+    plan: DrawPlan,
 }
 
 impl std::fmt::Debug for Renderer {
@@ -50,6 +71,7 @@ impl Renderer {
             bindings,
             target: None,
             stats: FrameStats::default(),
+            cached: None,
         })
     }
 
@@ -93,7 +115,22 @@ impl Renderer {
                 what: "an eye-space light's position or direction",
             });
         }
-        let plan = DrawPlan::new(world, views, world.get::<TranslucentShells>(camera))?;
+        // Reuse the plan (and the uploaded records) while the same camera's drawables keep their layout: no change
+        // at all costs nothing, a change costs the changed records.
+        let shells = world.get::<TranslucentShells>(camera);
+        let reusable = self.cached.take().filter(|c| {
+            c.world == world.id() && c.camera == camera && c.layout_generation == views.layout_generation()
+        });
+        let (plan, upload) = match reusable {
+            Some(c) if c.generation == views.generation() => (c.plan, Upload::Nothing),
+            Some(mut c) if c.generation + 1 == views.generation() => {
+                match c.plan.update(world, views, views.changed(), shells)? {
+                    Some(slots) => (c.plan, Upload::Slots(slots)),
+                    None => (DrawPlan::new(world, views, shells)?, Upload::All),
+                }
+            }
+            _ => (DrawPlan::new(world, views, shells)?, Upload::All),
+        };
         let light_data: Vec<LightData> = lights.0.iter().map(LightData::from).collect();
         let frame = FrameUniform::new(matrices.projection, ambient.0, light_data.len() as u32, cam.viewer());
         let extracted = Instant::now();
@@ -112,7 +149,19 @@ impl Renderer {
             &self.pipelines.frame_layout,
             bytemuck::bytes_of(&frame),
             bytemuck::cast_slice(&light_data),
-            bytemuck::cast_slice(&plan.objects),
+            match &upload {
+                Upload::All => ObjectUpload::All(bytemuck::cast_slice(&plan.objects)),
+                Upload::Slots(slots) => ObjectUpload::Slots {
+                    records: bytemuck::cast_slice(&plan.objects),
+                    record_size: size_of::<crate::gpu_types::ObjectData>(),
+                    slots,
+                },
+                Upload::Nothing => ObjectUpload::Slots {
+                    records: &[],
+                    record_size: 0,
+                    slots: &[],
+                },
+            },
         );
         let format = colour_format(cam.encoding());
         let (width, height) = (cam.width(), cam.height());
@@ -203,7 +252,19 @@ impl Renderer {
             objects: plan.objects.len(),
             draws: plan.draws.len(),
             lights: light_data.len(),
+            records_uploaded: match &upload {
+                Upload::All => plan.objects.len(),
+                Upload::Slots(slots) => slots.len(),
+                Upload::Nothing => 0,
+            },
         };
+        self.cached = Some(CachedPlan {
+            world: world.id(),
+            camera,
+            generation: views.generation(),
+            layout_generation: views.layout_generation(),
+            plan,
+        });
         Ok(image)
     }
 }

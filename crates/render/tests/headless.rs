@@ -76,3 +76,70 @@ fn render_plugin_fills_the_gpu_frame_of_a_camera_every_update() {
         "the plugin renders what the renderer renders"
     );
 }
+
+#[test]
+fn uploads_follow_what_changed_and_images_match_a_fresh_renderer() {
+    let mut app = App::new();
+    app.add_plugins((ScenePlugin, MotionPlugin));
+    let camera = Camera::perspective(0.8, 0.1, 50.0, 128, 96).unwrap();
+    let cam = app
+        .world_mut()
+        .spawn((
+            camera,
+            Transform::looking_at(DVec3::new(0.0, 6.0, 12.0), DVec3::ZERO, DVec3::Y).unwrap(),
+        ))
+        .id();
+    let mesh = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(primitives::uv_sphere(8, 4).unwrap());
+    let objects: Vec<_> = (0..100)
+        .map(|i| {
+            let pose = Transform::from_xyz(f64::from(i % 10) - 4.5, 0.0, f64::from(i / 10) - 4.5)
+                .with_scale(DVec3::splat(0.4));
+            app.world_mut()
+                .spawn((mesh, pose, ShadingMode::Gouraud, Material::default()))
+                .id()
+        })
+        .collect();
+    app.world_mut()
+        .spawn(Light::directional(DVec3::new(0.3, 1.0, 0.5)).unwrap());
+    let mut kept = renderer();
+    let frame = |app: &mut App, kept: &mut Renderer| {
+        app.update();
+        let image = kept.render(app.world(), cam).unwrap();
+        assert_eq!(
+            image,
+            renderer().render(app.world(), cam).unwrap(),
+            "the kept renderer draws what a fresh one does"
+        );
+        kept.last_stats()
+    };
+    assert_eq!(frame(&mut app, &mut kept).records_uploaded, 100);
+    assert_eq!(
+        frame(&mut app, &mut kept).records_uploaded,
+        0,
+        "a static frame uploads no object"
+    );
+    app.world_mut().get_mut::<Transform>(objects[37]).unwrap().translation.y = 1.0;
+    assert_eq!(
+        frame(&mut app, &mut kept).records_uploaded,
+        1,
+        "one object moved, one record"
+    );
+    let glassy = Material::new(
+        DVec4::splat(0.2),
+        DVec4::new(0.8, 0.8, 0.8, 0.5),
+        DVec4::ZERO,
+        1.0,
+        SpecularModel::Phong,
+    )
+    .unwrap();
+    app.world_mut().entity_mut(objects[5]).insert(glassy);
+    let stats = frame(&mut app, &mut kept);
+    assert_eq!(
+        stats.records_uploaded, 100,
+        "turning translucent moves the object to other draws: a new plan"
+    );
+    assert_eq!(stats.draws, 1 + 2, "one instanced opaque draw, two shells");
+}
