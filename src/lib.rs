@@ -5,6 +5,7 @@
 //! reference renderer and image metrics). [`DefaultPlugins`] adds every plugin to a `bevy_app::App`.
 
 pub mod backend;
+pub mod naive_f32;
 mod plugins;
 pub mod sequence;
 

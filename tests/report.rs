@@ -46,6 +46,7 @@ fn quick_report_writes_finite_rows_a_pareto_front_and_error_that_falls_with_tess
     }
     let plot = image::open(dir.join("speed_vs_error.png")).unwrap();
     assert!(plot.width() > 600 && plot.height() > 300);
+    check_scene_costs_and_precision(&dir);
     let markdown = std::fs::read_to_string(dir.join("speed_vs_error.md")).unwrap();
     assert!(markdown.contains("p99 ≤ 2/255 on the sphere"), "{markdown}");
 
@@ -91,4 +92,27 @@ fn quick_report_writes_finite_rows_a_pareto_front_and_error_that_falls_with_tess
             }
         }
     }
+}
+
+/// The second file: unused features measured, and the precision table showing glint's f64 model-view holding where
+/// the naive f32 pipeline breaks down.
+fn check_scene_costs_and_precision(dir: &std::path::Path) {
+    let text = std::fs::read_to_string(dir.join("scene_costs_and_precision.md")).unwrap();
+    let cells = |prefix: &str| -> Vec<f64> {
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(prefix))
+            .unwrap_or_else(|| panic!("no row {prefix:?}"));
+        line.split('|').skip(2).filter_map(|c| c.trim().parse().ok()).collect()
+    };
+    let off = cells("| 64 point lights, 63 switched off |");
+    assert_eq!(off[0], 1.0, "switched-off lights are not evaluated");
+    assert!(off.iter().all(|v| v.is_finite()));
+    let near = cells("| 10^0 |");
+    let far = cells("| 10^8 |");
+    assert!(
+        far[1] <= 1.0 && near[1] <= 1.0,
+        "glint keeps its error at 10^8: {far:?}"
+    );
+    assert!(far[3] > 20.0, "the naive f32 pipeline fails at 10^8: {far:?}");
 }

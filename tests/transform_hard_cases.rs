@@ -6,7 +6,7 @@ mod common;
 use bevy_app::App;
 use bevy_ecs::entity::Entity;
 use common::*;
-use glam::{DAffine3, DMat3, DQuat, DVec3, Vec3};
+use glam::{DMat3, DQuat, DVec3};
 use glint_motion::ModelViews;
 use glint_reference::Mask;
 use glint_scene::mesh::primitives;
@@ -146,43 +146,8 @@ fn scene_at(origin: DVec3) -> (App, Entity) {
     (app, cam)
 }
 
-/// The naive pipeline: world and view matrices stored in f32, composed in f32 on the way to the GPU. Emulated
-/// exactly with glint's own pipeline by placing every object at its naive f32 model-view under an identity camera.
 fn naive_f32_scene(app: &App, camera: Entity) -> (App, Entity) {
-    let world = app.world();
-    let f32_affine = |a: DAffine3| a.as_affine3a();
-    let view = f32_affine(world.get::<GlobalTransform>(camera).unwrap().0.inverse());
-    let mut naive = App::new();
-    naive.add_plugins(glint::DefaultPlugins);
-    let cam_component = *world.get::<Camera>(camera).unwrap();
-    let cam = naive.world_mut().spawn((cam_component, Transform::IDENTITY)).id();
-    let meshes: Vec<Mesh> = world.resource::<Meshes>().iter().map(|(_, m)| m.clone()).collect();
-    for mesh in meshes {
-        naive.world_mut().resource_mut::<Meshes>().add(mesh);
-    }
-    let mut drawables = app
-        .world()
-        .try_query::<(&MeshHandle, &GlobalTransform, &Material)>()
-        .unwrap();
-    for (handle, global, material) in drawables.iter(app.world()) {
-        let model_view = view * f32_affine(global.0); // f32 × f32
-        let (s, r, t) = model_view.to_scale_rotation_translation();
-        let pose = Transform {
-            translation: t.as_dvec3(),
-            rotation: r.as_dquat(),
-            scale: s.as_dvec3(),
-        };
-        naive.world_mut().spawn((*handle, pose, *material));
-    }
-    let mut lights = app.world().try_query::<(&Light, &GlobalTransform)>().unwrap();
-    for (light, global) in lights.iter(app.world()) {
-        let p = (view * f32_affine(global.0)).transform_point3(Vec3::ZERO);
-        naive
-            .world_mut()
-            .spawn((*light, Transform::from_translation(p.as_dvec3())));
-    }
-    naive.update();
-    (naive, cam)
+    glint::naive_f32::naive_f32_scene(app, camera).unwrap()
 }
 
 #[test]

@@ -3,9 +3,11 @@
 //! reference; the results go to `speed_vs_error.md` (tables and findings), `.csv` and `.png` (the plot).
 
 mod analysis;
+mod features;
 mod glyphs;
 mod measure;
 mod plot;
+mod precision;
 mod scenes;
 mod write;
 
@@ -106,6 +108,11 @@ impl Plan {
     }
 }
 
+/// Logs a stage of the report (the progress bar is gone by then).
+fn progress_note(stage: &str) {
+    tracing::info!("measuring {stage}");
+}
+
 /// Runs the report and writes its files; returns the paths written.
 pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
     let plan = Plan::new(options.quick);
@@ -161,10 +168,16 @@ pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
     plot::write_plot(&png, &measurements, &pareto, &headline)?;
     let text = write::markdown(&measurements, &pareto, &plan.groups, &headline, &provenance);
     write::write_file(&md, text.as_bytes())?;
+    progress_note("unused features and precision");
+    let frames = if options.quick { 3 } else { 15 };
+    let features = features::features_markdown(&mut renderer, plan.size, frames)?;
+    let precision = precision::precision_markdown(&mut renderer, plan.size)?;
+    let scene_md = options.out_dir.join("scene_costs_and_precision.md");
+    write::write_file(&scene_md, format!("{features}\n{precision}").as_bytes())?;
     for group in &headline {
         for sentence in analysis::bound_sentences(&measurements, group) {
             println!("{sentence}");
         }
     }
-    Ok(vec![md, csv, png])
+    Ok(vec![md, csv, png, scene_md])
 }

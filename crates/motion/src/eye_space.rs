@@ -200,7 +200,7 @@ pub fn compute_model_views(
     }
 }
 
-/// Writes each camera's [`EyeLights`]: every light under `V · G_light`, w kept.
+/// Writes each camera's [`EyeLights`]: every switched-on light under `V · G_light`, w kept.
 ///
 /// Reads `ViewMatrices`, `Light`, lights' `GlobalTransform`; writes `EyeLights`. Set: `EyeSpace`, after
 /// [`compute_view_matrices`].
@@ -213,6 +213,7 @@ pub fn collect_eye_lights(
         eye_lights.0.extend(
             lights
                 .iter()
+                .filter(|(light, _)| light.is_enabled())
                 .map(|(light, global)| EyeLight::new(light, &(matrices.view * global.0))),
         );
     }

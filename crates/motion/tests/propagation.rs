@@ -238,3 +238,21 @@ fn model_views_update_for_moved_added_and_removed_drawables_only() {
     );
     assert!(views.get(objects[4]).is_none());
 }
+
+#[test]
+fn switched_off_lights_are_left_out_of_eye_space() {
+    let mut app = app();
+    let camera = Camera::perspective(1.0, 0.1, 100.0, 64, 64).unwrap();
+    let cam = app.world_mut().spawn((camera, Transform::IDENTITY)).id();
+    app.world_mut().spawn(Light::point());
+    let off = app.world_mut().spawn(Light::point().with_enabled(false)).id();
+    app.update();
+    assert_eq!(app.world().get::<EyeLights>(cam).unwrap().0.len(), 1);
+    app.world_mut().entity_mut(off).insert(Light::point());
+    app.update();
+    assert_eq!(
+        app.world().get::<EyeLights>(cam).unwrap().0.len(),
+        2,
+        "switched back on"
+    );
+}

@@ -114,6 +114,7 @@ pub struct Light {
     position: DVec4,
     attenuation: Attenuation,
     spot: Option<Spot>,
+    enabled: bool,
 }
 
 impl Light {
@@ -126,6 +127,7 @@ impl Light {
             position: DVec4::new(0.0, 0.0, 0.0, 1.0),
             attenuation: Attenuation::NONE,
             spot: None,
+            enabled: true,
         }
     }
 
@@ -186,6 +188,17 @@ impl Light {
             spot: Some(spot),
             ..self
         })
+    }
+
+    /// This light switched on (the default) or off. A switched-off light is left out of the eye-space lights, so
+    /// it costs a frame nothing.
+    pub fn with_enabled(self, enabled: bool) -> Self {
+        Self { enabled, ..self }
+    }
+
+    /// True when the light is switched on.
+    pub fn is_enabled(&self) -> bool {
+        self.enabled
     }
 
     /// Ambient RGBA.

@@ -317,6 +317,8 @@ struct RawLight {
     attenuation: Xyz,
     #[serde(default)]
     spot: Option<SpotDesc>,
+    #[serde(default = "yes")]
+    enabled: bool,
 }
 
 #[derive(Deserialize)]
@@ -346,7 +348,8 @@ impl TryFrom<RawLight> for LightDesc {
             .map_err(e)?
             .with_colours(rgba(l.ambient), rgba(l.diffuse), rgba(l.specular))
             .map_err(e)?
-            .with_attenuation(Attenuation::new(a, b, c).map_err(e)?);
+            .with_attenuation(Attenuation::new(a, b, c).map_err(e)?)
+            .with_enabled(l.enabled);
         if let Some(s) = l.spot {
             let spot = Spot::new(xyz(s.direction), s.cutoff_degrees.to_radians(), s.exponent).map_err(e)?;
             light = light.with_spot(spot).map_err(e)?;
