@@ -104,10 +104,21 @@ impl FrameBindings {
                 record_size,
                 slots,
             } => {
-                for &slot in slots {
-                    let start = slot as usize * record_size;
-                    self.objects
-                        .write_at(queue, start as u64, &records[start..start + record_size]);
+                // One write per run of consecutive slots: a frame where everything moved is one copy, not one per
+                // object.
+                let mut sorted = slots.to_vec();
+                sorted.sort_unstable();
+                sorted.dedup();
+                let mut k = 0;
+                while k < sorted.len() {
+                    let mut end = k + 1;
+                    while end < sorted.len() && sorted[end] == sorted[end - 1] + 1 {
+                        end += 1;
+                    }
+                    let start = sorted[k] as usize * record_size;
+                    let stop = (sorted[end - 1] as usize + 1) * record_size;
+                    self.objects.write_at(queue, start as u64, &records[start..stop]);
+                    k = end;
                 }
             }
         }
