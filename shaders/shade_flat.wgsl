@@ -1,5 +1,6 @@
 // Flat shading: one colour per triangle, lit once at its centroid with its face normal. Drawn unindexed, three
-// vertices per triangle; each vertex fetches its whole triangle, so all three compute the same colour.
+// vertices per triangle; the first (the one flat interpolation takes its outputs from) fetches its whole triangle
+// and lights it, the other two only place their corner.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 
@@ -13,16 +14,20 @@ struct VertexOut {
 @vertex
 fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance: u32) -> VertexOut {
     let object = objects[instance];
+    var out: VertexOut;
     let first = vertex - vertex % 3u;
+    let corner = to_eye(object, vertex_position(indices[vertex]));
+    out.clip = frame.projection * vec4<f32>(corner, 1.0);
+    // `@interpolate(flat)` takes the first vertex's outputs: only it lights the triangle.
+    if vertex != first {
+        return out;
+    }
     let a = vertex_position(indices[first]);
     let b = vertex_position(indices[first + 1u]);
     let c = vertex_position(indices[first + 2u]);
     let centroid = to_eye(object, (a + b + c) / 3.0);
     // Right-hand rule on the counter-clockwise front face; the normal matrix maps it to the eye-space face normal.
     let face_normal = object.normal_matrix * cross(b - a, c - a);
-    var out: VertexOut;
-    let corner = to_eye(object, vertex_position(indices[vertex]));
-    out.clip = frame.projection * vec4<f32>(corner, 1.0);
     let view = view_direction(centroid);
     out.colour = clamp_colour(shade(centroid, face_normal, view, object.material));
     out.back_colour = out.colour;
