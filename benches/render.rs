@@ -1,8 +1,8 @@
 //! The renderer at scale on lavapipe (or whatever adapter the CPU preference finds): 1280×720, 1,000 and 10,000
 //! objects, 1, 8 and 64 point lights, each shading mode, a static scene and a fully animated one (every object
 //! spinning). Criterion times whole frames (update + render + read-back); after each case the CPU breakdown of
-//! the renderer's last frames (extraction, upload, encoding) and the GPU-and-read-back time are printed as a
-//! table row, so the table and the timings come from the same run.
+//! the renderer's frames (extraction, upload, encoding) and the GPU-and-read-back time are printed as a table,
+//! all in one run.
 //!
 //! `cargo bench --bench render` (add `-- --quick` style filters as criterion allows, e.g. `-- 1000/`).
 
@@ -75,60 +75,68 @@ fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
-fn frames(c: &mut Criterion) {
-    let mut renderer =
-        Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
-    eprintln!("adapter: {}", renderer.context().describe());
+/// Median of `frames` timed frames after one warm-up: the frame's wall time and the mean breakdown.
+fn table_row(renderer: &mut Renderer, objects: usize, lights: usize, mode: ShadingMode, animated: bool, frames: usize) {
+    let (mut app, cam) = scene(objects, lights, mode, animated);
+    app.update();
+    renderer.render(app.world(), cam).expect("frame renders");
+    let (mut walls, mut updates, mut stats) = (Vec::new(), Vec::new(), Vec::<FrameStats>::new());
+    for _ in 0..frames {
+        let start = Instant::now();
+        app.update();
+        updates.push(start.elapsed());
+        renderer.render(app.world(), cam).expect("frame renders");
+        walls.push(start.elapsed());
+        stats.push(renderer.last_stats());
+    }
+    walls.sort();
+    updates.sort();
+    let n = stats.len() as u32;
+    let mean = |f: fn(&FrameStats) -> Duration| stats.iter().map(f).sum::<Duration>() / n;
     eprintln!(
-        "| objects | lights | mode | scene | frame ms | update ms | extract ms | upload ms | encode ms | GPU+read-back ms | records |"
+        "| {objects} | {lights} | {} | {} | {:.1} | {:.2} | {:.3} | {:.3} | {:.3} | {:.1} | {} |",
+        mode.name(),
+        if animated { "animated" } else { "static" },
+        ms(walls[walls.len() / 2]),
+        ms(updates[updates.len() / 2]),
+        ms(mean(|s| s.extract)),
+        ms(mean(|s| s.upload)),
+        ms(mean(|s| s.encode)),
+        ms(mean(|s| s.gpu_and_readback)),
+        stats.last().map_or(0, |s| s.records_uploaded),
     );
+}
+
+fn frames(c: &mut Criterion) {
+    let mut renderer = Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
+    eprintln!("adapter: {}", renderer.context().describe());
+    // The whole table first: medians of 3 frames each (a 10,000-object, 64-light flat frame takes seconds on
+    // lavapipe, too long for criterion's ten samples per case).
+    eprintln!("| objects | lights | mode | scene | frame ms | update ms | extract ms | upload ms | encode ms | GPU+read-back ms | records |");
     eprintln!("|---|---|---|---|---|---|---|---|---|---|---|");
-    let mut group = c.benchmark_group("frame");
-    group
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2));
     for objects in [1_000, 10_000] {
         for lights in [1, 8, 64] {
             for mode in ShadingMode::ALL {
                 for animated in [false, true] {
-                    let (mut app, cam) = scene(objects, lights, mode, animated);
-                    let label = format!(
-                        "{objects}/{lights}/{}/{}",
-                        mode.name(),
-                        if animated { "animated" } else { "static" }
-                    );
-                    let (mut update, mut stats, mut count) = (Duration::ZERO, Vec::<FrameStats>::new(), 0u32);
-                    group.bench_function(BenchmarkId::from_parameter(&label), |b| {
-                        b.iter_custom(|iterations| {
-                            let start = Instant::now();
-                            for _ in 0..iterations {
-                                let t = Instant::now();
-                                app.update();
-                                update += t.elapsed();
-                                renderer.render(app.world(), cam).expect("frame renders");
-                                stats.push(renderer.last_stats());
-                                count += 1;
-                            }
-                            start.elapsed()
-                        })
-                    });
-                    let n = stats.len().max(1) as u32;
-                    let sum = |f: fn(&FrameStats) -> Duration| stats.iter().map(f).sum::<Duration>() / n;
-                    let frame = update / count.max(1) + sum(|s| s.cpu() + s.gpu_and_readback);
-                    eprintln!(
-                        "| {objects} | {lights} | {} | {} | {:.1} | {:.2} | {:.3} | {:.3} | {:.3} | {:.1} | {} |",
-                        mode.name(),
-                        if animated { "animated" } else { "static" },
-                        ms(frame),
-                        ms(update / count.max(1)),
-                        ms(sum(|s| s.extract)),
-                        ms(sum(|s| s.upload)),
-                        ms(sum(|s| s.encode)),
-                        ms(sum(|s| s.gpu_and_readback)),
-                        stats.last().map_or(0, |s| s.records_uploaded),
-                    );
+                    table_row(&mut renderer, objects, lights, mode, animated, 3);
                 }
+            }
+        }
+    }
+    // Then criterion's statistics on the one-light cases.
+    let mut group = c.benchmark_group("frame");
+    group.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
+    for objects in [1_000, 10_000] {
+        for mode in ShadingMode::ALL {
+            for animated in [false, true] {
+                let (mut app, cam) = scene(objects, 1, mode, animated);
+                let label = format!("{objects}/1/{}/{}", mode.name(), if animated { "animated" } else { "static" });
+                group.bench_function(BenchmarkId::from_parameter(&label), |b| {
+                    b.iter(|| {
+                        app.update();
+                        renderer.render(app.world(), cam).expect("frame renders")
+                    })
+                });
             }
         }
     }
