@@ -1,8 +1,9 @@
 //! glint: an ECS scene engine for animated, lit 3D scenes on the classic lighting model.
 //!
 //! The workspace's crates, re-exported: [`scene`] (components, meshes, scene files, the f64 light model),
-//! [`motion`] (propagation and eye-space systems), [`render`] (the wgpu renderer) and [`reference`] (the CPU f64
-//! reference renderer and image metrics). [`DefaultPlugins`] adds every plugin to a `bevy_app::App`.
+//! [`motion`] (propagation and eye-space systems), [`render`] (the wgpu renderer), [`reference`] (the CPU f64
+//! reference renderer and image metrics) and [`gltf`] (the glTF 2.0 importer). [`DefaultPlugins`] adds every
+//! plugin to a `bevy_app::App`.
 
 pub mod backend;
 pub mod naive_f32;
@@ -10,6 +11,7 @@ mod plugins;
 pub mod sequence;
 
 pub use backend::{Backend, FrameRenderer};
+pub use glint_gltf as gltf;
 pub use glint_motion as motion;
 pub use glint_reference as reference;
 pub use glint_render as render;

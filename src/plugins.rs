@@ -3,7 +3,8 @@
 use bevy_app::{App, PluginGroup, PluginGroupBuilder};
 use glint_scene::{SceneError, SceneFile, SpawnedScene};
 
-/// Every glint plugin: the scene's resources, then propagation and the eye-space systems.
+/// Every glint plugin: the scene's resources, propagation and the eye-space systems, and the glTF importer (the
+/// reader of scene files' glTF meshes).
 #[derive(Debug, Default, Clone, Copy)]
 pub struct DefaultPlugins;
 
@@ -12,6 +13,7 @@ impl PluginGroup for DefaultPlugins {
         PluginGroupBuilder::start::<Self>()
             .add(glint_scene::ScenePlugin)
             .add(glint_motion::MotionPlugin)
+            .add(glint_gltf::GltfPlugin)
     }
 }
 

@@ -1,10 +1,11 @@
-//! Reading the first mesh of a glTF file: the public samples in ../shared/gltf-samples (skipped with a printed
-//! reason where that folder is absent) and malformed files made here.
+//! Reading the first mesh of a glTF file (scene files' `Gltf(path: …)` meshes): the public samples in
+//! ../shared/gltf-samples (skipped with a printed reason where that folder is absent) and malformed files made here.
 
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use glint_scene::{Mesh, MeshError};
+use glint_gltf::read_first_mesh;
+use glint_scene::MeshError;
 
 fn samples() -> Option<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/gltf-samples");
@@ -22,7 +23,7 @@ fn samples() -> Option<PathBuf> {
 #[test]
 fn box_sample_has_24_vertices_12_triangles_and_unit_normals() {
     let Some(dir) = samples() else { return };
-    let mesh = Mesh::from_gltf_file(dir.join("Box/Box.gltf")).unwrap();
+    let mesh = read_first_mesh(&dir.join("Box/Box.gltf")).unwrap();
     assert_eq!(mesh.positions().len(), 24);
     assert_eq!(mesh.triangle_count(), 12);
     assert!(mesh.normals().iter().all(|n| (n.length() - 1.0).abs() < 1e-6));
@@ -35,7 +36,7 @@ fn samples_without_normals_get_flat_normals_with_or_without_indices() {
         "Triangle/Triangle.gltf",
         "TriangleWithoutIndices/TriangleWithoutIndices.gltf",
     ] {
-        let mesh = Mesh::from_gltf_file(dir.join(file)).unwrap();
+        let mesh = read_first_mesh(&dir.join(file)).unwrap();
         assert_eq!(mesh.triangle_count(), 1, "{file}");
         assert!(
             mesh.normals().iter().all(|n| *n == Vec3::Z),
@@ -55,7 +56,7 @@ fn every_sample_loads_or_gives_an_error_naming_the_file() {
         if !file.exists() {
             continue;
         }
-        match Mesh::from_gltf_file(&file) {
+        match read_first_mesh(&file) {
             Ok(mesh) => {
                 tally.0 += 1;
                 assert!(mesh.triangle_count() > 0, "{name}");
@@ -80,7 +81,7 @@ fn write(name: &str, bytes: &[u8]) -> PathBuf {
 }
 
 fn reason(path: &Path) -> String {
-    match Mesh::from_gltf_file(path) {
+    match read_first_mesh(path) {
         Err(MeshError::File { path: p, reason }) => {
             assert_eq!(p, path);
             reason
@@ -113,7 +114,7 @@ const POSITIONS: &str = r#"{"bufferView":0,"componentType":5126,"count":3,"type"
 #[test]
 fn a_well_formed_handmade_file_loads() {
     let path = write("ok.gltf", gltf_json(&triangle_bytes(), 36, POSITIONS, false).as_bytes());
-    assert_eq!(Mesh::from_gltf_file(&path).unwrap().triangle_count(), 1);
+    assert_eq!(read_first_mesh(&path).unwrap().triangle_count(), 1);
 }
 
 #[test]
@@ -124,7 +125,7 @@ fn an_accessor_past_its_view_is_an_error() {
         gltf_json(&triangle_bytes(), 36, &accessor, false).as_bytes(),
     );
     let r = reason(&path);
-    assert!(r.contains("POSITION"), "{r}");
+    assert!(r.contains("accessors[0]") && r.contains("4000000000 elements"), "{r}");
 }
 
 #[test]

@@ -1,4 +1,4 @@
-//! Cameras: a perspective projection and an image size. The camera's pose is its entity's `Transform`
+//! Cameras: a perspective or orthographic projection and an image size. The camera's pose is its entity's `Transform`
 //! (looking along local −Z with +Y up, as in OpenGL), so cameras animate and parent like anything else.
 
 use bevy_ecs::component::Component;
@@ -32,6 +32,32 @@ pub enum CameraError {
     /// The background colour is not finite.
     #[error("background colour is not finite")]
     Background,
+    /// An orthographic half-width or half-height is not finite and positive.
+    #[error("orthographic magnification xmag = {xmag}, ymag = {ymag} must be finite and positive")]
+    Magnification {
+        /// Half the view volume's width, scene units.
+        xmag: f64,
+        /// Half the view volume's height, scene units.
+        ymag: f64,
+    },
+}
+
+/// How a camera projects eye space onto its image.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Projection {
+    /// A pinhole camera with a vertical field of view, radians; the horizontal one follows from the image's aspect.
+    Perspective {
+        /// Vertical field of view, radians, in (0, π).
+        fov_y: f64,
+    },
+    /// A parallel projection of the box |x| ≤ xmag, |y| ≤ ymag in front of the camera (glTF's orthographic
+    /// camera): the image shows exactly that box, stretched if its aspect differs from the image's.
+    Orthographic {
+        /// Half the width of the view volume, scene units.
+        xmag: f64,
+        /// Half the height of the view volume, scene units.
+        ymag: f64,
+    },
 }
 
 /// Where the light model's viewer is, for a camera.
@@ -57,10 +83,10 @@ impl Viewer {
 /// Largest accepted image side, in pixels.
 pub const MAX_IMAGE_SIDE: u32 = 16_384;
 
-/// A perspective camera and the image it renders to.
+/// A perspective or orthographic camera and the image it renders to.
 #[derive(Component, Debug, Clone, Copy, PartialEq)]
 pub struct Camera {
-    fov_y: f64,
+    projection: Projection,
     near: f64,
     far: f64,
     width: u32,
@@ -82,7 +108,7 @@ impl Camera {
         }
         check_size(width, height)?;
         Ok(Self {
-            fov_y,
+            projection: Projection::Perspective { fov_y },
             near,
             far,
             width,
@@ -90,6 +116,37 @@ impl Camera {
             encoding: OutputEncoding::Classic,
             background: DVec4::new(0.0, 0.0, 0.0, 1.0),
             viewer: Viewer::Local,
+        })
+    }
+
+    /// An orthographic camera showing the box |x| ≤ `xmag`, |y| ≤ `ymag` (scene units, both positive) between the
+    /// clip distances `near` < `far` (0 ≤ near, far finite) on an image of `width`×`height` pixels; classic
+    /// encoding, black opaque background. Its viewer is at infinity ([`Viewer::Infinite`]): the eye of a parallel
+    /// projection is infinitely far away, so v = (0, 0, 1) everywhere.
+    pub fn orthographic(
+        xmag: f64,
+        ymag: f64,
+        near: f64,
+        far: f64,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, CameraError> {
+        if !(xmag > 0.0 && ymag > 0.0 && xmag.is_finite() && ymag.is_finite()) {
+            return Err(CameraError::Magnification { xmag, ymag });
+        }
+        if !(near >= 0.0 && far > near && far.is_finite()) {
+            return Err(CameraError::ClipPlanes { near, far });
+        }
+        check_size(width, height)?;
+        Ok(Self {
+            projection: Projection::Orthographic { xmag, ymag },
+            near,
+            far,
+            width,
+            height,
+            encoding: OutputEncoding::Classic,
+            background: DVec4::new(0.0, 0.0, 0.0, 1.0),
+            viewer: Viewer::Infinite,
         })
     }
 
@@ -122,9 +179,17 @@ impl Camera {
         Ok(Self { width, height, ..self })
     }
 
-    /// Vertical field of view, radians.
-    pub fn fov_y(&self) -> f64 {
-        self.fov_y
+    /// The kind of projection and its parameters.
+    pub fn kind(&self) -> Projection {
+        self.projection
+    }
+
+    /// Vertical field of view, radians, of a perspective camera; `None` for an orthographic one.
+    pub fn fov_y(&self) -> Option<f64> {
+        match self.projection {
+            Projection::Perspective { fov_y } => Some(fov_y),
+            Projection::Orthographic { .. } => None,
+        }
     }
 
     /// Near clip distance, scene units.
@@ -162,10 +227,24 @@ impl Camera {
         f64::from(self.width) / f64::from(self.height)
     }
 
-    /// The projection from eye space (right-handed, looking down −Z) to wgpu clip space (depth in [0, 1]).
+    /// The projection from eye space (right-handed, looking down −Z) to wgpu clip space (depth in [0, 1]): the
+    /// perspective one, or for an orthographic camera x/xmag, y/ymag and depth (−z − near)/(far − near), w = 1.
     pub fn projection(&self) -> DMat4 {
         // wgpu clip space is the D3D one: y up, depth in [0, 1].
-        glam::dcamera::rh::proj::directx::perspective(self.fov_y, self.aspect(), self.near, self.far)
+        match self.projection {
+            Projection::Perspective { fov_y } => {
+                glam::dcamera::rh::proj::directx::perspective(fov_y, self.aspect(), self.near, self.far)
+            }
+            Projection::Orthographic { xmag, ymag } => {
+                let depth = 1.0 / (self.near - self.far);
+                DMat4::from_cols(
+                    DVec4::new(1.0 / xmag, 0.0, 0.0, 0.0),
+                    DVec4::new(0.0, 1.0 / ymag, 0.0, 0.0),
+                    DVec4::new(0.0, 0.0, depth, 0.0),
+                    DVec4::new(0.0, 0.0, self.near * depth, 1.0),
+                )
+            }
+        }
     }
 }
 
@@ -188,6 +267,25 @@ mod tests {
         assert!(Camera::perspective(1.0, 0.1, f64::INFINITY, 64, 64).is_err());
         assert!(Camera::perspective(1.0, 0.1, 10.0, 0, 64).is_err());
         assert!(Camera::perspective(f64::NAN, 0.1, 10.0, 64, 64).is_err());
+    }
+
+    #[test]
+    fn orthographic_projection_maps_the_view_box_to_clip_space() {
+        let c = Camera::orthographic(2.0, 0.5, 0.1, 10.0, 128, 64).unwrap();
+        assert_eq!(c.viewer(), Viewer::Infinite);
+        assert_eq!(c.fov_y(), None);
+        let p = c.projection();
+        let corner = p * DVec4::new(2.0, -0.5, -0.1, 1.0);
+        assert!((corner - DVec4::new(1.0, -1.0, 0.0, 1.0)).length() < 1e-12, "{corner}");
+        let far = p * DVec4::new(-2.0, 0.5, -10.0, 1.0);
+        assert!((far - DVec4::new(-1.0, 1.0, 1.0, 1.0)).length() < 1e-12, "{far}");
+        assert!(Camera::orthographic(0.0, 1.0, 0.1, 1.0, 8, 8).is_err());
+        assert!(Camera::orthographic(1.0, f64::INFINITY, 0.1, 1.0, 8, 8).is_err());
+        assert!(Camera::orthographic(1.0, 1.0, 1.0, 1.0, 8, 8).is_err());
+        assert!(
+            Camera::orthographic(1.0, 1.0, 0.0, 1.0, 8, 8).is_ok(),
+            "near 0 is fine without perspective"
+        );
     }
 
     #[test]

@@ -14,12 +14,12 @@ pub mod scene_file;
 pub mod shading;
 pub mod transform;
 
-pub use camera::{Camera, CameraError, Viewer};
+pub use camera::{Camera, CameraError, Projection, Viewer};
 pub use encoding::OutputEncoding;
 pub use light::{Attenuation, GlobalAmbient, Light, LightError, Spot};
 pub use light_model::{EyeLight, SurfacePoint, shade};
 pub use material::{Material, MaterialError, SpecularModel};
-pub use mesh::{Mesh, MeshError, MeshHandle, Meshes, VertexNormalWeighting};
+pub use mesh::{Mesh, MeshError, MeshFileReader, MeshHandle, Meshes, VertexNormalWeighting};
 pub use plugin::ScenePlugin;
 pub use scene_file::{SceneError, SceneFile, SpawnedScene};
 pub use shading::ShadingMode;

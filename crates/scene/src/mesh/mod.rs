@@ -1,10 +1,9 @@
 //! Triangle meshes: positions, normals and indices, shared between entities through the `Meshes` store.
 
-mod gltf_file;
 pub mod normals;
 pub mod primitives;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use bevy_ecs::{component::Component, resource::Resource};
 use glam::Vec3;
@@ -115,12 +114,6 @@ impl Mesh {
         }
     }
 
-    /// Reads the first mesh of a .gltf or .glb file (all of its triangle primitives, merged). Normals are read
-    /// where present; a primitive without them gets flat normals.
-    pub fn from_gltf_file(path: impl Into<PathBuf>) -> Result<Self, MeshError> {
-        gltf_file::read_first_mesh(&path.into())
-    }
-
     /// Object-space vertex positions.
     pub fn positions(&self) -> &[Vec3] {
         &self.positions
@@ -173,6 +166,11 @@ impl MeshHandle {
         self.0 as usize
     }
 }
+
+/// Reads the mesh file a scene file names (`Gltf(path: …)`): glint_gltf's `GltfPlugin` registers its reader of
+/// the file's first mesh. Without this resource such scenes fail with an error that says so.
+#[derive(Resource, Debug, Clone, Copy)]
+pub struct MeshFileReader(pub fn(&Path) -> Result<Mesh, MeshError>);
 
 /// Every mesh of the world, uploaded once and shared by all entities that reference it.
 #[derive(Resource, Debug, Default)]

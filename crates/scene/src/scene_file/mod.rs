@@ -10,7 +10,7 @@ use bevy_ecs::{entity::Entity, hierarchy::ChildOf, world::World};
 use thiserror::Error;
 
 use crate::mesh::primitives;
-use crate::{GlobalAmbient, Mesh, MeshError, MeshHandle, Meshes};
+use crate::{GlobalAmbient, Mesh, MeshError, MeshFileReader, MeshHandle, Meshes};
 use desc::{MeshDesc, NodeDesc, SceneDesc};
 
 /// The embedded default scene: a sphere, a torus and a cube, one per shading mode, under a point light with
@@ -137,9 +137,11 @@ impl SceneFile {
 
     /// Spawns the scene into `world`: meshes into its [`Meshes`] store (identical descriptions share one mesh),
     /// entities with `ChildOf` for the hierarchy, the global ambient resource. Nothing is spawned if a mesh fails.
+    /// `Gltf(path: …)` meshes are read by the world's [`MeshFileReader`] (glint_gltf's `GltfPlugin` registers it).
     pub fn spawn(&self, world: &mut World) -> Result<SpawnedScene, SceneError> {
         let mut meshes: HashMap<String, Mesh> = HashMap::new();
-        self.build_meshes(&self.desc.nodes, "nodes", &mut meshes)?;
+        let reader = world.get_resource::<MeshFileReader>().copied();
+        self.build_meshes(&self.desc.nodes, "nodes", reader, &mut meshes)?;
         world.init_resource::<Meshes>();
         let handles: HashMap<String, MeshHandle> = {
             let mut store = world.resource_mut::<Meshes>();
@@ -153,13 +155,19 @@ impl SceneFile {
         Ok(spawned)
     }
 
-    fn build_meshes(&self, nodes: &[NodeDesc], at: &str, out: &mut HashMap<String, Mesh>) -> Result<(), SceneError> {
+    fn build_meshes(
+        &self,
+        nodes: &[NodeDesc],
+        at: &str,
+        reader: Option<MeshFileReader>,
+        out: &mut HashMap<String, Mesh>,
+    ) -> Result<(), SceneError> {
         for (i, node) in nodes.iter().enumerate() {
             let here = format!("{at}[{i}]");
             if let Some(desc) = &node.mesh {
                 let key = format!("{desc:?}");
                 if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(key) {
-                    let mesh = self.make_mesh(desc).map_err(|source| SceneError::Mesh {
+                    let mesh = self.make_mesh(desc, reader).map_err(|source| SceneError::Mesh {
                         path: self.path.clone(),
                         node: match &node.name {
                             Some(name) => format!("{here} ({name:?})"),
@@ -170,12 +178,12 @@ impl SceneFile {
                     slot.insert(mesh);
                 }
             }
-            self.build_meshes(&node.children, &format!("{here}.children"), out)?;
+            self.build_meshes(&node.children, &format!("{here}.children"), reader, out)?;
         }
         Ok(())
     }
 
-    fn make_mesh(&self, desc: &MeshDesc) -> Result<Mesh, MeshError> {
+    fn make_mesh(&self, desc: &MeshDesc, reader: Option<MeshFileReader>) -> Result<Mesh, MeshError> {
         match desc {
             MeshDesc::Sphere { sectors, stacks } => primitives::uv_sphere(*sectors, *stacks),
             MeshDesc::Torus {
@@ -187,8 +195,16 @@ impl SceneFile {
             MeshDesc::Cube => Ok(primitives::cube()),
             MeshDesc::Plane { size, subdivisions } => primitives::plane(*size, *subdivisions),
             MeshDesc::Gltf { path } => {
-                let base = self.path.parent().unwrap_or(Path::new("."));
-                Mesh::from_gltf_file(base.join(path))
+                let file = self.path.parent().unwrap_or(Path::new(".")).join(path);
+                match reader {
+                    Some(MeshFileReader(read)) => read(&file),
+                    None => Err(MeshError::File {
+                        path: file,
+                        reason: "no glTF reader is registered (glint_gltf::GltfPlugin adds one; DefaultPlugins \
+                                 includes it)"
+                            .into(),
+                    }),
+                }
             }
         }
     }

@@ -1,0 +1,39 @@
+//! glint_gltf: glTF 2.0 files as glint scenes — meshes, the node hierarchy, cameras, KHR_lights_punctual lights,
+//! metallic-roughness materials mapped to the classic model, and animations as glint_motion clips.
+//!
+//! Untrusted input is read defensively: files are read with a size cap, GLB containers and buffer URIs are
+//! handled here (not by the gltf crate's importers), every accessor range is checked with overflow-checked
+//! arithmetic before a byte is read, and one memory budget per file bounds everything allocated. Bad input is an
+//! error naming the file, or a warning ([`GltfWarning`]) where glint can use the rest; never a panic.
+//! `docs/gltf.md` documents the mappings and every warning.
+
+mod accessor;
+pub mod animation;
+mod bounds;
+mod budget;
+pub mod camera;
+mod document;
+mod error;
+mod first_mesh;
+mod json_shape;
+pub mod light;
+pub mod material;
+mod mesh;
+pub mod node;
+mod plugin;
+mod source;
+mod spawn;
+
+pub use animation::AnimationDesc;
+pub use bounds::{Bounds, framing_camera};
+pub use budget::DEFAULT_MEMORY_BUDGET;
+pub use camera::{CameraDesc, CameraProjection};
+pub use document::{FileCounts, GltfScene, LoadOptions, SUPPORTED_EXTENSIONS, SceneDesc};
+pub use error::{GltfError, GltfWarning, Problem, WarningKind};
+pub use first_mesh::read_first_mesh;
+pub use light::{LightDesc, LightKind};
+pub use material::{AlphaUse, MaterialDesc};
+pub use node::NodeDesc;
+pub use plugin::GltfPlugin;
+pub use source::MAX_FILE_BYTES;
+pub use spawn::{AnimationChoice, GltfNode, GltfPrimitive, SpawnOptions, SpawnedGltf};

@@ -1,0 +1,248 @@
+//! glTF metallic-roughness materials → classic materials, by one rule (documented in `docs/gltf.md`):
+//!
+//! - **ambient = diffuse = base colour** (`baseColorFactor`, linear RGB). The classic model has no environment to
+//!   give a metal its colour, so metals keep their base colour as diffuse rather than turning black.
+//! - **specular colour = F0 · (1 − roughness)**, F0 = mix(0.04, base colour, metallic) as in the metallic workflow:
+//!   dielectrics get a faint white highlight, metals one of their own colour. The classic lobe's peak is 1 however
+//!   wide it is, so the factor (1 − roughness) keeps broad lobes from outshining the physical ones; a fully rough
+//!   surface (including glTF's default material) has no highlight.
+//! - **shininess** (Blinn-Phong) = 2/α² − 2 with α = roughness² (the Blinn-Phong exponent whose lobe matches a GGX
+//!   lobe of width α), clamped to [1, 10⁴].
+//! - **alphaMode**: OPAQUE forces alpha 1; BLEND keeps the base colour's alpha (the renderer draws alpha < 1
+//!   translucent); MASK draws the primitive opaque where its alpha ≥ `alphaCutoff` (default ½) and not at all
+//!   where it is below (the alpha is one value per material while glint has no textures or vertex colours).
+//! - **doubleSided**: back faces drawn and lit with the flipped normal (`with_faces(false, true)`).
+//! - **KHR_materials_unlit**: ambient = base colour, no diffuse or specular, and the primitive is lit by a white
+//!   global ambient only... see [`MaterialDesc::unlit`].
+
+use glam::{DVec3, DVec4};
+use glint_scene::{Material, SpecularModel};
+use gltf::json::material::AlphaMode;
+use gltf::json::validation::Checked;
+
+use crate::error::{WarningKind, Warnings};
+
+/// How a material's alpha is used.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AlphaUse {
+    /// Alpha ignored: opaque.
+    Opaque,
+    /// Alpha blended.
+    Blend,
+    /// Alpha tested against the cut-off.
+    Mask {
+        /// The cut-off.
+        cutoff: f64,
+    },
+}
+
+/// A file's material, converted.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MaterialDesc {
+    /// The name in the file.
+    pub name: Option<String>,
+    /// The classic material.
+    pub material: Material,
+    /// The glTF alpha mode.
+    pub alpha: AlphaUse,
+    /// False when MASK cuts the whole primitive away: it is spawned without a mesh.
+    pub visible: bool,
+    /// KHR_materials_unlit.
+    pub unlit: bool,
+    /// Textures the material names (glint draws none of them).
+    pub textures: Vec<&'static str>,
+}
+
+/// The classic material for glTF's default material (no `material` on the primitive): base colour 1, metallic 1,
+/// roughness 1.
+pub fn default_material() -> MaterialDesc {
+    classic(DVec4::ONE, 1.0, 1.0, AlphaUse::Opaque, false, false, None)
+}
+
+/// Shininess for a roughness: the Blinn-Phong exponent 2/α² − 2 with α = roughness², clamped to [1, 10⁴].
+pub fn shininess(roughness: f64) -> f64 {
+    let alpha = roughness * roughness;
+    if alpha <= 0.0 {
+        return 1.0e4;
+    }
+    (2.0 / (alpha * alpha) - 2.0).clamp(1.0, 1.0e4)
+}
+
+fn classic(
+    base: DVec4,
+    metallic: f64,
+    roughness: f64,
+    alpha: AlphaUse,
+    double_sided: bool,
+    unlit: bool,
+    name: Option<String>,
+) -> MaterialDesc {
+    let rgb = base.truncate();
+    let (opacity, visible) = match alpha {
+        AlphaUse::Opaque => (1.0, true),
+        AlphaUse::Blend => (base.w, true),
+        AlphaUse::Mask { cutoff } => (1.0, base.w >= cutoff),
+    };
+    let f0 = DVec3::splat(0.04).lerp(rgb, metallic);
+    let specular = (f0 * (1.0 - roughness)).extend(1.0);
+    let (ambient, diffuse, specular) = if unlit {
+        (rgb.extend(1.0), DVec3::ZERO.extend(opacity), DVec3::ZERO.extend(1.0))
+    } else {
+        (rgb.extend(1.0), rgb.extend(opacity), specular)
+    };
+    // Every input was clamped to [0, 1] by the caller, so the checked constructor cannot fail; fall back to the
+    // default material rather than panic all the same.
+    let material = Material::new(
+        ambient,
+        diffuse,
+        specular,
+        shininess(roughness),
+        SpecularModel::BlinnPhong,
+    )
+    .unwrap_or_default();
+    let material = if double_sided {
+        material.with_faces(false, true)
+    } else {
+        material
+    };
+    MaterialDesc {
+        name,
+        material,
+        alpha,
+        visible,
+        unlit,
+        textures: Vec::new(),
+    }
+}
+
+fn clamp_unit(value: f64, what: &str, at: &str, warnings: &mut Warnings) -> f64 {
+    if (0.0..=1.0).contains(&value) {
+        return value;
+    }
+    let fixed = if value.is_nan() { 0.0 } else { value.clamp(0.0, 1.0) };
+    warnings.push(
+        WarningKind::Repaired,
+        at,
+        format!("{what} {value} is outside [0, 1]: {fixed} used"),
+    );
+    fixed
+}
+
+/// Converts material JSON, clamping out-of-range factors with a warning.
+pub(crate) fn convert(json: &gltf::json::Material, at: &str, warnings: &mut Warnings) -> MaterialDesc {
+    let pbr = &json.pbr_metallic_roughness;
+    let mut base = DVec4::from_array(pbr.base_color_factor.0.map(f64::from));
+    for i in 0..4 {
+        base[i] = clamp_unit(base[i], "baseColorFactor component", at, warnings);
+    }
+    let metallic = clamp_unit(f64::from(pbr.metallic_factor.0), "metallicFactor", at, warnings);
+    let roughness = clamp_unit(f64::from(pbr.roughness_factor.0), "roughnessFactor", at, warnings);
+    let alpha = match json.alpha_mode {
+        Checked::Valid(AlphaMode::Opaque) => AlphaUse::Opaque,
+        Checked::Valid(AlphaMode::Blend) => AlphaUse::Blend,
+        Checked::Valid(AlphaMode::Mask) => {
+            let cutoff = json.alpha_cutoff.map_or(0.5, |c| f64::from(c.0));
+            let cutoff = if cutoff.is_finite() && cutoff >= 0.0 {
+                cutoff
+            } else {
+                warnings.push(
+                    WarningKind::Repaired,
+                    at,
+                    format!("alphaCutoff {cutoff} is not ≥ 0: 0.5 used"),
+                );
+                0.5
+            };
+            AlphaUse::Mask { cutoff }
+        }
+        Checked::Invalid => {
+            warnings.push(WarningKind::Repaired, at, "invalid alphaMode: OPAQUE used");
+            AlphaUse::Opaque
+        }
+    };
+    let unlit = json.extensions.as_ref().is_some_and(|e| e.unlit.is_some());
+    let mut desc = classic(
+        base,
+        metallic,
+        roughness,
+        alpha,
+        json.double_sided,
+        unlit,
+        json.name.clone(),
+    );
+    let textures = [
+        ("baseColorTexture", pbr.base_color_texture.is_some()),
+        ("metallicRoughnessTexture", pbr.metallic_roughness_texture.is_some()),
+        ("normalTexture", json.normal_texture.is_some()),
+        ("occlusionTexture", json.occlusion_texture.is_some()),
+        ("emissiveTexture", json.emissive_texture.is_some()),
+    ];
+    desc.textures = textures
+        .iter()
+        .filter(|(_, used)| *used)
+        .map(|(name, _)| *name)
+        .collect();
+    if !desc.textures.is_empty() {
+        warnings.push(
+            WarningKind::Unsupported,
+            at,
+            format!("textures are not drawn: {} ignored", desc.textures.join(", ")),
+        );
+    }
+    desc
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base_colour_becomes_ambient_and_diffuse_and_metal_tints_the_highlight() {
+        let gold = classic(
+            DVec4::new(1.0, 0.8, 0.2, 1.0),
+            1.0,
+            0.5,
+            AlphaUse::Opaque,
+            false,
+            false,
+            None,
+        );
+        assert_eq!(gold.material.ambient(), DVec4::new(1.0, 0.8, 0.2, 1.0));
+        assert_eq!(gold.material.diffuse(), DVec4::new(1.0, 0.8, 0.2, 1.0));
+        assert!((gold.material.specular() - DVec4::new(0.5, 0.4, 0.1, 1.0)).length() < 1e-12);
+        assert_eq!(gold.material.shininess(), 2.0 / 0.0625 - 2.0);
+        let plastic = classic(
+            DVec4::new(1.0, 0.0, 0.0, 1.0),
+            0.0,
+            0.0,
+            AlphaUse::Opaque,
+            false,
+            false,
+            None,
+        );
+        assert_eq!(plastic.material.specular(), DVec4::new(0.04, 0.04, 0.04, 1.0));
+        assert_eq!(plastic.material.shininess(), 1.0e4);
+        assert_eq!(default_material().material.specular().truncate(), DVec3::ZERO);
+    }
+
+    #[test]
+    fn alpha_modes_set_opacity_and_mask_hides_what_is_below_the_cutoff() {
+        let c = DVec4::new(1.0, 1.0, 1.0, 0.4);
+        assert_eq!(
+            classic(c, 0.0, 1.0, AlphaUse::Opaque, false, false, None)
+                .material
+                .alpha(),
+            1.0
+        );
+        assert_eq!(
+            classic(c, 0.0, 1.0, AlphaUse::Blend, false, false, None)
+                .material
+                .alpha(),
+            0.4
+        );
+        assert!(!classic(c, 0.0, 1.0, AlphaUse::Mask { cutoff: 0.5 }, false, false, None).visible);
+        let kept = classic(c, 0.0, 1.0, AlphaUse::Mask { cutoff: 0.3 }, false, false, None);
+        assert!(kept.visible && kept.material.alpha() == 1.0);
+        let two = classic(c, 0.0, 1.0, AlphaUse::Opaque, true, false, None).material;
+        assert!(!two.cull_back_faces() && two.two_sided());
+    }
+}

@@ -1,0 +1,257 @@
+//! glTF mesh primitives → glint meshes: POSITION and NORMAL (flat normals where a primitive has none, as glTF 2.0
+//! §3.7.2.1 requires), u8/u16/u32 indices or none, TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN as triangle lists.
+//! Points and lines are reported and skipped.
+
+use glam::Vec3;
+use glint_scene::Mesh;
+use glint_scene::mesh::normals::unit_face_normal;
+use gltf::json::Root;
+use gltf::json::accessor::ComponentType;
+use gltf::json::mesh::{Mode, Semantic};
+use gltf::json::validation::Checked;
+
+use crate::accessor::{self, Values};
+use crate::budget::MemoryBudget;
+use crate::error::{Problem, WarningKind, Warnings};
+
+/// One drawable primitive of a glTF mesh.
+#[derive(Debug, Clone)]
+pub(crate) struct Primitive {
+    /// The triangles.
+    pub mesh: Mesh,
+    /// The glTF material index (`None`: glTF's default material).
+    pub material: Option<usize>,
+    /// The primitive's index in its glTF mesh.
+    pub index: usize,
+}
+
+/// Everything needed while converting.
+pub(crate) struct MeshInput<'a> {
+    pub root: &'a Root,
+    pub buffers: &'a [Vec<u8>],
+}
+
+/// Converts every primitive of mesh `index`; primitives glint cannot draw are skipped with a warning.
+pub(crate) fn convert(
+    input: &MeshInput,
+    index: usize,
+    budget: &mut MemoryBudget,
+    warnings: &mut Warnings,
+) -> Result<Vec<Primitive>, Problem> {
+    let Some(mesh) = input.root.meshes.get(index) else {
+        return Err(Problem::data(format!("meshes[{index}]"), "does not exist"));
+    };
+    let mut out = Vec::new();
+    for (p, primitive) in mesh.primitives.iter().enumerate() {
+        let at = format!("meshes[{index}].primitives[{p}]");
+        if let Some(mesh) = convert_primitive(input, primitive, &at, budget, warnings)? {
+            out.push(Primitive {
+                mesh,
+                material: primitive.material.map(|m| m.value()),
+                index: p,
+            });
+        }
+    }
+    Ok(out)
+}
+
+fn convert_primitive(
+    input: &MeshInput,
+    primitive: &gltf::json::mesh::Primitive,
+    at: &str,
+    budget: &mut MemoryBudget,
+    warnings: &mut Warnings,
+) -> Result<Option<Mesh>, Problem> {
+    let fail = |reason: String| Problem::data(at, reason);
+    let mode = match primitive.mode {
+        Checked::Valid(m) => m,
+        Checked::Invalid => return Err(fail("invalid mode".into())),
+    };
+    if !matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan) {
+        warnings.push(
+            WarningKind::Unsupported,
+            at,
+            format!("mode {mode:?} is not drawn (glint draws triangles only): primitive skipped"),
+        );
+        return Ok(None);
+    }
+    if primitive.targets.as_ref().is_some_and(|t| !t.is_empty()) {
+        warnings.push(
+            WarningKind::Unsupported,
+            at,
+            "morph targets are ignored: the base mesh is drawn",
+        );
+    }
+    let attribute = |semantic: Semantic| primitive.attributes.get(&Checked::Valid(semantic)).map(|i| i.value());
+    let Some(position_index) = attribute(Semantic::Positions) else {
+        warnings.push(WarningKind::Unsupported, at, "no POSITION attribute: primitive skipped");
+        return Ok(None);
+    };
+    let positions = read_vec3(input, position_index, budget, "POSITION")?;
+    if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
+        return Err(fail(format!(
+            "POSITION (accessors[{position_index}]) element {i} is not finite"
+        )));
+    }
+    let normals = match attribute(Semantic::Normals) {
+        Some(n) => {
+            let normals = read_vec3(input, n, budget, "NORMAL")?;
+            if normals.len() != positions.len() {
+                return Err(fail(format!(
+                    "NORMAL has {} elements but POSITION has {}",
+                    normals.len(),
+                    positions.len()
+                )));
+            }
+            if let Some(i) = normals.iter().position(|p| !p.is_finite()) {
+                return Err(fail(format!("NORMAL (accessors[{n}]) element {i} is not finite")));
+            }
+            Some(normals)
+        }
+        None => None,
+    };
+    let vertex_count = u32::try_from(positions.len()).map_err(|_| fail("more than 2³² vertices".into()))?;
+    let order = match primitive.indices {
+        Some(i) => read_indices(input, i.value(), budget)?,
+        None => {
+            budget.charge_elements(u64::from(vertex_count), 4, at)?;
+            (0..vertex_count).collect()
+        }
+    };
+    if let Some((k, &bad)) = order.iter().enumerate().find(|(_, i)| **i >= vertex_count) {
+        return Err(fail(format!(
+            "index {bad} (element {k}) is beyond the {vertex_count} vertices"
+        )));
+    }
+    let triangles = triangulate(mode, &order, budget, at)?;
+    if mode == Mode::Triangles && order.len() % 3 != 0 {
+        warnings.push(
+            WarningKind::Repaired,
+            at,
+            format!(
+                "{} indices is not a whole number of triangles: the last {} are ignored",
+                order.len(),
+                order.len() % 3
+            ),
+        );
+    }
+    if triangles.is_empty() {
+        warnings.push(WarningKind::Repaired, at, "no complete triangle: primitive skipped");
+        return Ok(None);
+    }
+    let mesh = match normals {
+        Some(normals) => {
+            budget.charge_elements(positions.len() as u64, 24, at)?;
+            Mesh::new(positions, normals, triangles)
+        }
+        None => {
+            budget.charge_elements(triangles.len() as u64, 28, at)?;
+            flat_shaded(&positions, &triangles)
+        }
+    };
+    mesh.map(Some).map_err(|e| fail(e.to_string()))
+}
+
+/// Unwelds every triangle and gives its three vertices its face normal.
+fn flat_shaded(positions: &[Vec3], triangles: &[u32]) -> Result<Mesh, glint_scene::MeshError> {
+    let mut p = Vec::with_capacity(triangles.len());
+    let mut n = Vec::with_capacity(triangles.len());
+    for tri in triangles.chunks_exact(3) {
+        let corners = [0, 1, 2].map(|k| positions[tri[k] as usize]);
+        let normal = unit_face_normal(corners);
+        p.extend(corners);
+        n.extend([normal; 3]);
+    }
+    let indices = (0..p.len() as u32).collect();
+    Mesh::new(p, n, indices)
+}
+
+/// The triangle list of a primitive's vertex order (glTF 2.0 §3.7.2.1): lists as they are (a trailing partial
+/// triangle dropped), strips alternating their winding so that every triangle faces the same way, fans around
+/// the first vertex.
+pub(crate) fn triangulate(mode: Mode, order: &[u32], budget: &mut MemoryBudget, at: &str) -> Result<Vec<u32>, Problem> {
+    let n = order.len();
+    let triangles = match mode {
+        Mode::Triangles => n / 3,
+        Mode::TriangleStrip | Mode::TriangleFan => n.saturating_sub(2),
+        _ => 0,
+    };
+    budget.charge_elements(triangles as u64, 12, at)?;
+    let mut out = Vec::with_capacity(3 * triangles);
+    match mode {
+        Mode::Triangles => out.extend_from_slice(&order[..3 * triangles]),
+        Mode::TriangleStrip => {
+            for i in 0..triangles {
+                let (a, b) = if i % 2 == 0 { (i + 1, i + 2) } else { (i + 2, i + 1) };
+                out.extend([order[i], order[a], order[b]]);
+            }
+        }
+        Mode::TriangleFan => {
+            for i in 0..triangles {
+                out.extend([order[i + 1], order[i + 2], order[0]]);
+            }
+        }
+        _ => {}
+    }
+    Ok(out)
+}
+
+fn read_vec3(input: &MeshInput, index: usize, budget: &mut MemoryBudget, what: &str) -> Result<Vec<Vec3>, Problem> {
+    let values = accessor::read(input.root, input.buffers, index, budget)?;
+    if values.components != 3 || values.component_type != ComponentType::F32 {
+        return Err(Problem::data(
+            format!("accessors[{index}]"),
+            format!("{what} must be VEC3 of FLOAT"),
+        ));
+    }
+    budget.charge_elements(values.count() as u64, 12, what)?;
+    Ok(values
+        .elements::<3>()
+        .map(|[x, y, z]| Vec3::new(x as f32, y as f32, z as f32))
+        .collect())
+}
+
+fn read_indices(input: &MeshInput, index: usize, budget: &mut MemoryBudget) -> Result<Vec<u32>, Problem> {
+    let values: Values = accessor::read(input.root, input.buffers, index, budget)?;
+    let ok = values.components == 1
+        && !values.normalized
+        && matches!(
+            values.component_type,
+            ComponentType::U8 | ComponentType::U16 | ComponentType::U32
+        );
+    if !ok {
+        return Err(Problem::data(
+            format!("accessors[{index}]"),
+            "indices must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, not normalized",
+        ));
+    }
+    budget.charge_elements(values.count() as u64, 4, "indices")?;
+    Ok(values.data.iter().map(|&v| v as u32).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tris(mode: Mode, n: u32) -> Vec<u32> {
+        let order: Vec<u32> = (0..n).collect();
+        triangulate(mode, &order, &mut MemoryBudget::new(1 << 20), "t").unwrap()
+    }
+
+    #[test]
+    fn strips_alternate_winding_and_fans_turn_around_the_first_vertex() {
+        assert_eq!(tris(Mode::TriangleStrip, 5), vec![0, 1, 2, 1, 3, 2, 2, 3, 4]);
+        assert_eq!(tris(Mode::TriangleFan, 5), vec![1, 2, 0, 2, 3, 0, 3, 4, 0]);
+        assert_eq!(tris(Mode::Triangles, 7), vec![0, 1, 2, 3, 4, 5]);
+        assert!(tris(Mode::TriangleStrip, 2).is_empty());
+    }
+
+    #[test]
+    fn flat_shading_gives_each_triangle_its_own_vertices_and_face_normal() {
+        let p = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::new(0.0, 0.0, -1.0)];
+        let m = flat_shaded(&p, &[0, 1, 2, 0, 3, 1]).unwrap();
+        assert_eq!(m.positions().len(), 6);
+        assert_eq!(m.normals()[0], Vec3::Z);
+        assert_eq!(m.normals()[3], Vec3::NEG_Y);
+    }
+}
