@@ -49,7 +49,7 @@ impl RawChannel {
 
     /// Appends a key at `end` holding the last value (see the module comment).
     fn pad_to(&mut self, end: f64) {
-        if !(end > self.end()) {
+        if end.partial_cmp(&self.end()) != Some(std::cmp::Ordering::Greater) {
             return;
         }
         self.times.push(end);

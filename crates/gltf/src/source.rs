@@ -96,7 +96,7 @@ pub(crate) fn split_container(bytes: Vec<u8>, warnings: &mut Warnings) -> Result
             .checked_add(len)
             .filter(|&e| e <= length)
             .ok_or_else(|| glb(&format!("the chunk at byte {at} claims {len} bytes, past the end")))?;
-        if len % 4 != 0 {
+        if !len.is_multiple_of(4) {
             warnings.push(
                 WarningKind::Data,
                 "GLB",

@@ -178,11 +178,10 @@ impl GltfScene {
             if let Some(p) = parent.and_then(|p| entities.get(&p)) {
                 e.insert(ChildOf(*p));
             }
-            if let Some(camera) = desc.camera.and_then(|c| self.cameras.get(c).copied().flatten()) {
-                if let Ok(camera) = camera.camera(width, height) {
-                    e.insert(camera);
-                    spawned.cameras.push(e.id());
-                }
+            let camera = desc.camera.and_then(|c| self.cameras.get(c).copied().flatten());
+            if let Some(Ok(camera)) = camera.map(|c| c.camera(width, height)) {
+                e.insert(camera);
+                spawned.cameras.push(e.id());
             }
             if let Some(light) = desc.light.and_then(|l| self.lights.get(l).copied().flatten()) {
                 e.insert(light.light);
