@@ -1,4 +1,4 @@
-//! Arguments and the `render` command.
+//! Arguments and the `render` command (RON scenes here, glTF files in `gltf_commands`).
 
 use std::path::{Path, PathBuf};
 
@@ -18,8 +18,12 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Render a scene file (or the embedded default scene) to a PNG and print the path written.
+    /// Render a scene file (.ron), a glTF model (.gltf/.glb) or the embedded default scene to a PNG, or a frame
+    /// range to numbered PNGs, and print each path written.
     Render(RenderArgs),
+    /// Describe a glTF file: scenes, nodes, meshes, materials, cameras, lights, animations, bounds, and what glint
+    /// does not support in it.
+    Inspect(InspectArgs),
     /// Measure frame time against error for every shading mode, tessellation and specular model, and write
     /// speed_vs_error.md, .csv and .png.
     Report(ReportArgs),
@@ -35,13 +39,35 @@ struct ReportArgs {
     out: PathBuf,
 }
 
+#[derive(Debug, clap::Args)]
+struct InspectArgs {
+    /// The .gltf or .glb file.
+    model: PathBuf,
+}
+
 #[derive(Debug, Default, clap::Args)]
 struct RenderArgs {
-    /// A RON scene file; the embedded default scene when absent.
+    /// A RON scene file, or a .gltf/.glb model (chosen by extension); the embedded default scene when absent.
     scene: Option<PathBuf>,
-    /// The PNG to write (default: out/<scene name>.png).
+    /// The PNG to write (default: out/<scene name>.png); with --frames, the folder (default: out/<model name>/).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// glTF: render frames START..END (END not included) to OUT/frame_NNNN.png, at time frame / fps.
+    #[arg(long, value_parser = crate::gltf_commands::parse_frames)]
+    frames: Option<crate::gltf_commands::FrameRange>,
+    /// glTF: frames per second of --frames.
+    #[arg(long, default_value_t = 30.0)]
+    fps: f64,
+    /// glTF: render through the scene's camera N (in node order; default: the first; the scene's bounds are
+    /// framed when the file has no camera).
+    #[arg(long)]
+    camera: Option<usize>,
+    /// glTF: spawn scene N of the file instead of its default scene.
+    #[arg(long)]
+    gltf_scene: Option<usize>,
+    /// glTF: do not add a headlight to a file that has no lights.
+    #[arg(long)]
+    no_headlight: bool,
     /// Image size as WIDTHxHEIGHT, overriding the scene's.
     #[arg(long, value_parser = parse_size)]
     size: Option<ImageSize>,
@@ -91,12 +117,37 @@ fn parse_size(text: &str) -> Result<ImageSize, String> {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Some(Command::Render(args)) => render(args),
+        Some(Command::Inspect(args)) => crate::gltf_commands::inspect(&args.model),
         Some(Command::Report(args)) => report(args),
         None => render(RenderArgs::default()),
     }
 }
 
 fn render(args: RenderArgs) -> anyhow::Result<()> {
+    if let Some(path) = args.scene.as_deref().filter(|p| crate::gltf_commands::is_gltf(p)) {
+        let mut renderer = FrameRenderer::open(args.backend)?;
+        tracing::info!("rendering with {}", renderer.describe());
+        let view = glint::GltfViewOptions {
+            scene: args.gltf_scene,
+            camera: args.camera,
+            image_size: args.size.map(|s| (s.width, s.height)),
+            shading: args.shading.map_or(ShadingMode::Phong, ShadingMode::from),
+            headlight: !args.no_headlight,
+            ..glint::GltfViewOptions::default()
+        };
+        return crate::gltf_commands::render(crate::gltf_commands::GltfRender {
+            path,
+            out: args.out,
+            frames: args.frames,
+            fps: args.fps,
+            view,
+            renderer: &mut renderer,
+        });
+    }
+    anyhow::ensure!(
+        args.frames.is_none() && args.camera.is_none() && args.gltf_scene.is_none(),
+        "--frames, --camera and --gltf-scene are for .gltf/.glb models"
+    );
     let mut scene = match &args.scene {
         Some(path) => SceneFile::load(path)?,
         None => SceneFile::default_scene(),
@@ -146,7 +197,7 @@ fn default_output(scene: &Path, shading: Option<Shading>) -> PathBuf {
 
 /// Writes through a temporary file in the same folder and renames it into place, so a failure leaves any earlier
 /// file untouched.
-fn write_png(image: &image::RgbaImage, out: &Path) -> anyhow::Result<()> {
+pub fn write_png(image: &image::RgbaImage, out: &Path) -> anyhow::Result<()> {
     let dir = out
         .parent()
         .filter(|p| !p.as_os_str().is_empty())

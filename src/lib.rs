@@ -6,12 +6,14 @@
 //! plugin to a `bevy_app::App`.
 
 pub mod backend;
+pub mod gltf_view;
 pub mod naive_f32;
 mod plugins;
 pub mod sequence;
 
 pub use backend::{Backend, FrameRenderer};
 pub use glint_gltf as gltf;
+pub use gltf_view::{GltfView, GltfViewOptions, gltf_app};
 pub use glint_motion as motion;
 pub use glint_reference as reference;
 pub use glint_render as render;

@@ -1,6 +1,8 @@
-//! The `glint` command line: renders scene files headless to PNG, and measures speed against error (`report`).
+//! The `glint` command line: renders scene files and glTF models headless to PNG (`render`), describes glTF
+//! files (`inspect`), and measures speed against error (`report`).
 
 mod cli;
+mod gltf_commands;
 mod report;
 
 use clap::Parser;

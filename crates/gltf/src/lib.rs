@@ -15,6 +15,7 @@ pub mod camera;
 mod document;
 mod error;
 mod first_mesh;
+mod inspect;
 mod json_shape;
 pub mod light;
 pub mod material;

@@ -1,0 +1,176 @@
+//! glTF models rendered: every sample model in ../shared/gltf-samples (skipped with a printed reason where absent)
+//! and the project's assets/gltf/lit_room.gltf render on the GPU without error and match the f64 reference
+//! rasteriser on the same meshes (over triangle interiors eroded by one pixel: at least 99.5% within 1/255, none
+//! over 3/255); the CLI renders a frame range and inspects a file.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use glint::{GltfViewOptions, gltf_app};
+use glint_gltf::GltfScene;
+use glint_reference::Mask;
+
+fn samples() -> Option<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/gltf-samples");
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        println!(
+            "skipped: {} is absent (the glTF samples live beside the repository)",
+            dir.display()
+        );
+        None
+    }
+}
+
+fn models() -> Vec<PathBuf> {
+    let mut files = vec![Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/gltf/lit_room.gltf")];
+    if let Some(dir) = samples() {
+        let mut names: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name())
+            .collect();
+        names.sort();
+        for name in names {
+            let name = name.to_string_lossy().to_string();
+            let file = dir.join(&name).join(format!("{name}.gltf"));
+            if file.exists() {
+                files.push(file);
+            }
+        }
+    }
+    files
+}
+
+#[test]
+fn every_model_renders_on_the_gpu_as_the_f64_reference_does() {
+    let mut renderer = common::gpu();
+    for file in models() {
+        let scene = GltfScene::load(&file).unwrap();
+        let options = GltfViewOptions {
+            image_size: Some((128, 128)),
+            ..GltfViewOptions::default()
+        };
+        let (app, view) = gltf_app(&scene, &options).unwrap();
+        let (gpu, reference) = common::render_both(&mut renderer, &app, view.camera);
+        let mask = Mask::triangle_interiors(&reference, 1);
+        let name = file.file_name().unwrap().to_string_lossy();
+        let stats = common::compare(&name, &gpu, &reference, &mask);
+        assert!(Mask::covered(&reference).count() > 0, "{name}: the model is in view");
+        if stats.pixels > 0 {
+            assert!(stats.share_within(1.0) >= 0.995, "{name}: {stats}");
+            assert!(stats.max <= 3.0, "{name}: {stats}");
+        }
+    }
+}
+
+#[test]
+fn orthographic_cameras_render_on_the_gpu_as_the_f64_reference_does() {
+    let Some(dir) = samples() else { return };
+    let mut renderer = common::gpu();
+    let scene = GltfScene::load(dir.join("Cameras/Cameras.gltf")).unwrap();
+    let options = GltfViewOptions {
+        camera: Some(1),
+        image_size: Some((128, 128)),
+        ..GltfViewOptions::default()
+    };
+    let (app, view) = gltf_app(&scene, &options).unwrap();
+    assert!(
+        app.world()
+            .get::<glint_scene::Camera>(view.camera)
+            .unwrap()
+            .fov_y()
+            .is_none(),
+        "orthographic"
+    );
+    let (gpu, reference) = common::render_both(&mut renderer, &app, view.camera);
+    let mask = Mask::triangle_interiors(&reference, 1);
+    let stats = common::compare("orthographic", &gpu, &reference, &mask);
+    assert!(stats.pixels > 500, "{stats}");
+    assert!(stats.share_within(1.0) >= 0.995 && stats.max <= 3.0, "{stats}");
+}
+
+fn glint() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_glint"))
+}
+
+#[test]
+fn the_cli_renders_a_frame_range_of_an_animated_model_and_inspects_it() {
+    let Some(dir) = samples() else { return };
+    let model = dir.join("BoxAnimated/BoxAnimated.gltf");
+    let out = std::env::temp_dir().join(format!("glint-gltf-frames-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let result = glint()
+        .args([
+            "render",
+            "--frames",
+            "0..3",
+            "--fps",
+            "2",
+            "--size",
+            "64x64",
+            "--backend",
+            "cpu",
+            "--out",
+        ])
+        .arg(&out)
+        .arg(&model)
+        .output()
+        .unwrap();
+    assert!(result.status.success(), "{}", String::from_utf8_lossy(&result.stderr));
+    let written: Vec<_> = String::from_utf8_lossy(&result.stdout)
+        .lines()
+        .map(PathBuf::from)
+        .collect();
+    assert_eq!(
+        written,
+        (0..3)
+            .map(|f| out.join(format!("frame_{f:04}.png")))
+            .collect::<Vec<_>>()
+    );
+    let frames: Vec<_> = written.iter().map(|p| image::open(p).unwrap().to_rgba8()).collect();
+    assert_eq!(frames[0].dimensions(), (64, 64));
+    assert!(frames[0] != frames[2], "the box moves up between t = 0 and t = 1 s");
+    let inspect = glint().arg("inspect").arg(&model).output().unwrap();
+    let text = String::from_utf8_lossy(&inspect.stdout);
+    assert!(inspect.status.success());
+    for expected in [
+        "nodes: 4",
+        "meshes: 2",
+        "animations: 2",
+        "bounds",
+        "not supported or repaired: nothing",
+    ] {
+        assert!(text.contains(expected), "inspect says {expected:?}: {text}");
+    }
+    let skin = glint()
+        .arg("inspect")
+        .arg(dir.join("SimpleSkin/SimpleSkin.gltf"))
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&skin.stdout).contains("skins are not supported"));
+}
+
+#[test]
+fn a_bad_model_fails_with_its_name_and_writes_nothing() {
+    let dir = std::env::temp_dir().join(format!("glint-gltf-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join("broken.glb");
+    std::fs::write(&model, b"glTF\x02\0\0\0\xff\xff\xff\xff").unwrap();
+    let out = dir.join("broken.png");
+    let result = glint()
+        .arg("render")
+        .arg(&model)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(!result.status.success());
+    assert!(stderr.contains("broken.glb") && stderr.contains("GLB"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(!out.exists());
+}
