@@ -108,11 +108,14 @@ fn table_row(renderer: &mut Renderer, objects: usize, lights: usize, mode: Shadi
 }
 
 fn frames(c: &mut Criterion) {
-    let mut renderer = Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
+    let mut renderer =
+        Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
     eprintln!("adapter: {}", renderer.context().describe());
     // The whole table first: medians of 3 frames each (a 10,000-object, 64-light flat frame takes seconds on
     // lavapipe, too long for criterion's ten samples per case).
-    eprintln!("| objects | lights | mode | scene | frame ms | update ms | extract ms | upload ms | encode ms | GPU+read-back ms | records |");
+    eprintln!(
+        "| objects | lights | mode | scene | frame ms | update ms | extract ms | upload ms | encode ms | GPU+read-back ms | records |"
+    );
     eprintln!("|---|---|---|---|---|---|---|---|---|---|---|");
     for objects in [1_000, 10_000] {
         for lights in [1, 8, 64] {
@@ -125,12 +128,19 @@ fn frames(c: &mut Criterion) {
     }
     // Then criterion's statistics on the one-light cases.
     let mut group = c.benchmark_group("frame");
-    group.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
     for objects in [1_000, 10_000] {
         for mode in ShadingMode::ALL {
             for animated in [false, true] {
                 let (mut app, cam) = scene(objects, 1, mode, animated);
-                let label = format!("{objects}/1/{}/{}", mode.name(), if animated { "animated" } else { "static" });
+                let label = format!(
+                    "{objects}/1/{}/{}",
+                    mode.name(),
+                    if animated { "animated" } else { "static" }
+                );
                 group.bench_function(BenchmarkId::from_parameter(&label), |b| {
                     b.iter(|| {
                         app.update();

@@ -78,24 +78,26 @@ type Nodes<'w, 's> = Query<
     ),
 >;
 
-/// Visits one entity: recomputes its world transform if it or an ancestor changed, clears its flags, and pushes
-/// the children that need a visit.
+/// Visits one entity: recomputes its world transform if it or an ancestor changed and clears its flags. Returns
+/// its world transform, whether it was recomputed, and its children — or `None` when nothing below it needs a visit.
 ///
 /// # Safety
-/// No other reference to `visit.entity`'s components may be alive, here or on another thread.
-unsafe fn visit(nodes: &Nodes, visit: Visit, out: &mut Vec<Visit>) {
+/// No other reference to `entity`'s components may be alive, here or on another thread.
+unsafe fn visit_node<'n>(
+    nodes: &'n Nodes,
+    entity: Entity,
+    parent: &DAffine3,
+    forced: bool,
+) -> Option<(DAffine3, bool, Option<&'n Children>)> {
     // SAFETY: the caller guarantees exclusive access to this entity.
-    let Ok((local, child_of, mut global, mut state, children)) = (unsafe { nodes.get_unchecked(visit.entity) }) else {
-        return;
-    };
-    if !visit.forced && !state.subtree_dirty {
-        return;
+    let (local, child_of, mut global, mut state, children) = unsafe { nodes.get_unchecked(entity) }.ok()?;
+    if !forced && !state.subtree_dirty {
+        return None;
     }
-    let changed =
-        visit.forced || state.self_dirty || local.is_changed() || child_of.as_ref().is_some_and(|c| c.is_changed());
+    let changed = forced || state.self_dirty || local.is_changed() || child_of.as_ref().is_some_and(|c| c.is_changed());
     *state.bypass_change_detection() = TransformTreeState::default();
     let world = if changed {
-        let world = visit.parent * local.to_affine();
+        let world = *parent * local.to_affine();
         if global.0 != world {
             global.0 = world;
         }
@@ -103,12 +105,45 @@ unsafe fn visit(nodes: &Nodes, visit: Visit, out: &mut Vec<Visit>) {
     } else {
         global.0
     };
-    if let Some(children) = children {
+    Some((world, changed, children))
+}
+
+/// [`visit_node`] for the breadth-first upper levels: children are queued with their parent's transform by value.
+///
+/// # Safety
+/// As for [`visit_node`].
+unsafe fn visit(nodes: &Nodes, v: Visit, out: &mut Vec<Visit>) {
+    // SAFETY: forwarded from the caller.
+    if let Some((world, changed, Some(children))) = unsafe { visit_node(nodes, v.entity, &v.parent, v.forced) } {
         out.extend(children.iter().map(|child| Visit {
             entity: child,
             parent: world,
             forced: changed,
         }));
+    }
+}
+
+/// Walks the subtrees under `subtrees` depth-first. Each recomputed parent's transform is stored once in `parents`
+/// and its children refer to it by index, so a pending visit is 16 bytes, not a copied matrix.
+///
+/// # Safety
+/// As for [`visit_node`], for every entity of the subtrees.
+unsafe fn walk(nodes: &Nodes, subtrees: &[Visit]) {
+    let mut parents: Vec<DAffine3> = Vec::new();
+    let mut stack: Vec<(Entity, u32, bool)> = Vec::new();
+    for v in subtrees {
+        parents.clear();
+        parents.push(v.parent);
+        stack.push((v.entity, 0, v.forced));
+        while let Some((entity, parent, forced)) = stack.pop() {
+            // SAFETY: forwarded from the caller; each entity is reached once.
+            let visited = unsafe { visit_node(nodes, entity, &parents[parent as usize], forced) };
+            if let Some((world, changed, Some(children))) = visited {
+                let index = parents.len() as u32;
+                parents.push(world);
+                stack.extend(children.iter().map(|child| (child, index, changed)));
+            }
+        }
     }
 }
 
@@ -151,15 +186,7 @@ pub fn propagate_transforms(
     if frontier.is_empty() {
         return;
     }
-    let walk = |subtrees: &[Visit]| {
-        let mut stack = Vec::new();
-        for &v in subtrees {
-            stack.push(v);
-            while let Some(v) = stack.pop() {
-                unsafe { visit(&nodes, v, &mut stack) };
-            }
-        }
-    };
+    let walk = |subtrees: &[Visit]| unsafe { walk(&nodes, subtrees) };
     if workers == 1 {
         walk(&frontier);
         return;

@@ -23,7 +23,8 @@ pub enum TransformError {
 pub struct Transform {
     /// Translation in the parent's units.
     pub translation: DVec3,
-    /// Rotation (unit quaternion).
+    /// Rotation: a unit quaternion. It is used as it is (propagation does not re-normalise it), so keep it unit:
+    /// every constructor, clip sampler and motion in glint does.
     pub rotation: DQuat,
     /// Scale per local axis; negative values mirror, zero flattens.
     pub scale: DVec3,
@@ -104,9 +105,9 @@ impl Transform {
         Ok(())
     }
 
-    /// The affine matrix `T · R · S`.
+    /// The affine matrix `T · R · S` (`rotation` taken as unit).
     pub fn to_affine(&self) -> DAffine3 {
-        DAffine3::from_scale_rotation_translation(self.scale, self.rotation.normalize(), self.translation)
+        DAffine3::from_scale_rotation_translation(self.scale, self.rotation, self.translation)
     }
 }
 
