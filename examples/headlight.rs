@@ -34,8 +34,5 @@ fn main() -> anyhow::Result<()> {
         material,
         ShadingMode::Phong,
     );
-    let mut renderer = FrameRenderer::open(Backend::Auto)?;
-    let frames = render_sequence(&mut app, cam, &mut renderer, 24, 2.0, "out/headlight".as_ref())?;
-    println!("{} frames in out/headlight/", frames.len());
-    Ok(())
+    record_example(&mut app, cam, "headlight", 24, 2.0)
 }

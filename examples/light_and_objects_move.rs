@@ -12,14 +12,7 @@ use glint::scene::mesh::primitives;
 
 fn main() -> anyhow::Result<()> {
     let mut app = headless_app();
-    let camera = Camera::perspective(0.8, 0.1, 50.0, 320, 240)?;
-    let cam = app
-        .world_mut()
-        .spawn((
-            camera,
-            Transform::looking_at(DVec3::new(0.0, 2.5, 7.0), DVec3::ZERO, DVec3::Y)?,
-        ))
-        .id();
+    let cam = spawn_example_camera(&mut app, DVec3::new(0.0, 2.5, 7.0))?;
     let path = Keys::Translation(vec![
         DVec3::new(-1.5, 0.0, 0.0),
         DVec3::new(0.0, 0.8, -1.0),
@@ -59,15 +52,5 @@ fn main() -> anyhow::Result<()> {
         Light::point(),
         Orbit::new(DVec3::ZERO, DVec3::new(3.0, 2.0, 0.0), DVec3::Y, -1.2)?,
     ));
-    let mut renderer = FrameRenderer::open(Backend::Auto)?;
-    let frames = render_sequence(
-        &mut app,
-        cam,
-        &mut renderer,
-        24,
-        8.0,
-        "out/light_and_objects_move".as_ref(),
-    )?;
-    println!("{} frames in out/light_and_objects_move/", frames.len());
-    Ok(())
+    record_example(&mut app, cam, "light_and_objects_move", 24, 8.0)
 }

@@ -10,14 +10,7 @@ use glint::scene::mesh::primitives;
 
 fn main() -> anyhow::Result<()> {
     let mut app = headless_app();
-    let camera = Camera::perspective(0.8, 0.1, 50.0, 320, 240)?;
-    let cam = app
-        .world_mut()
-        .spawn((
-            camera,
-            Transform::looking_at(DVec3::new(0.0, 2.0, 6.0), DVec3::ZERO, DVec3::Y)?,
-        ))
-        .id();
+    let cam = spawn_example_camera(&mut app, DVec3::new(0.0, 2.0, 6.0))?;
     let material = Material::new(
         DVec4::splat(0.2),
         DVec4::new(0.9, 0.5, 0.2, 1.0),
@@ -38,15 +31,5 @@ fn main() -> anyhow::Result<()> {
     let lamp = Light::point().with_attenuation(Attenuation::new(1.0, 0.2, 0.0)?);
     app.world_mut()
         .spawn((lamp, Transform::from_xyz(2.0, 1.0, 0.0), ChildOf(torus)));
-    let mut renderer = FrameRenderer::open(Backend::Auto)?;
-    let frames = render_sequence(
-        &mut app,
-        cam,
-        &mut renderer,
-        24,
-        12.0,
-        "out/light_moves_with_object".as_ref(),
-    )?;
-    println!("{} frames in out/light_moves_with_object/", frames.len());
-    Ok(())
+    record_example(&mut app, cam, "light_moves_with_object", 24, 12.0)
 }

@@ -9,14 +9,7 @@ use glint::scene::mesh::primitives;
 
 fn main() -> anyhow::Result<()> {
     let mut app = headless_app();
-    let camera = Camera::perspective(0.8, 0.1, 50.0, 320, 240)?;
-    let cam = app
-        .world_mut()
-        .spawn((
-            camera,
-            Transform::looking_at(DVec3::new(0.0, 2.0, 7.0), DVec3::ZERO, DVec3::Y)?,
-        ))
-        .id();
+    let cam = spawn_example_camera(&mut app, DVec3::new(0.0, 2.0, 7.0))?;
     let material = Material::new(
         DVec4::splat(0.15),
         DVec4::new(0.3, 0.5, 0.9, 1.0),
@@ -40,15 +33,5 @@ fn main() -> anyhow::Result<()> {
     );
     let orbit = Orbit::new(DVec3::ZERO, DVec3::new(0.0, 1.5, 3.0), DVec3::Y, 0.8)?;
     app.world_mut().spawn((Light::point(), orbit));
-    let mut renderer = FrameRenderer::open(Backend::Auto)?;
-    let frames = render_sequence(
-        &mut app,
-        cam,
-        &mut renderer,
-        24,
-        3.0,
-        "out/light_orbits_static_objects".as_ref(),
-    )?;
-    println!("{} frames in out/light_orbits_static_objects/", frames.len());
-    Ok(())
+    record_example(&mut app, cam, "light_orbits_static_objects", 24, 3.0)
 }

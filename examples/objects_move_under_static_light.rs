@@ -9,14 +9,7 @@ use glint::scene::mesh::primitives;
 
 fn main() -> anyhow::Result<()> {
     let mut app = headless_app();
-    let camera = Camera::perspective(0.8, 0.1, 50.0, 320, 240)?;
-    let cam = app
-        .world_mut()
-        .spawn((
-            camera,
-            Transform::looking_at(DVec3::new(0.0, 2.0, 7.0), DVec3::ZERO, DVec3::Y)?,
-        ))
-        .id();
+    let cam = spawn_example_camera(&mut app, DVec3::new(0.0, 2.0, 7.0))?;
     let material = Material::new(
         DVec4::splat(0.2),
         DVec4::new(0.4, 0.8, 0.4, 1.0),
@@ -46,15 +39,5 @@ fn main() -> anyhow::Result<()> {
         .entity_mut(sphere)
         .insert(Bob::new(DVec3::new(-1.3, 0.0, 0.0), DVec3::Y, 0.8, 0.5)?);
     app.world_mut().spawn(Light::directional(DVec3::new(0.5, 1.0, 0.8))?);
-    let mut renderer = FrameRenderer::open(Backend::Auto)?;
-    let frames = render_sequence(
-        &mut app,
-        cam,
-        &mut renderer,
-        24,
-        12.0,
-        "out/objects_move_under_static_light".as_ref(),
-    )?;
-    println!("{} frames in out/objects_move_under_static_light/", frames.len());
-    Ok(())
+    record_example(&mut app, cam, "objects_move_under_static_light", 24, 12.0)
 }

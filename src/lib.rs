@@ -13,17 +13,20 @@ pub mod sequence;
 
 pub use backend::{Backend, FrameRenderer};
 pub use glint_gltf as gltf;
-pub use gltf_view::{GltfView, GltfViewOptions, gltf_app};
 pub use glint_motion as motion;
 pub use glint_reference as reference;
 pub use glint_render as render;
 pub use glint_scene as scene;
+pub use gltf_view::{GltfView, GltfViewOptions, gltf_app};
 pub use plugins::{DefaultPlugins, headless_app, scene_app, spawn_drawable};
-pub use sequence::render_sequence;
+pub use sequence::{record_example, render_sequence, spawn_example_camera};
 
 /// Everything a typical program needs.
 pub mod prelude {
-    pub use crate::{Backend, DefaultPlugins, FrameRenderer, headless_app, render_sequence, scene_app, spawn_drawable};
+    pub use crate::{
+        Backend, DefaultPlugins, FrameRenderer, headless_app, record_example, render_sequence, scene_app,
+        spawn_drawable, spawn_example_camera,
+    };
     pub use glint_motion::prelude::*;
     pub use glint_render::prelude::*;
     pub use glint_scene::prelude::*;

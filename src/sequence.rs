@@ -41,3 +41,25 @@ pub fn render_sequence(
     }
     Ok(written)
 }
+
+/// The examples' camera: 320×240, 0.8 rad vertical field of view, at `eye` looking at the origin with +Y up.
+pub fn spawn_example_camera(app: &mut App, eye: glam::DVec3) -> anyhow::Result<Entity> {
+    let camera = glint_scene::Camera::perspective(0.8, 0.1, 50.0, 320, 240)?;
+    let pose = glint_scene::Transform::looking_at(eye, glam::DVec3::ZERO, glam::DVec3::Y)?;
+    Ok(app.world_mut().spawn((camera, pose)).id())
+}
+
+/// Renders `frames` frames at `fps` into `out/<name>/` on the GPU if there is one (the CPU reference renderer
+/// otherwise) and prints where they went: the end of every example program.
+pub fn record_example(app: &mut App, camera: Entity, name: &str, frames: u32, fps: f64) -> anyhow::Result<()> {
+    let mut renderer = FrameRenderer::open(crate::Backend::Auto)?;
+    let dir = Path::new("out").join(name);
+    let written = render_sequence(app, camera, &mut renderer, frames, fps, &dir)?;
+    println!(
+        "{} frames in {}/ ({})",
+        written.len(),
+        dir.display(),
+        renderer.describe()
+    );
+    Ok(())
+}
