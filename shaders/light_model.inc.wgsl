@@ -32,6 +32,8 @@ struct Material {
     specular: vec4<f32>,
     // (shininess, specular model as f32: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0; unused)
     params: vec4<f32>,
+    // Emitted RGB (alpha unused), added whatever the lights.
+    emission: vec4<f32>,
 }
 
 // x^e with the model's conventions: 1 for e = 0, 0 for x <= 0 and e > 0.
@@ -108,12 +110,12 @@ fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, lig
     return attenuation * spot * (ambient_term + diffuse_term + specular_term);
 }
 
-// Ambient + diffuse + specular at eye-space point p with normal `normal` seen from direction `view`; linear RGBA,
+// Emission + ambient + diffuse + specular at eye-space point p with normal `normal` seen from direction `view`; linear RGBA,
 // not clamped, alpha = the material's diffuse alpha. Reads the lights of the frame (frame.inc.wgsl).
 fn shade(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material) -> vec4<f32> {
     let n = safe_normalize(normal);
     let v = safe_normalize(view);
-    var rgb = frame.global_ambient.rgb * m.ambient.rgb;
+    var rgb = m.emission.rgb + frame.global_ambient.rgb * m.ambient.rgb;
     for (var i = 0u; i < frame.light_count; i++) {
         rgb += light_contribution(p, n, v, m, lights[i]);
     }

@@ -174,3 +174,44 @@ fn a_bad_model_fails_with_its_name_and_writes_nothing() {
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(!out.exists());
 }
+
+/// A KHR_materials_unlit triangle shows its base colour, whatever the headlight, on the GPU and the reference.
+#[test]
+fn unlit_materials_show_their_base_colour_in_every_shading_mode() {
+    let positions: Vec<u8> = [-1.0f32, -1.0, 0.0, 1.0, -1.0, 0.0, 0.0, 1.0, 0.0]
+        .iter()
+        .flat_map(|f| f.to_le_bytes())
+        .collect();
+    let json = r#"{"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_unlit"],"scenes":[{"nodes":[0]}],
+        "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],
+        "materials":[{"pbrMetallicRoughness":{"baseColorFactor":[0.2,0.6,0.8,1.0]},
+        "extensions":{"KHR_materials_unlit":{}}}],
+        "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]}],
+        "bufferViews":[{"buffer":0,"byteLength":36}],
+        "buffers":[{"byteLength":36,"uri":"unlit.bin"}]}"#;
+    let dir = std::env::temp_dir().join(format!("glint-gltf-unlit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("unlit.bin"), &positions).unwrap();
+    let file = dir.join("unlit.gltf");
+    std::fs::write(&file, json).unwrap();
+    let scene = GltfScene::load(&file).unwrap();
+    assert!(scene.materials()[0].unlit);
+    let mut renderer = common::gpu();
+    for shading in glint_scene::ShadingMode::ALL {
+        let options = GltfViewOptions {
+            image_size: Some((64, 64)),
+            shading,
+            ..GltfViewOptions::default()
+        };
+        let (app, view) = gltf_app(&scene, &options).unwrap();
+        assert!(view.headlight.is_some(), "lit by a headlight that must not matter");
+        let (gpu, reference) = common::render_both(&mut renderer, &app, view.camera);
+        let expected = [51u8, 153, 204, 255];
+        assert_eq!(gpu.get_pixel(32, 32).0, expected, "{shading:?} GPU");
+        assert_eq!(
+            reference.to_rgba8().get_pixel(32, 32).0,
+            expected,
+            "{shading:?} reference"
+        );
+    }
+}

@@ -12,8 +12,9 @@
 //!   translucent); MASK draws the primitive opaque where its alpha ≥ `alphaCutoff` (default ½) and not at all
 //!   where it is below (the alpha is one value per material while glint has no textures or vertex colours).
 //! - **doubleSided**: back faces drawn and lit with the flipped normal (`with_faces(false, true)`).
-//! - **KHR_materials_unlit**: ambient = base colour, no diffuse or specular, and the primitive is lit by a white
-//!   global ambient only... see [`MaterialDesc::unlit`].
+//! - **emissiveFactor** → emission (added whatever the lights).
+//! - **KHR_materials_unlit**: emission = base colour, and no ambient, diffuse or specular: the surface shows its
+//!   base colour whatever the lights.
 
 use glam::{DVec3, DVec4};
 use glint_scene::{Material, SpecularModel};
@@ -86,7 +87,11 @@ fn classic(
     let f0 = DVec3::splat(0.04).lerp(rgb, metallic);
     let specular = (f0 * (1.0 - roughness)).extend(1.0);
     let (ambient, diffuse, specular) = if unlit {
-        (rgb.extend(1.0), DVec3::ZERO.extend(opacity), DVec3::ZERO.extend(1.0))
+        (
+            DVec3::ZERO.extend(1.0),
+            DVec3::ZERO.extend(opacity),
+            DVec3::ZERO.extend(1.0),
+        )
     } else {
         (rgb.extend(1.0), rgb.extend(opacity), specular)
     };
@@ -102,6 +107,12 @@ fn classic(
     .unwrap_or_default();
     let material = if double_sided {
         material.with_faces(false, true)
+    } else {
+        material
+    };
+    // Base colours are clamped to [0, 1] by the caller, so the emission is always accepted.
+    let material = if unlit {
+        material.with_emission(rgb.extend(1.0)).unwrap_or(material)
     } else {
         material
     };
@@ -169,6 +180,15 @@ pub(crate) fn convert(json: &gltf::json::Material, at: &str, warnings: &mut Warn
         unlit,
         json.name.clone(),
     );
+    if !unlit {
+        let mut emissive = DVec3::from_array(json.emissive_factor.0.map(f64::from));
+        for i in 0..3 {
+            emissive[i] = clamp_unit(emissive[i], "emissiveFactor component", at, warnings);
+        }
+        if let Ok(m) = desc.material.with_emission(emissive.extend(1.0)) {
+            desc.material = m;
+        }
+    }
     let textures = [
         ("baseColorTexture", pbr.base_color_texture.is_some()),
         ("metallicRoughnessTexture", pbr.metallic_roughness_texture.is_some()),
@@ -244,5 +264,25 @@ mod tests {
         assert!(kept.visible && kept.material.alpha() == 1.0);
         let two = classic(c, 0.0, 1.0, AlphaUse::Opaque, true, false, None).material;
         assert!(!two.cull_back_faces() && two.two_sided());
+    }
+
+    #[test]
+    fn unlit_materials_emit_their_base_colour_and_reflect_nothing() {
+        let m = classic(
+            DVec4::new(0.2, 0.6, 0.9, 0.5),
+            0.3,
+            0.2,
+            AlphaUse::Blend,
+            false,
+            true,
+            None,
+        )
+        .material;
+        assert_eq!(m.emission().truncate(), DVec3::new(0.2, 0.6, 0.9));
+        assert_eq!(
+            m.ambient().truncate() + m.diffuse().truncate() + m.specular().truncate(),
+            DVec3::ZERO
+        );
+        assert_eq!(m.alpha(), 0.5);
     }
 }

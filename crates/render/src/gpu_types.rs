@@ -53,6 +53,8 @@ pub struct MaterialData {
     pub specular: [f32; 4],
     /// (shininess, specular model: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0; 0).
     pub params: [f32; 4],
+    /// Emitted RGBA (alpha unused).
+    pub emission: [f32; 4],
 }
 
 /// Mirrors WGSL `Object` (frame.inc.wgsl): one drawable as the current camera sees it.
@@ -115,6 +117,7 @@ impl From<&Material> for MaterialData {
             diffuse: v4(m.diffuse()),
             specular: v4(m.specular()),
             params: [m.shininess() as f32, model, if m.two_sided() { 1.0 } else { 0.0 }, 0.0],
+            emission: v4(m.emission()),
         }
     }
 }

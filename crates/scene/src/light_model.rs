@@ -157,12 +157,12 @@ pub fn matched_exponent(alpha: f64, l: DVec3, v: DVec3) -> f64 {
     2.0 * alpha * (l + v).length()
 }
 
-/// Ambient + diffuse + specular at `point` for `material` under `lights` and the scene's global ambient term.
+/// Emission + ambient + diffuse + specular at `point` for `material` under `lights` and the scene's global ambient term.
 /// Returns linear RGBA, not clamped; alpha is the material's diffuse alpha.
 pub fn shade(point: &SurfacePoint, material: &Material, lights: &[EyeLight], global_ambient: DVec4) -> DVec4 {
     let n = safe_normalize(point.normal);
     let v = safe_normalize(point.view);
-    let mut rgb = global_ambient.truncate() * material.ambient().truncate();
+    let mut rgb = material.emission().truncate() + global_ambient.truncate() * material.ambient().truncate();
     for light in lights {
         rgb += light_contribution(point.position, n, v, material, light);
     }

@@ -34,13 +34,14 @@ pub enum SpecularModel {
     BlinnPhongMatched,
 }
 
-/// Ambient, diffuse and specular reflectances (RGBA), a shininess exponent and the specular model.
-/// The material's alpha (opacity) is the diffuse alpha.
+/// Ambient, diffuse and specular reflectances (RGBA), an emitted colour, a shininess exponent and the specular
+/// model. The material's alpha (opacity) is the diffuse alpha.
 #[derive(Component, Debug, Clone, Copy, PartialEq)]
 pub struct Material {
     ambient: DVec4,
     diffuse: DVec4,
     specular: DVec4,
+    emission: DVec4,
     shininess: f64,
     specular_model: SpecularModel,
     cull_back_faces: bool,
@@ -54,6 +55,7 @@ impl Default for Material {
             ambient: DVec4::new(0.2, 0.2, 0.2, 1.0),
             diffuse: DVec4::new(0.8, 0.8, 0.8, 1.0),
             specular: DVec4::new(0.0, 0.0, 0.0, 1.0),
+            emission: DVec4::new(0.0, 0.0, 0.0, 1.0),
             shininess: 0.0,
             specular_model: SpecularModel::Phong,
             cull_back_faces: true,
@@ -86,6 +88,7 @@ impl Material {
             ambient,
             diffuse,
             specular,
+            emission: DVec4::new(0.0, 0.0, 0.0, 1.0),
             shininess,
             specular_model,
             cull_back_faces: true,
@@ -103,6 +106,24 @@ impl Material {
             two_sided,
             ..self
         }
+    }
+
+    /// This material emitting `emission` (RGBA; finite, ≥ 0, ≤ 10¹⁸; black by default): OpenGL's
+    /// `GL_EMISSION`, added to the lit colour whatever the lights — glTF's `emissiveFactor`, and how glint draws
+    /// KHR_materials_unlit surfaces.
+    pub fn with_emission(self, emission: DVec4) -> Result<Self, MaterialError> {
+        if !emission.is_finite()
+            || emission.min_element() < 0.0
+            || emission.max_element() > crate::light_model::MAX_COLOUR_COMPONENT
+        {
+            return Err(MaterialError::Colour("emission"));
+        }
+        Ok(Self { emission, ..self })
+    }
+
+    /// Emitted colour, RGBA (its alpha is not used).
+    pub fn emission(&self) -> DVec4 {
+        self.emission
     }
 
     /// Back faces are culled.
