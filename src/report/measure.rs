@@ -35,7 +35,8 @@ pub struct Exact {
 pub struct Measurement {
     /// The configuration.
     pub config: Config,
-    /// Median wall time of one `Renderer::render` (upload, draw, read-back), milliseconds.
+    /// Median frame time, milliseconds: the render pass's GPU time from timestamp queries where the adapter has
+    /// them, else the wall time of one `Renderer::render` (upload, draw, read-back).
     pub frame_ms: f64,
     /// Frames timed.
     pub frames: usize,
@@ -84,7 +85,9 @@ pub fn measure(
     while times.len() < timing.max_frames && (times.len() < timing.min_frames || started.elapsed() < timing.budget) {
         let t = Instant::now();
         image = renderer.render(app.world(), camera)?;
-        times.push(t.elapsed().as_secs_f64() * 1e3);
+        // The render pass's GPU time where the adapter has timestamp queries, the whole call's wall time otherwise.
+        let wall = t.elapsed();
+        times.push(renderer.last_stats().gpu_pass.unwrap_or(wall).as_secs_f64() * 1e3);
     }
     // Shading error where both cover; the background is black and every lit pixel has an ambient term.
     let drawn: Vec<bool> = image.pixels().map(|p| p.0[..3] != [0, 0, 0]).collect();

@@ -160,6 +160,7 @@ pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
         size: plan.size,
         command: options.command.clone(),
         profile: if cfg!(debug_assertions) { "debug" } else { "release" },
+        gpu_timestamps: renderer.last_stats().gpu_pass.is_some(),
     };
     let md = options.out_dir.join("speed_vs_error.md");
     let csv = options.out_dir.join("speed_vs_error.csv");

@@ -60,6 +60,8 @@ pub struct Provenance {
     pub command: String,
     /// The build profile.
     pub profile: &'static str,
+    /// Frame times are GPU pass times from timestamp queries (else wall times).
+    pub gpu_timestamps: bool,
 }
 
 /// The Markdown report: how to read it, the headline bound sentences, the plot, and one table per group.
@@ -74,14 +76,22 @@ pub fn markdown(
     let _ = writeln!(out, "# Speed against error\n");
     let _ = writeln!(
         out,
-        "Made by `{}` ({} build) on {}, {}×{} pixels. Frame time is the median wall time of one \
-         `Renderer::render` (upload, draw, read-back) after warm-up; error is the per-pixel largest RGB difference, \
+        "Made by `{}` ({} build) on {}, {}×{} pixels. Frame time is the median, after warm-up, of {}; error is the per-pixel largest RGB difference, \
          in 1/255 units, between the GPU image and the exact reference (analytic surface ray cast per pixel in f64, \
          lit by the same light model), over the pixels both cover, one pixel away from the exact silhouette. \
          `missed` is the share of the exact surface's interior the mesh leaves uncovered (its polygonal silhouette \
          lies inside the true one). On the Pareto front (`*`) no configuration of the same scene is both faster \
          and more accurate (RMSE).\n",
-        provenance.command, provenance.profile, provenance.adapter, provenance.size, provenance.size
+        provenance.command,
+        provenance.profile,
+        provenance.adapter,
+        provenance.size,
+        provenance.size,
+        if provenance.gpu_timestamps {
+            "the render pass's GPU time, from timestamp queries"
+        } else {
+            "the wall time of one `Renderer::render` (upload, draw, read-back)"
+        }
     );
     let _ = writeln!(out, "## Cheapest configuration per error bound (p99)\n");
     for group in headline {

@@ -57,6 +57,8 @@ impl GpuContext {
             label: Some("glint"),
             // Five storage buffers per vertex stage exceed the downlevel defaults; take what the adapter offers.
             required_limits: adapter.limits(),
+            // GPU pass times where the adapter can measure them (lavapipe can).
+            required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
             ..Default::default()
         };
         let (device, queue) =

@@ -13,6 +13,8 @@ pub struct FrameStats {
     pub encode: Duration,
     /// Wall time from submission until the image was read back (the GPU's work plus the copy).
     pub gpu_and_readback: Duration,
+    /// GPU time of the render pass from timestamp queries, where the adapter has them.
+    pub gpu_pass: Option<Duration>,
     /// Objects drawn.
     pub objects: usize,
     /// Draw calls issued.

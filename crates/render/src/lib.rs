@@ -6,6 +6,7 @@ mod draw_plan;
 mod error;
 mod frame_stats;
 mod gpu_buffers;
+mod gpu_timer;
 pub mod gpu_types;
 mod mesh_store;
 mod pipelines;

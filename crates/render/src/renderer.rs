@@ -13,6 +13,7 @@ use image::RgbaImage;
 use crate::draw_plan::DrawPlan;
 use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{FrameBindings, ObjectUpload};
+use crate::gpu_timer::PassTimer;
 use crate::gpu_types::{FrameUniform, LightData};
 use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
@@ -35,6 +36,7 @@ pub struct Renderer {
     bindings: FrameBindings,
     target: Option<ImageTarget>,
     stats: FrameStats,
+    timer: Option<PassTimer>,
     /// The plan whose records the object buffer holds, and whose `ModelViews` state it reflects.
     cached: Option<CachedPlan>,
 }
@@ -64,6 +66,7 @@ impl Renderer {
     pub fn with_context(context: GpuContext) -> Result<Self, RenderError> {
         let pipelines = Pipelines::new(&context.device)?;
         let bindings = FrameBindings::new(&context.device);
+        let timer = PassTimer::new(&context.device, &context.queue);
         Ok(Self {
             context,
             pipelines,
@@ -72,6 +75,7 @@ impl Renderer {
             target: None,
             stats: FrameStats::default(),
             cached: None,
+            timer,
         })
     }
 
@@ -206,7 +210,7 @@ impl Renderer {
                     }),
                     stencil_ops: None,
                 }),
-                timestamp_writes: None,
+                timestamp_writes: self.timer.as_ref().map(PassTimer::writes),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -235,6 +239,9 @@ impl Renderer {
             }
         }
         target.encode_copy(&mut encoder);
+        if let Some(timer) = &self.timer {
+            timer.encode_resolve(&mut encoder);
+        }
         let submission = self.context.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu {
@@ -244,11 +251,14 @@ impl Renderer {
         }
         let submitted = Instant::now();
         let image = target.read(device, submission)?;
+        let gpu_and_readback = submitted.elapsed();
+        let gpu_pass = self.timer.as_ref().map(|t| t.read(device)).transpose()?;
         self.stats = FrameStats {
             extract: extracted - start,
             upload: uploaded - extracted,
             encode: submitted - uploaded,
-            gpu_and_readback: submitted.elapsed(),
+            gpu_and_readback,
+            gpu_pass,
             objects: plan.objects.len(),
             draws: plan.draws.len(),
             lights: light_data.len(),

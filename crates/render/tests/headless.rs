@@ -143,3 +143,26 @@ fn uploads_follow_what_changed_and_images_match_a_fresh_renderer() {
     );
     assert_eq!(stats.draws, 1 + 2, "one instanced opaque draw, two shells");
 }
+
+#[test]
+fn gpu_pass_time_is_measured_where_the_adapter_has_timestamps() {
+    let (app, cam) = scene(ShadingMode::Phong, true);
+    let mut renderer = renderer();
+    renderer.render(app.world(), cam).unwrap();
+    let stats = renderer.last_stats();
+    let has_timestamps = renderer
+        .context()
+        .adapter
+        .features()
+        .contains(wgpu::Features::TIMESTAMP_QUERY);
+    match stats.gpu_pass {
+        Some(pass) => {
+            assert!(has_timestamps);
+            assert!(
+                pass > std::time::Duration::ZERO && pass <= stats.gpu_and_readback,
+                "{stats:?}"
+            );
+        }
+        None => assert!(!has_timestamps, "timestamps are read wherever the adapter has them"),
+    }
+}
