@@ -48,6 +48,14 @@ pub enum ReferenceError {
         /// What is wrong.
         reason: String,
     },
+    /// The camera is of a kind the exact references do not cast rays for (they assume a perspective camera).
+    #[error("camera {entity}: {what}")]
+    UnsupportedCamera {
+        /// The camera.
+        entity: Entity,
+        /// What is not supported.
+        what: &'static str,
+    },
     /// A camera's view, a drawable's model-view or an eye-space light holds NaN or infinity.
     #[error("entity {entity}: {what} is not finite (a NaN, infinite or singular transform)")]
     NonFinite {

@@ -69,6 +69,12 @@ pub fn exact_hits(world: &World, camera: Entity) -> Result<ExactHits, ReferenceE
         return Err(ReferenceError::NoSuchEntity(camera));
     }
     let settings = component::<Camera>(world, camera)?;
+    if settings.fov_y().is_none() {
+        return Err(ReferenceError::UnsupportedCamera {
+            entity: camera,
+            what: "exact references cast rays from an eye point: orthographic cameras are not supported",
+        });
+    }
     let projection = component::<ViewMatrices>(world, camera)?.projection;
     let views = component::<ModelViews>(world, camera)?.views();
     crate::render::check_finite(world, camera, views, &component::<EyeLights>(world, camera)?.0)?;

@@ -228,3 +228,29 @@ fn drawable_without_an_exact_surface_or_with_a_bad_one_is_an_error() {
         Err(ReferenceError::InvalidSurface { entity, .. }) if entity == object
     ));
 }
+
+#[test]
+fn an_orthographic_camera_is_refused_rather_than_drawn_wrong() {
+    let mut scene = crate::fixture::TestScene::new(
+        glint_scene::Camera::orthographic(2.0, 2.0, 0.1, 20.0, 32, 32).unwrap(),
+        glint_scene::Transform::from_xyz(0.0, 0.0, 5.0),
+    );
+    let mesh = scene.add_mesh(glint_scene::mesh::primitives::uv_sphere(8, 4).unwrap());
+    let sphere = scene.spawn_object(
+        mesh,
+        glint_scene::Transform::IDENTITY,
+        glint_scene::Material::default(),
+        glint_scene::ShadingMode::Phong,
+    );
+    scene
+        .app
+        .world_mut()
+        .entity_mut(sphere)
+        .insert(ExactSurface::Sphere { radius: 1.0 });
+    scene.app.update();
+    let result = render_exact(scene.app.world(), scene.camera);
+    assert!(
+        matches!(result, Err(ReferenceError::UnsupportedCamera { .. })),
+        "{result:?}"
+    );
+}
