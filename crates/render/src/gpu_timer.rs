@@ -3,7 +3,7 @@
 use std::time::Duration;
 
 use crate::RenderError;
-use crate::target::FRAME_TIMEOUT;
+use crate::target::map_and_wait;
 
 /// Two timestamps around the render pass, resolved and read back with the frame.
 pub struct PassTimer {
@@ -63,28 +63,7 @@ impl PassTimer {
     /// The pass's GPU time, once the frame's submission is done.
     pub fn read(&self, device: &wgpu::Device) -> Result<Duration, RenderError> {
         let slice = self.readback.slice(..);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |result| {
-            let _ = sender.send(result);
-        });
-        device
-            .poll(wgpu::PollType::Wait {
-                submission_index: None,
-                timeout: Some(FRAME_TIMEOUT),
-            })
-            .map_err(|e| RenderError::Gpu {
-                during: "reading the timestamps",
-                reason: e.to_string(),
-            })?;
-        receiver
-            .recv_timeout(FRAME_TIMEOUT)
-            .map_err(|_| RenderError::Timeout {
-                seconds: FRAME_TIMEOUT.as_secs(),
-            })?
-            .map_err(|e| RenderError::Gpu {
-                during: "mapping the timestamps",
-                reason: e.to_string(),
-            })?;
+        map_and_wait(device, &slice, None)?;
         let ticks = {
             let view = slice.get_mapped_range().map_err(|e| RenderError::Gpu {
                 during: "reading the timestamps",

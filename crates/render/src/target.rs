@@ -104,33 +104,7 @@ impl ImageTarget {
     /// Waits (at most [`FRAME_TIMEOUT`]) for `submission` and returns the colour texture's pixels.
     pub fn read(&self, device: &wgpu::Device, submission: wgpu::SubmissionIndex) -> Result<RgbaImage, RenderError> {
         let slice = self.readback.slice(..);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |result| {
-            let _ = sender.send(result);
-        });
-        device
-            .poll(wgpu::PollType::Wait {
-                submission_index: Some(submission),
-                timeout: Some(FRAME_TIMEOUT),
-            })
-            .map_err(|e| match e {
-                wgpu::PollError::Timeout => RenderError::Timeout {
-                    seconds: FRAME_TIMEOUT.as_secs(),
-                },
-                other => RenderError::Gpu {
-                    during: "waiting for the frame",
-                    reason: other.to_string(),
-                },
-            })?;
-        receiver
-            .recv_timeout(FRAME_TIMEOUT)
-            .map_err(|_| RenderError::Timeout {
-                seconds: FRAME_TIMEOUT.as_secs(),
-            })?
-            .map_err(|e| RenderError::Gpu {
-                during: "mapping the read-back buffer",
-                reason: e.to_string(),
-            })?;
+        map_and_wait(device, &slice, Some(submission))?;
         let mut pixels = Vec::with_capacity((4 * self.width * self.height) as usize);
         {
             let view = slice.get_mapped_range().map_err(|e| RenderError::Gpu {
@@ -147,4 +121,41 @@ impl ImageTarget {
             reason: "short read-back".into(),
         })
     }
+}
+
+/// Maps `slice` for reading and waits (at most [`FRAME_TIMEOUT`]) for `submission` (the latest one for `None`) and
+/// for the mapping.
+pub fn map_and_wait(
+    device: &wgpu::Device,
+    slice: &wgpu::BufferSlice,
+    submission: Option<wgpu::SubmissionIndex>,
+) -> Result<(), RenderError> {
+    let (sender, receiver) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |result| {
+        let _ = sender.send(result);
+    });
+    let timeout = RenderError::Timeout {
+        seconds: FRAME_TIMEOUT.as_secs(),
+    };
+    device
+        .poll(wgpu::PollType::Wait {
+            submission_index: submission,
+            timeout: Some(FRAME_TIMEOUT),
+        })
+        .map_err(|e| match e {
+            wgpu::PollError::Timeout => RenderError::Timeout {
+                seconds: FRAME_TIMEOUT.as_secs(),
+            },
+            other => RenderError::Gpu {
+                during: "waiting for the frame",
+                reason: other.to_string(),
+            },
+        })?;
+    receiver
+        .recv_timeout(FRAME_TIMEOUT)
+        .map_err(|_| timeout)?
+        .map_err(|e| RenderError::Gpu {
+            during: "mapping a read-back buffer",
+            reason: e.to_string(),
+        })
 }

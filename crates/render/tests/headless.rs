@@ -158,8 +158,9 @@ fn gpu_pass_time_is_measured_where_the_adapter_has_timestamps() {
     match stats.gpu_pass {
         Some(pass) => {
             assert!(has_timestamps);
+            // lavapipe may run the pass inside `submit`, so it is bounded by encoding plus waiting, not waiting alone.
             assert!(
-                pass > std::time::Duration::ZERO && pass <= stats.gpu_and_readback,
+                pass > std::time::Duration::ZERO && pass <= stats.encode + stats.gpu_and_readback,
                 "{stats:?}"
             );
         }
