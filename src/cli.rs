@@ -25,7 +25,8 @@ enum Command {
     /// does not support in it.
     Inspect(InspectArgs),
     /// Measure frame time against error for every shading mode, tessellation and specular model, and write
-    /// speed_vs_error.md, .csv and .png.
+    /// speed_vs_error.md, .csv and .png; then what unused features cost and the precision far from the origin,
+    /// into scene_costs_and_precision.md.
     Report(ReportArgs),
 }
 
