@@ -3,7 +3,8 @@
 use std::time::Duration;
 
 /// Timings of the last rendered frame, measured side by side (wall-clock; the GPU part includes the read-back).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+/// `Renderer::last_stats` returns it; `RenderPlugin` also keeps the last frame's as a resource.
+#[derive(bevy_ecs::resource::Resource, Debug, Clone, Copy, Default, PartialEq)]
 pub struct FrameStats {
     /// CPU: reading the camera's derived state and building the draw plan (object records, batches, order).
     pub extract: Duration,

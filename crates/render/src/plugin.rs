@@ -46,18 +46,24 @@ impl Plugin for RenderPlugin {
 
 /// Renders every camera that has a [`GpuFrame`] into it.
 ///
-/// Reads everything the renderer reads (the cameras' derived state, drawables, meshes); writes `GpuFrame`.
+/// Reads everything the renderer reads (the cameras' derived state, drawables, meshes); writes `GpuFrame` and the
+/// [`crate::FrameStats`] resource (the last camera's frame).
 /// Schedule: `Last`, after every `PostUpdate` system has derived the frame's state.
 pub fn render_gpu_frames(world: &mut World) {
     let cameras: Vec<Entity> = world.query_filtered::<Entity, With<GpuFrame>>().iter(world).collect();
     let results: Vec<(Entity, Result<RgbaImage, String>)> = match world.get_resource::<RenderUnavailable>() {
         Some(why) => cameras.into_iter().map(|c| (c, Err(why.0.clone()))).collect(),
-        None => world.resource_scope(|world, mut renderer: Mut<GpuRenderer>| {
-            cameras
-                .into_iter()
-                .map(|c| (c, renderer.0.render(world, c).map_err(|e| e.to_string())))
-                .collect()
-        }),
+        None => {
+            let (results, stats) = world.resource_scope(|world, mut renderer: Mut<GpuRenderer>| {
+                let results: Vec<_> = cameras
+                    .into_iter()
+                    .map(|c| (c, renderer.0.render(world, c).map_err(|e| e.to_string())))
+                    .collect();
+                (results, renderer.0.last_stats())
+            });
+            world.insert_resource(stats);
+            results
+        }
     };
     for (camera, result) in results {
         if let Some(mut frame) = world.get_mut::<GpuFrame>(camera) {
