@@ -11,7 +11,8 @@ use crate::RenderError;
 use crate::gpu_types::ObjectData;
 use crate::pipelines::{Pass, PipelineKey};
 
-/// One draw call: instances `first..first + count` of the object buffer, one pipeline, one mesh.
+/// One draw call: instances `first..first + count` of the object buffer, one pipeline, one mesh. The key's
+/// `samples` is 1 here; the renderer sets the target's.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Draw {
     /// The pipeline.
@@ -55,6 +56,7 @@ fn placement(d: &Drawable, mirrored: bool, slot: u32) -> Placement {
         mirrored,
         cull_back_faces: d.material.cull_back_faces(),
         pass: Pass::Opaque,
+        samples: 1,
     });
     Placement {
         slot,
@@ -146,6 +148,7 @@ impl DrawPlan {
                 mirrored: p.mirrored,
                 cull_back_faces: true,
                 pass,
+                samples: 1,
             };
             self.draws.push(Draw {
                 key,

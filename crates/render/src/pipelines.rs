@@ -31,6 +31,8 @@ pub struct PipelineKey {
     pub cull_back_faces: bool,
     /// The pass.
     pub pass: Pass,
+    /// Samples per pixel of the target (1, or 4 for MSAA).
+    pub samples: u32,
 }
 
 /// Layouts and pipelines for one colour format.
@@ -174,7 +176,10 @@ impl Pipelines {
                 stencil: Default::default(),
                 bias: Default::default(),
             }),
-            multisample: Default::default(),
+            multisample: wgpu::MultisampleState {
+                count: key.samples,
+                ..Default::default()
+            },
             fragment: Some(wgpu::FragmentState {
                 module,
                 entry_point: Some("fs_main"),

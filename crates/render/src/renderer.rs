@@ -168,16 +168,17 @@ impl Renderer {
             },
         );
         let format = colour_format(cam.encoding());
-        let (width, height) = (cam.width(), cam.height());
+        let (width, height, samples) = (cam.width(), cam.height(), cam.msaa());
         if !self
             .target
             .as_ref()
-            .is_some_and(|t| (t.width, t.height, t.format) == (width, height, format))
+            .is_some_and(|t| (t.width, t.height, t.format, t.samples) == (width, height, format, samples))
         {
-            self.target = Some(ImageTarget::new(device, width, height, format));
+            self.target = Some(ImageTarget::new(device, width, height, format, samples));
         }
+        let key = |draw: &crate::draw_plan::Draw| crate::pipelines::PipelineKey { samples, ..draw.key };
         for draw in &plan.draws {
-            self.pipelines.get(device, draw.key, format)?;
+            self.pipelines.get(device, key(draw), format)?;
         }
         let uploaded = Instant::now();
 
@@ -191,7 +192,7 @@ impl Renderer {
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                     view: &target.colour_view,
                     depth_slice: None,
-                    resolve_target: None,
+                    resolve_target: target.resolve_view.as_ref(),
                     ops: wgpu::Operations {
                         load: wgpu::LoadOp::Clear(wgpu::Color {
                             r: bg.x,
@@ -222,7 +223,7 @@ impl Renderer {
                     .all(|w| w[0].key.pass == Pass::Opaque || w[1].key.pass != Pass::Opaque)
             );
             for draw in &plan.draws {
-                let pipeline = self.pipelines.get(device, draw.key, format)?;
+                let pipeline = self.pipelines.get(device, key(draw), format)?;
                 let mesh = self
                     .meshes
                     .get(draw.mesh)

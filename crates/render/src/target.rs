@@ -27,9 +27,13 @@ pub struct ImageTarget {
     pub height: u32,
     /// Colour format.
     pub format: wgpu::TextureFormat,
+    /// Samples per pixel of the colour and depth attachments (1, or 4 for MSAA).
+    pub samples: u32,
     colour: wgpu::Texture,
-    /// View of the colour texture.
+    /// The view the pass draws into: the image itself, or with MSAA the multisampled attachment.
     pub colour_view: wgpu::TextureView,
+    /// With MSAA, the image the multisampled attachment resolves into.
+    pub resolve_view: Option<wgpu::TextureView>,
     /// View of the depth texture.
     pub depth_view: wgpu::TextureView,
     readback: wgpu::Buffer,
@@ -37,31 +41,30 @@ pub struct ImageTarget {
 }
 
 impl ImageTarget {
-    /// Textures and a read-back buffer for `width`×`height` pixels in `format`.
-    pub fn new(device: &wgpu::Device, width: u32, height: u32, format: wgpu::TextureFormat) -> Self {
+    /// Textures and a read-back buffer for `width`×`height` pixels in `format`, drawn with `samples` samples per
+    /// pixel (1, or 4: then a multisampled colour and depth attachment resolves into the image).
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, format: wgpu::TextureFormat, samples: u32) -> Self {
         let size = wgpu::Extent3d {
             width,
             height,
             depth_or_array_layers: 1,
         };
-        let texture = |label, format, usage| {
+        let texture = |label, format, usage, sample_count| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
                 size,
                 mip_level_count: 1,
-                sample_count: 1,
+                sample_count,
                 dimension: wgpu::TextureDimension::D2,
                 format,
                 usage,
                 view_formats: &[],
             })
         };
-        let colour = texture(
-            "glint colour",
-            format,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        );
-        let depth = texture("glint depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let attachment = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        let colour = texture("glint colour", format, attachment | wgpu::TextureUsages::COPY_SRC, 1);
+        let depth = texture("glint depth", DEPTH_FORMAT, attachment, samples);
+        let multisampled = (samples > 1).then(|| texture("glint colour (MSAA)", format, attachment, samples));
         let padded_row = (4 * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("glint read-back"),
@@ -69,11 +72,18 @@ impl ImageTarget {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
+        let image_view = colour.create_view(&Default::default());
+        let (colour_view, resolve_view) = match &multisampled {
+            Some(ms) => (ms.create_view(&Default::default()), Some(image_view)),
+            None => (image_view, None),
+        };
         Self {
             width,
             height,
             format,
-            colour_view: colour.create_view(&Default::default()),
+            samples,
+            colour_view,
+            resolve_view,
             depth_view: depth.create_view(&Default::default()),
             colour,
             readback,

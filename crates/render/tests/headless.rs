@@ -167,3 +167,44 @@ fn gpu_pass_time_is_measured_where_the_adapter_has_timestamps() {
         None => assert!(!has_timestamps, "timestamps are read wherever the adapter has them"),
     }
 }
+
+#[test]
+fn msaa_smooths_silhouettes_and_leaves_interiors_as_they_were() {
+    let (mut app, cam) = scene(ShadingMode::Phong, true);
+    let mut renderer = renderer();
+    let plain = renderer.render(app.world(), cam).unwrap();
+    let camera = app.world().get::<Camera>(cam).unwrap().with_msaa(4).unwrap();
+    app.world_mut().entity_mut(cam).insert(camera);
+    app.update();
+    let smooth = renderer.render(app.world(), cam).unwrap();
+    let background = [0, 51, 102, 255];
+    let (mut edge_changed, mut interior_changed) = (0, 0);
+    for (x, y, p) in plain.enumerate_pixels() {
+        let near_edge = (-1i32..=1).any(|dx| {
+            (-1i32..=1).any(|dy| {
+                let (nx, ny) = (x as i32 + dx, y as i32 + dy);
+                nx >= 0
+                    && ny >= 0
+                    && nx < 128
+                    && ny < 96
+                    && (plain.get_pixel(nx as u32, ny as u32).0 == background) != (p.0 == background)
+            })
+        });
+        let q = smooth.get_pixel(x, y);
+        let change = (0..3).map(|k| q.0[k].abs_diff(p.0[k])).max().unwrap_or(0);
+        if near_edge && change > 0 {
+            edge_changed += 1;
+        } else if change > 2 {
+            interior_changed += 1;
+        }
+    }
+    println!("4× MSAA changed {edge_changed} silhouette pixels, and {interior_changed} others by more than 2/255");
+    assert!(edge_changed > 20, "the silhouette is antialiased");
+    // Inside, a pixel on an edge between two triangles is shaded once by each (at its centre, extrapolated for one
+    // of them) and resolved: neighbouring triangles' smooth shading agrees there to within 2/255 (seen at the limb).
+    assert_eq!(
+        interior_changed, 0,
+        "interiors are shaded once per pixel, as without MSAA"
+    );
+    assert!(Camera::perspective(1.0, 0.1, 10.0, 8, 8).unwrap().with_msaa(2).is_err());
+}

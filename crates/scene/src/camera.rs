@@ -32,6 +32,9 @@ pub enum CameraError {
     /// The background colour is not finite.
     #[error("background colour is not finite")]
     Background,
+    /// Multisampling other than 1 (off) or 4 samples per pixel.
+    #[error("MSAA of {0} samples: only 1 (off) and 4 are offered")]
+    Msaa(u32),
     /// An orthographic half-width or half-height is not finite and positive.
     #[error("orthographic magnification xmag = {xmag}, ymag = {ymag} must be finite and positive")]
     Magnification {
@@ -94,6 +97,7 @@ pub struct Camera {
     encoding: OutputEncoding,
     background: DVec4,
     viewer: Viewer,
+    msaa: u32,
 }
 
 impl Camera {
@@ -116,6 +120,7 @@ impl Camera {
             encoding: OutputEncoding::Classic,
             background: DVec4::new(0.0, 0.0, 0.0, 1.0),
             viewer: Viewer::Local,
+            msaa: 1,
         })
     }
 
@@ -147,12 +152,27 @@ impl Camera {
             encoding: OutputEncoding::Classic,
             background: DVec4::new(0.0, 0.0, 0.0, 1.0),
             viewer: Viewer::Infinite,
+            msaa: 1,
         })
     }
 
     /// This camera with another output encoding.
     pub fn with_encoding(self, encoding: OutputEncoding) -> Self {
         Self { encoding, ..self }
+    }
+
+    /// This camera drawing with `samples` samples per pixel: 1 (no multisampling, the default) or 4 (4× MSAA,
+    /// resolved into the image: smooth silhouettes, interiors shaded once per pixel as without it).
+    pub fn with_msaa(self, samples: u32) -> Result<Self, CameraError> {
+        if samples != 1 && samples != 4 {
+            return Err(CameraError::Msaa(samples));
+        }
+        Ok(Self { msaa: samples, ..self })
+    }
+
+    /// Samples per pixel: 1 or 4.
+    pub fn msaa(&self) -> u32 {
+        self.msaa
     }
 
     /// This camera with the light model's viewer local (the default) or at infinity.

@@ -371,12 +371,19 @@ struct RawCamera {
     far: f64,
     #[serde(default)]
     viewer: crate::Viewer,
+    #[serde(default = "one")]
+    msaa: u32,
+}
+
+fn one() -> u32 {
+    1
 }
 
 impl TryFrom<RawCamera> for CameraDesc {
     type Error = String;
     fn try_from(c: RawCamera) -> Result<Self, String> {
         crate::Camera::perspective(c.fov_y_degrees.to_radians(), c.near, c.far, 1, 1)
+            .and_then(|camera| camera.with_msaa(c.msaa))
             .map(|camera| Self(camera.with_viewer(c.viewer)))
             .map_err(|e| format!("camera: {e}"))
     }
