@@ -92,6 +92,51 @@ impl Renderer {
     /// Renders what `camera` sees, from the state the motion systems derived (run the app's systems first),
     /// and reads the image back: opaque objects first, then translucent ones back to front, blended.
     pub fn render(&mut self, world: &World, camera: Entity) -> Result<RgbaImage, RenderError> {
+        let cam = *world.get::<Camera>(camera).ok_or(RenderError::NotACamera {
+            entity: camera,
+            missing: "Camera",
+        })?;
+        let format = colour_format(cam.encoding());
+        let (width, height, samples) = (cam.width(), cam.height(), cam.msaa());
+        let target = match self.target.take() {
+            Some(t) if (t.width, t.height, t.format, t.samples) == (width, height, format, samples) => t,
+            _ => ImageTarget::new(&self.context.device, width, height, format, samples),
+        };
+        let views = FrameViews {
+            colour: &target.colour_view,
+            resolve: target.resolve_view.as_ref(),
+            depth: &target.depth_view,
+            format,
+            samples,
+        };
+        let drawn = self.draw(world, camera, &views, |encoder| target.encode_copy(encoder));
+        let result = drawn.and_then(|(submission, submitted)| {
+            let image = target.read(&self.context.device, submission)?;
+            self.finish_stats(submitted)?;
+            Ok(image)
+        });
+        self.target = Some(target);
+        result
+    }
+
+    /// Records the GPU part of the last frame's stats once its submission is done: the wait since `submitted` and
+    /// the pass time from the timestamps.
+    pub(crate) fn finish_stats(&mut self, submitted: Instant) -> Result<(), RenderError> {
+        self.stats.gpu_and_readback = submitted.elapsed();
+        self.stats.gpu_pass = self.timer.as_ref().map(|t| t.read(&self.context.device)).transpose()?;
+        Ok(())
+    }
+
+    /// Draws what `camera` sees into `views` — the one path below every target, headless or window — then lets
+    /// `after` record what the target needs (a copy for read-back), and submits. Returns the submission and when
+    /// it was made.
+    pub(crate) fn draw(
+        &mut self,
+        world: &World,
+        camera: Entity,
+        into: &FrameViews,
+        after: impl FnOnce(&mut wgpu::CommandEncoder),
+    ) -> Result<(wgpu::SubmissionIndex, Instant), RenderError> {
         let start = Instant::now();
         let missing = |missing| RenderError::NotACamera {
             entity: camera,
@@ -167,22 +212,13 @@ impl Renderer {
                 },
             },
         );
-        let format = colour_format(cam.encoding());
-        let (width, height, samples) = (cam.width(), cam.height(), cam.msaa());
-        if !self
-            .target
-            .as_ref()
-            .is_some_and(|t| (t.width, t.height, t.format, t.samples) == (width, height, format, samples))
-        {
-            self.target = Some(ImageTarget::new(device, width, height, format, samples));
-        }
+        let (format, samples) = (into.format, into.samples);
         let key = |draw: &crate::draw_plan::Draw| crate::pipelines::PipelineKey { samples, ..draw.key };
         for draw in &plan.draws {
             self.pipelines.get(device, key(draw), format)?;
         }
         let uploaded = Instant::now();
 
-        let target = self.target.as_ref().expect("target was just created");
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("glint") });
         {
@@ -190,9 +226,9 @@ impl Renderer {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("glint frame"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &target.colour_view,
+                    view: into.colour,
                     depth_slice: None,
-                    resolve_target: target.resolve_view.as_ref(),
+                    resolve_target: into.resolve,
                     ops: wgpu::Operations {
                         load: wgpu::LoadOp::Clear(wgpu::Color {
                             r: bg.x,
@@ -204,7 +240,7 @@ impl Renderer {
                     },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &target.depth_view,
+                    view: into.depth,
                     depth_ops: Some(wgpu::Operations {
                         load: wgpu::LoadOp::Clear(1.0),
                         store: wgpu::StoreOp::Discard,
@@ -239,7 +275,7 @@ impl Renderer {
                 }
             }
         }
-        target.encode_copy(&mut encoder);
+        after(&mut encoder);
         if let Some(timer) = &self.timer {
             timer.encode_resolve(&mut encoder);
         }
@@ -251,15 +287,12 @@ impl Renderer {
             });
         }
         let submitted = Instant::now();
-        let image = target.read(device, submission)?;
-        let gpu_and_readback = submitted.elapsed();
-        let gpu_pass = self.timer.as_ref().map(|t| t.read(device)).transpose()?;
         self.stats = FrameStats {
             extract: extracted - start,
             upload: uploaded - extracted,
             encode: submitted - uploaded,
-            gpu_and_readback,
-            gpu_pass,
+            gpu_and_readback: std::time::Duration::ZERO,
+            gpu_pass: None,
             objects: plan.objects.len(),
             draws: plan.draws.len(),
             lights: light_data.len(),
@@ -276,6 +309,20 @@ impl Renderer {
             layout_generation: views.layout_generation(),
             plan,
         });
-        Ok(image)
+        Ok((submission, submitted))
     }
+}
+
+/// The attachments a frame is drawn into, from whichever target.
+pub(crate) struct FrameViews<'a> {
+    /// Where the pass draws (the multisampled attachment with MSAA).
+    pub colour: &'a wgpu::TextureView,
+    /// What a multisampled attachment resolves into.
+    pub resolve: Option<&'a wgpu::TextureView>,
+    /// The depth attachment (as many samples as `colour`).
+    pub depth: &'a wgpu::TextureView,
+    /// The colour format.
+    pub format: wgpu::TextureFormat,
+    /// Samples per pixel.
+    pub samples: u32,
 }
