@@ -16,6 +16,8 @@ pub enum AdapterPreference {
 
 /// An open GPU device: what every renderer and target is created from.
 pub struct GpuContext {
+    /// The instance, which window surfaces are created from (`instance.create_surface(window)`).
+    pub instance: wgpu::Instance,
     /// The adapter in use.
     pub adapter: wgpu::Adapter,
     /// The logical device.
@@ -67,7 +69,12 @@ impl GpuContext {
                 reason: e.to_string(),
             })?;
         device.on_uncaptured_error(Arc::new(|error| tracing::error!(%error, "uncaptured wgpu error")));
-        Ok(Self { adapter, device, queue })
+        Ok(Self {
+            instance,
+            adapter,
+            device,
+            queue,
+        })
     }
 
     /// The adapter's name, backend and kind, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), Vulkan, Cpu".

@@ -14,12 +14,14 @@ mod plugin;
 mod renderer;
 pub mod shader;
 mod target;
+mod window_target;
 
 pub use context::{AdapterPreference, GpuContext};
 pub use error::RenderError;
 pub use frame_stats::FrameStats;
 pub use plugin::{GpuFrame, GpuRenderer, RenderPlugin, RenderUnavailable, render_gpu_frames};
 pub use renderer::Renderer;
+pub use window_target::{Presented, WindowTarget, surface_format};
 
 /// The types most programs need.
 pub mod prelude {

@@ -1,0 +1,169 @@
+//! The window target: a configured surface and its depth (and MSAA) attachments. It draws through the same
+//! `Renderer::draw` as the headless target — everything below the surface is shared — and handles resizes and an
+//! outdated or lost surface by reconfiguring it.
+
+use bevy_ecs::{entity::Entity, world::World};
+use glint_scene::{Camera, OutputEncoding};
+
+use crate::renderer::FrameViews;
+use crate::target::ImageTarget;
+use crate::{GpuContext, RenderError, Renderer};
+
+/// What [`WindowTarget::present`] did with a frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Presented {
+    /// The frame was drawn and queued for display.
+    Shown,
+    /// The surface had no image to give (a timeout, or the window is occluded): try again next frame.
+    Skipped,
+}
+
+/// A window's surface, configured for one size and format, with its depth and MSAA attachments.
+pub struct WindowTarget {
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    /// Depth (and MSAA colour) attachments of the surface's size; its own colour texture is unused.
+    attachments: Option<ImageTarget>,
+}
+
+impl std::fmt::Debug for WindowTarget {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "WindowTarget({}×{}, {:?})",
+            self.config.width, self.config.height, self.config.format
+        )
+    }
+}
+
+/// The surface format for an output encoding: the first the surface offers with (sRGB) or without (classic)
+/// hardware sRGB encoding, else its first.
+pub fn surface_format(formats: &[wgpu::TextureFormat], encoding: OutputEncoding) -> Option<wgpu::TextureFormat> {
+    let srgb = encoding == OutputEncoding::Srgb;
+    formats
+        .iter()
+        .copied()
+        .find(|f| f.is_srgb() == srgb)
+        .or_else(|| formats.first().copied())
+}
+
+impl WindowTarget {
+    /// Configures `surface` (made with `context.instance.create_surface(window)`) for `width`×`height` pixels.
+    pub fn new(
+        context: &GpuContext,
+        surface: wgpu::Surface<'static>,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, RenderError> {
+        let config = surface
+            .get_default_config(&context.adapter, width.max(1), height.max(1))
+            .ok_or(RenderError::Gpu {
+                during: "configuring the window",
+                reason: "the adapter cannot draw to it".into(),
+            })?;
+        let target = Self {
+            surface,
+            config,
+            attachments: None,
+        };
+        target.surface.configure(&context.device, &target.config);
+        Ok(target)
+    }
+
+    /// Follows a window resize (a zero side is kept at 1 pixel until the window has an area again).
+    pub fn resize(&mut self, context: &GpuContext, width: u32, height: u32) {
+        self.config.width = width.max(1);
+        self.config.height = height.max(1);
+        self.surface.configure(&context.device, &self.config);
+    }
+
+    /// The configured size, pixels.
+    pub fn size(&self) -> (u32, u32) {
+        (self.config.width, self.config.height)
+    }
+
+    /// Draws what `camera` sees into the next surface image and presents it. The camera's encoding chooses the
+    /// surface format; its image size should follow the window's (for the aspect ratio). An outdated, lost or
+    /// suboptimal surface is reconfigured and the frame tried once more.
+    pub fn present(
+        &mut self,
+        renderer: &mut Renderer,
+        world: &World,
+        camera: Entity,
+    ) -> Result<Presented, RenderError> {
+        let context = renderer.context();
+        let cam = *world.get::<Camera>(camera).ok_or(RenderError::NotACamera {
+            entity: camera,
+            missing: "Camera",
+        })?;
+        let formats = self.surface.get_capabilities(&context.adapter).formats;
+        if let Some(format) = surface_format(&formats, cam.encoding()).filter(|f| *f != self.config.format) {
+            self.config.format = format;
+            self.surface.configure(&context.device, &self.config);
+        }
+        let mut frame = None;
+        for _ in 0..2 {
+            match self.surface.get_current_texture() {
+                wgpu::CurrentSurfaceTexture::Success(texture) => {
+                    frame = Some(texture);
+                    break;
+                }
+                wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                    return Ok(Presented::Skipped);
+                }
+                // Draw this one, reconfigure for the next.
+                wgpu::CurrentSurfaceTexture::Suboptimal(texture) => {
+                    self.surface.configure(&context.device, &self.config);
+                    frame = Some(texture);
+                    break;
+                }
+                wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                    self.surface.configure(&context.device, &self.config);
+                }
+                other => {
+                    return Err(RenderError::Gpu {
+                        during: "acquiring a window image",
+                        reason: format!("{other:?}"),
+                    });
+                }
+            }
+        }
+        let Some(frame) = frame else {
+            return Ok(Presented::Skipped);
+        };
+        let (width, height, format, samples) = (self.config.width, self.config.height, self.config.format, cam.msaa());
+        let attachments = match self.attachments.take() {
+            Some(a) if (a.width, a.height, a.format, a.samples) == (width, height, format, samples) => a,
+            _ => ImageTarget::new(&renderer.context().device, width, height, format, samples),
+        };
+        let view = frame.texture.create_view(&Default::default());
+        let views = FrameViews {
+            colour: if samples > 1 { &attachments.colour_view } else { &view },
+            resolve: (samples > 1).then_some(&view),
+            depth: &attachments.depth_view,
+            format,
+            samples,
+        };
+        let drawn = renderer.draw(world, camera, &views, |_| {});
+        self.attachments = Some(attachments);
+        let (_, submitted) = drawn?;
+        renderer.context().queue.present(frame);
+        renderer.finish_stats(submitted)?;
+        Ok(Presented::Shown)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_surface_format_follows_the_encoding() {
+        use wgpu::TextureFormat::*;
+        let offered = [Bgra8UnormSrgb, Bgra8Unorm, Rgba16Float];
+        assert_eq!(surface_format(&offered, OutputEncoding::Classic), Some(Bgra8Unorm));
+        assert_eq!(surface_format(&offered, OutputEncoding::Srgb), Some(Bgra8UnormSrgb));
+        assert_eq!(surface_format(&[Rgba16Float], OutputEncoding::Srgb), Some(Rgba16Float));
+        assert_eq!(surface_format(&[], OutputEncoding::Classic), None);
+    }
+}
