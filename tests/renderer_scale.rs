@@ -113,3 +113,54 @@ fn a_million_triangles_render_like_the_reference() {
         "{stats}"
     );
 }
+
+/// A square in the XY plane facing the camera, with zero-area triangles mixed in (repeated and collinear indices).
+fn square_with_degenerate_triangles() -> Mesh {
+    let positions = vec![
+        glam::Vec3::new(-1.0, -1.0, 0.0),
+        glam::Vec3::new(1.0, -1.0, 0.0),
+        glam::Vec3::new(1.0, 1.0, 0.0),
+        glam::Vec3::new(-1.0, 1.0, 0.0),
+        glam::Vec3::new(0.0, -1.0, 0.0),
+    ];
+    // Two real triangles; (0, 4, 1) is collinear, (2, 2, 3) repeats a vertex.
+    let indices = vec![0, 1, 2, 0, 4, 1, 0, 2, 3, 2, 2, 3];
+    Mesh::with_generated_normals(positions, indices, glint_scene::VertexNormalWeighting::Angle).unwrap()
+}
+
+#[test]
+fn zero_area_triangles_and_a_light_exactly_on_the_surface_render_like_the_reference() {
+    let mut renderer = gpu();
+    for attenuation in [
+        Attenuation::new(1.0, 0.0, 0.0).unwrap(),
+        Attenuation::new(0.0, 0.0, 1.0).unwrap(),
+    ] {
+        for mode in ShadingMode::ALL {
+            let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.0, 4.0));
+            spawn_object(
+                &mut app,
+                square_with_degenerate_triangles(),
+                Transform::IDENTITY,
+                shiny(SpecularModel::Phong, 10.0),
+                mode,
+            );
+            // Exactly on the surface: d = 0 at that point, finite everywhere.
+            app.world_mut().spawn((
+                Light::point().with_attenuation(attenuation),
+                Transform::from_xyz(0.2, 0.1, 0.0),
+            ));
+            app.update();
+            let (image, reference) = render_both(&mut renderer, &app, camera);
+            let stats = compare(
+                &format!("{mode:?}, light on the surface, {attenuation:?}"),
+                &image,
+                &reference,
+                &Mask::triangle_interiors(&reference, 1),
+            );
+            assert!(
+                stats.pixels > 1000 && stats.max <= 3.0 && stats.share_within(1.0) >= 0.995,
+                "{stats}"
+            );
+        }
+    }
+}
