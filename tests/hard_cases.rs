@@ -101,6 +101,17 @@ fn error_text<T, E: std::fmt::Display>(result: Result<T, E>) -> String {
     }
 }
 
+/// The GPU's pixel at the probe is within 1/255 of the reference's.
+fn assert_probe_matches(reference: &ReferenceImage, gpu_image: &RgbaImage, label: &str) {
+    let i = reference.index(PROBE.0, PROBE.1).unwrap();
+    let expected = encode_rgba8(OutputEncoding::Classic, reference.colour[i]).0;
+    let found = pixel(gpu_image, PROBE);
+    assert!(
+        (0..3).all(|c| found[c].abs_diff(expected[c]) <= 1),
+        "{label}: GPU {found:?}, reference {expected:?}"
+    );
+}
+
 fn pixel(image: &RgbaImage, (x, y): (u32, u32)) -> [u8; 4] {
     image.get_pixel(x, y).0
 }
@@ -180,13 +191,7 @@ fn viewer_exactly_along_the_reflection_vector_gets_the_whole_highlight_for_shini
                 (highlight.x - 0.5).abs() < 1e-9,
                 "{label}: the full specular term, {highlight}"
             );
-            let i = reference.index(PROBE.0, PROBE.1).unwrap();
-            let expected = encode_rgba8(OutputEncoding::Classic, reference.colour[i]).0;
-            let found = pixel(&gpu_image, PROBE);
-            assert!(
-                (0..3).all(|c| found[c].abs_diff(expected[c]) <= 1),
-                "{label}: GPU {found:?}, reference {expected:?}"
-            );
+            assert_probe_matches(&reference, &gpu_image, &label);
         }
     }
 }
@@ -263,13 +268,7 @@ fn halfway_vector_of_a_light_straight_behind_the_point_is_defined_as_zero() {
                     (colour.x - diffuse_only.x - expected_specular).abs() < 1e-12,
                     "{label}: {colour} against {diffuse_only}"
                 );
-                let i = reference.index(PROBE.0, PROBE.1).unwrap();
-                let expected = encode_rgba8(OutputEncoding::Classic, reference.colour[i]).0;
-                let found = pixel(&gpu_image, PROBE);
-                assert!(
-                    (0..3).all(|c| found[c].abs_diff(expected[c]) <= 1),
-                    "{label}: GPU {found:?}, reference {expected:?}"
-                );
+                assert_probe_matches(&reference, &gpu_image, &label);
             }
         }
     }
