@@ -273,6 +273,8 @@ struct RawMaterial {
     cull_back_faces: bool,
     #[serde(default)]
     two_sided: bool,
+    #[serde(default = "black")]
+    emission: Rgba,
 }
 
 fn yes() -> bool {
@@ -293,6 +295,7 @@ impl TryFrom<RawMaterial> for MaterialDesc {
             m.shininess,
             m.specular_model,
         )
+        .and_then(|material| material.with_emission(rgba(m.emission)))
         .map(|material| Self(material.with_faces(m.cull_back_faces, m.two_sided)))
         .map_err(|e| format!("material: {e}"))
     }

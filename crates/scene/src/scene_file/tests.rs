@@ -98,3 +98,19 @@ fn a_missing_gltf_mesh_names_the_node_and_spawns_nothing() {
     assert_eq!(world.query::<&Transform>().iter(&world).count(), 0);
     assert!(world.get_resource::<Meshes>().is_none());
 }
+
+#[test]
+fn material_emission_is_read_and_checked() {
+    let text = "Scene(nodes: [(camera: (fov_y_degrees: 45.0, near: 0.1, far: 9.0)), (mesh: Cube, material: (ambient: (0.1, 0.1, 0.1, 1.0), diffuse: (0.5, 0.5, 0.5, 1.0), emission: (0.2, 0.1, 0.0, 1.0)))])";
+    let scene = SceneFile::parse(text, Path::new("glow.ron")).unwrap();
+    let mut world = World::new();
+    scene.spawn(&mut world).unwrap();
+    let emission: Vec<glam::DVec4> = world
+        .query::<&crate::Material>()
+        .iter(&world)
+        .map(|m| m.emission())
+        .collect();
+    assert_eq!(emission, vec![glam::DVec4::new(0.2, 0.1, 0.0, 1.0)]);
+    let (_, message) = parse_error(&text.replace("(0.2, 0.1, 0.0, 1.0)", "(-1.0, 0.0, 0.0, 1.0)"));
+    assert!(message.contains("emission"), "{message}");
+}
