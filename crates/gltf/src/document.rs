@@ -101,6 +101,20 @@ impl GltfScene {
         })
     }
 
+    /// Reads a .gltf or .glb file's bytes already in memory: `path` names it in messages and is the folder
+    /// external buffers resolve against. The size cap and the memory budget apply as to a file (used by the fuzz
+    /// target).
+    pub fn from_bytes(bytes: Vec<u8>, path: impl AsRef<Path>, options: LoadOptions) -> Result<Self, GltfError> {
+        let path = path.as_ref();
+        let mut budget = MemoryBudget::new(options.memory_budget);
+        source::charge_bytes(&bytes, &mut budget)
+            .and_then(|()| load_bytes(bytes, path, budget))
+            .map_err(|problem| GltfError {
+                path: path.to_path_buf(),
+                problem,
+            })
+    }
+
     /// The file this scene came from.
     pub fn path(&self) -> &Path {
         &self.path
@@ -178,8 +192,12 @@ impl GltfScene {
 
 fn load(path: &Path, options: LoadOptions) -> Result<GltfScene, Problem> {
     let mut budget = MemoryBudget::new(options.memory_budget);
-    let mut warnings = Warnings::default();
     let bytes = source::read_capped(path, &mut budget)?;
+    load_bytes(bytes, path, budget)
+}
+
+fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<GltfScene, Problem> {
+    let mut warnings = Warnings::default();
     let container = source::split_container(bytes, &mut warnings)?;
     // serde_json's parse holds about as much again as the text.
     budget.charge(container.json.len() as u64, "the parsed JSON")?;

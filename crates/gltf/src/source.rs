@@ -42,6 +42,17 @@ pub(crate) fn read_capped(path: &Path, budget: &mut MemoryBudget) -> Result<Vec<
     Ok(bytes)
 }
 
+/// Checks bytes already in memory against the same cap and budget as [`read_capped`].
+pub(crate) fn charge_bytes(bytes: &[u8], budget: &mut MemoryBudget) -> Result<(), Problem> {
+    let len = bytes.len() as u64;
+    if len > MAX_FILE_BYTES {
+        return Err(Problem::Budget(format!(
+            "{len} bytes, over the {MAX_FILE_BYTES}-byte limit"
+        )));
+    }
+    budget.charge(len, "the file's bytes")
+}
+
 fn u32_at(bytes: &[u8], at: usize) -> Option<u32> {
     bytes
         .get(at..at.checked_add(4)?)

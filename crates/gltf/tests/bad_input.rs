@@ -206,3 +206,18 @@ fn a_failed_load_or_spawn_leaves_what_was_spawned_before() {
         assert!(world.get_entity(entity).is_ok());
     }
 }
+
+#[test]
+fn bytes_in_memory_load_like_the_file_they_came_from() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/gltf-samples/Box/Box.gltf");
+    let Ok(bytes) = std::fs::read(&dir) else {
+        println!("skipped: {} is absent", dir.display());
+        return;
+    };
+    let from_file = glint_gltf::GltfScene::load(&dir).unwrap();
+    let from_bytes = glint_gltf::GltfScene::from_bytes(bytes, &dir, Default::default()).unwrap();
+    assert_eq!(from_file.counts(), from_bytes.counts());
+    let error =
+        glint_gltf::GltfScene::from_bytes(b"glTF\x02\x00\x00\x00\xff\xff".to_vec(), "mem.glb", Default::default());
+    assert!(error.unwrap_err().to_string().contains("mem.glb"));
+}
