@@ -59,3 +59,20 @@ fn view_direction(p: vec3<f32>) -> vec3<f32> {
 fn is_two_sided(m: Material) -> bool {
     return m.params.z != 0.0;
 }
+
+// A surface's clamped colour on each side: the front lit with `normal`, the back with `-normal` when the material
+// is two-sided (else the same as the front). Vertex-lit modes pass both on and pick one per fragment.
+struct SideColours {
+    front: vec4<f32>,
+    back: vec4<f32>,
+}
+
+fn shade_sides(p: vec3<f32>, normal: vec3<f32>, m: Material) -> SideColours {
+    let view = view_direction(p);
+    let front = clamp_colour(shade(p, normal, view, m));
+    var back = front;
+    if is_two_sided(m) {
+        back = clamp_colour(shade(p, -normal, view, m));
+    }
+    return SideColours(front, back);
+}

@@ -28,12 +28,9 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     let centroid = to_eye(object, (a + b + c) / 3.0);
     // Right-hand rule on the counter-clockwise front face; the normal matrix maps it to the eye-space face normal.
     let face_normal = object.normal_matrix * cross(b - a, c - a);
-    let view = view_direction(centroid);
-    out.colour = clamp_colour(shade(centroid, face_normal, view, object.material));
-    out.back_colour = out.colour;
-    if is_two_sided(object.material) {
-        out.back_colour = clamp_colour(shade(centroid, -face_normal, view, object.material));
-    }
+    let sides = shade_sides(centroid, face_normal, object.material);
+    out.colour = sides.front;
+    out.back_colour = sides.back;
     return out;
 }
 

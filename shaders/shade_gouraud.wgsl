@@ -16,12 +16,9 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     let normal = object.normal_matrix * vertex_normal(vertex);
     var out: VertexOut;
     out.clip = frame.projection * vec4<f32>(eye, 1.0);
-    let view = view_direction(eye);
-    out.colour = clamp_colour(shade(eye, normal, view, object.material));
-    out.back_colour = out.colour;
-    if is_two_sided(object.material) {
-        out.back_colour = clamp_colour(shade(eye, -normal, view, object.material));
-    }
+    let sides = shade_sides(eye, normal, object.material);
+    out.colour = sides.front;
+    out.back_colour = sides.back;
     return out;
 }
 

@@ -7,18 +7,9 @@ use glam::Vec3;
 use glint_gltf::read_first_mesh;
 use glint_scene::MeshError;
 
-fn samples() -> Option<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/gltf-samples");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        println!(
-            "skipped: {} is absent (the glTF samples live beside the repository)",
-            dir.display()
-        );
-        None
-    }
-}
+mod support;
+
+use support::samples;
 
 #[test]
 fn box_sample_has_24_vertices_12_triangles_and_unit_normals() {

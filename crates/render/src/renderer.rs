@@ -99,16 +99,10 @@ impl Renderer {
         let format = colour_format(cam.encoding());
         let (width, height, samples) = (cam.width(), cam.height(), cam.msaa());
         let target = match self.target.take() {
-            Some(t) if (t.width, t.height, t.format, t.samples) == (width, height, format, samples) => t,
+            Some(t) if t.attachments.fit(width, height, format, samples) => t,
             _ => ImageTarget::new(&self.context.device, width, height, format, samples),
         };
-        let views = FrameViews {
-            colour: &target.colour_view,
-            resolve: target.resolve_view.as_ref(),
-            depth: &target.depth_view,
-            format,
-            samples,
-        };
+        let views = target.views();
         let drawn = self.draw(world, camera, &views, |encoder| target.encode_copy(encoder));
         let result = drawn.and_then(|(submission, submitted)| {
             let image = target.read(&self.context.device, submission)?;

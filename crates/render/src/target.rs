@@ -5,6 +5,7 @@ use std::time::Duration;
 use glint_scene::OutputEncoding;
 use image::RgbaImage;
 
+use crate::renderer::FrameViews;
 use crate::{RenderError, pipelines::DEPTH_FORMAT};
 
 /// The longest the renderer waits for the GPU to finish a frame and its copy. lavapipe on two cores renders a
@@ -19,52 +20,110 @@ pub fn colour_format(encoding: OutputEncoding) -> wgpu::TextureFormat {
     }
 }
 
-/// An offscreen colour + depth target of one size and format, with its read-back buffer.
-pub struct ImageTarget {
+fn texture(
+    device: &wgpu::Device,
+    label: &str,
+    (width, height): (u32, u32),
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+    sample_count: u32,
+) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage,
+        view_formats: &[],
+    })
+}
+
+/// What a pass needs besides the image it ends in: the depth attachment and, with MSAA, the multisampled colour
+/// attachment that resolves into the image. Shared by the headless and the window target.
+pub struct Attachments {
     /// Width, pixels.
     pub width: u32,
     /// Height, pixels.
     pub height: u32,
-    /// Colour format.
+    /// Colour format of the image.
     pub format: wgpu::TextureFormat,
-    /// Samples per pixel of the colour and depth attachments (1, or 4 for MSAA).
+    /// Samples per pixel (1, or 4 for MSAA).
     pub samples: u32,
+    depth: wgpu::TextureView,
+    multisampled: Option<wgpu::TextureView>,
+}
+
+impl Attachments {
+    /// Depth (and MSAA colour) attachments for `width`×`height` pixels in `format` with `samples` per pixel.
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, format: wgpu::TextureFormat, samples: u32) -> Self {
+        let attachment = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        let depth = texture(
+            device,
+            "glint depth",
+            (width, height),
+            DEPTH_FORMAT,
+            attachment,
+            samples,
+        );
+        let multisampled = (samples > 1).then(|| {
+            texture(
+                device,
+                "glint colour (MSAA)",
+                (width, height),
+                format,
+                attachment,
+                samples,
+            )
+        });
+        Self {
+            width,
+            height,
+            format,
+            samples,
+            depth: depth.create_view(&Default::default()),
+            multisampled: multisampled.map(|t| t.create_view(&Default::default())),
+        }
+    }
+
+    /// True when these attachments fit an image of this size, format and sample count.
+    pub fn fit(&self, width: u32, height: u32, format: wgpu::TextureFormat, samples: u32) -> bool {
+        (self.width, self.height, self.format, self.samples) == (width, height, format, samples)
+    }
+
+    /// The views a frame is drawn into, ending in `image`: drawn there directly, or resolved there with MSAA.
+    pub fn views<'a>(&'a self, image: &'a wgpu::TextureView) -> FrameViews<'a> {
+        FrameViews {
+            colour: self.multisampled.as_ref().unwrap_or(image),
+            resolve: self.multisampled.as_ref().map(|_| image),
+            depth: &self.depth,
+            format: self.format,
+            samples: self.samples,
+        }
+    }
+}
+
+/// An offscreen image of one size and format with its attachments and read-back buffer.
+pub struct ImageTarget {
+    /// The depth and MSAA attachments; their size and format are the image's.
+    pub attachments: Attachments,
     colour: wgpu::Texture,
-    /// The view the pass draws into: the image itself, or with MSAA the multisampled attachment.
-    pub colour_view: wgpu::TextureView,
-    /// With MSAA, the image the multisampled attachment resolves into.
-    pub resolve_view: Option<wgpu::TextureView>,
-    /// View of the depth texture.
-    pub depth_view: wgpu::TextureView,
+    image: wgpu::TextureView,
     readback: wgpu::Buffer,
     padded_row: u32,
 }
 
 impl ImageTarget {
-    /// Textures and a read-back buffer for `width`×`height` pixels in `format`, drawn with `samples` samples per
-    /// pixel (1, or 4: then a multisampled colour and depth attachment resolves into the image).
+    /// An image, its attachments and a read-back buffer for `width`×`height` pixels in `format`, drawn with
+    /// `samples` samples per pixel (1, or 4: then a multisampled attachment resolves into the image).
     pub fn new(device: &wgpu::Device, width: u32, height: u32, format: wgpu::TextureFormat, samples: u32) -> Self {
-        let size = wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        };
-        let texture = |label, format, usage, sample_count| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        let attachment = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        let colour = texture("glint colour", format, attachment | wgpu::TextureUsages::COPY_SRC, 1);
-        let depth = texture("glint depth", DEPTH_FORMAT, attachment, samples);
-        let multisampled = (samples > 1).then(|| texture("glint colour (MSAA)", format, attachment, samples));
+        let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+        let colour = texture(device, "glint colour", (width, height), format, usage, 1);
         let padded_row = (4 * width).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("glint read-back"),
@@ -72,23 +131,18 @@ impl ImageTarget {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        let image_view = colour.create_view(&Default::default());
-        let (colour_view, resolve_view) = match &multisampled {
-            Some(ms) => (ms.create_view(&Default::default()), Some(image_view)),
-            None => (image_view, None),
-        };
         Self {
-            width,
-            height,
-            format,
-            samples,
-            colour_view,
-            resolve_view,
-            depth_view: depth.create_view(&Default::default()),
+            attachments: Attachments::new(device, width, height, format, samples),
+            image: colour.create_view(&Default::default()),
             colour,
             readback,
             padded_row,
         }
+    }
+
+    /// The views a frame is drawn into.
+    pub fn views(&self) -> FrameViews<'_> {
+        self.attachments.views(&self.image)
     }
 
     /// Records the copy of the colour texture into the read-back buffer.
@@ -100,12 +154,12 @@ impl ImageTarget {
                 layout: wgpu::TexelCopyBufferLayout {
                     offset: 0,
                     bytes_per_row: Some(self.padded_row),
-                    rows_per_image: Some(self.height),
+                    rows_per_image: Some(self.attachments.height),
                 },
             },
             wgpu::Extent3d {
-                width: self.width,
-                height: self.height,
+                width: self.attachments.width,
+                height: self.attachments.height,
                 depth_or_array_layers: 1,
             },
         );
@@ -115,18 +169,18 @@ impl ImageTarget {
     pub fn read(&self, device: &wgpu::Device, submission: wgpu::SubmissionIndex) -> Result<RgbaImage, RenderError> {
         let slice = self.readback.slice(..);
         map_and_wait(device, &slice, Some(submission))?;
-        let mut pixels = Vec::with_capacity((4 * self.width * self.height) as usize);
+        let mut pixels = Vec::with_capacity((4 * self.attachments.width * self.attachments.height) as usize);
         {
             let view = slice.get_mapped_range().map_err(|e| RenderError::Gpu {
                 during: "reading back the frame",
                 reason: e.to_string(),
             })?;
             for row in view.chunks_exact(self.padded_row as usize) {
-                pixels.extend_from_slice(&row[..(4 * self.width) as usize]);
+                pixels.extend_from_slice(&row[..(4 * self.attachments.width) as usize]);
             }
         }
         self.readback.unmap();
-        RgbaImage::from_raw(self.width, self.height, pixels).ok_or(RenderError::Gpu {
+        RgbaImage::from_raw(self.attachments.width, self.attachments.height, pixels).ok_or(RenderError::Gpu {
             during: "reading back the frame",
             reason: "short read-back".into(),
         })

@@ -5,8 +5,7 @@
 use bevy_ecs::{entity::Entity, world::World};
 use glint_scene::{Camera, OutputEncoding};
 
-use crate::renderer::FrameViews;
-use crate::target::ImageTarget;
+use crate::target::Attachments;
 use crate::{GpuContext, RenderError, Renderer};
 
 /// What [`WindowTarget::present`] did with a frame.
@@ -22,8 +21,8 @@ pub enum Presented {
 pub struct WindowTarget {
     surface: wgpu::Surface<'static>,
     config: wgpu::SurfaceConfiguration,
-    /// Depth (and MSAA colour) attachments of the surface's size; its own colour texture is unused.
-    attachments: Option<ImageTarget>,
+    /// Depth (and MSAA colour) attachments of the surface's size.
+    attachments: Option<Attachments>,
 }
 
 impl std::fmt::Debug for WindowTarget {
@@ -133,17 +132,11 @@ impl WindowTarget {
         };
         let (width, height, format, samples) = (self.config.width, self.config.height, self.config.format, cam.msaa());
         let attachments = match self.attachments.take() {
-            Some(a) if (a.width, a.height, a.format, a.samples) == (width, height, format, samples) => a,
-            _ => ImageTarget::new(&renderer.context().device, width, height, format, samples),
+            Some(a) if a.fit(width, height, format, samples) => a,
+            _ => Attachments::new(&renderer.context().device, width, height, format, samples),
         };
         let view = frame.texture.create_view(&Default::default());
-        let views = FrameViews {
-            colour: if samples > 1 { &attachments.colour_view } else { &view },
-            resolve: (samples > 1).then_some(&view),
-            depth: &attachments.depth_view,
-            format,
-            samples,
-        };
+        let views = attachments.views(&view);
         let drawn = renderer.draw(world, camera, &views, |_| {});
         self.attachments = Some(attachments);
         let (_, submitted) = drawn?;

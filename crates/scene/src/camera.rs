@@ -111,17 +111,14 @@ impl Camera {
             return Err(CameraError::ClipPlanes { near, far });
         }
         check_size(width, height)?;
-        Ok(Self {
-            projection: Projection::Perspective { fov_y },
+        Ok(Self::checked(
+            Projection::Perspective { fov_y },
             near,
             far,
             width,
             height,
-            encoding: OutputEncoding::Classic,
-            background: DVec4::new(0.0, 0.0, 0.0, 1.0),
-            viewer: Viewer::Local,
-            msaa: 1,
-        })
+            Viewer::Local,
+        ))
     }
 
     /// An orthographic camera showing the box |x| ≤ `xmag`, |y| ≤ `ymag` (scene units, both positive) between the
@@ -143,17 +140,29 @@ impl Camera {
             return Err(CameraError::ClipPlanes { near, far });
         }
         check_size(width, height)?;
-        Ok(Self {
-            projection: Projection::Orthographic { xmag, ymag },
+        Ok(Self::checked(
+            Projection::Orthographic { xmag, ymag },
+            near,
+            far,
+            width,
+            height,
+            Viewer::Infinite,
+        ))
+    }
+
+    /// A camera from already checked parameters: classic encoding, black opaque background, no MSAA.
+    fn checked(projection: Projection, near: f64, far: f64, width: u32, height: u32, viewer: Viewer) -> Self {
+        Self {
+            projection,
             near,
             far,
             width,
             height,
             encoding: OutputEncoding::Classic,
             background: DVec4::new(0.0, 0.0, 0.0, 1.0),
-            viewer: Viewer::Infinite,
+            viewer,
             msaa: 1,
-        })
+        }
     }
 
     /// This camera with another output encoding.
