@@ -39,9 +39,9 @@ pub struct Shell {
 #[derive(Component, Debug, Clone, Default)]
 pub struct TranslucentShells(pub Vec<Shell>);
 
-/// True when a material needs blending (its diffuse alpha is below 1).
+/// True when a material is drawn blended ([`Material::is_translucent`]).
 pub fn is_translucent(material: &Material) -> bool {
-    material.alpha() < 1.0
+    material.is_translucent()
 }
 
 /// Sorts each camera's translucent drawables into back-to-front shells.

@@ -12,23 +12,25 @@ pub mod mesh;
 mod plugin;
 pub mod scene_file;
 pub mod shading;
+pub mod texture;
 pub mod transform;
 
 pub use camera::{Camera, CameraError, Projection, Viewer};
 pub use encoding::OutputEncoding;
 pub use light::{Attenuation, GlobalAmbient, Light, LightError, Spot};
-pub use light_model::{EyeLight, SurfacePoint, shade};
-pub use material::{Material, MaterialError, SpecularModel};
+pub use light_model::{EyeLight, LitColour, SurfacePoint, shade, shade_parts};
+pub use material::{AlphaMode, Material, MaterialError, SpecularModel};
 pub use mesh::{Mesh, MeshError, MeshFileReader, MeshHandle, Meshes, VertexNormalWeighting};
 pub use plugin::ScenePlugin;
 pub use scene_file::{SceneError, SceneFile, SpawnedScene};
 pub use shading::ShadingMode;
+pub use texture::{BaseColourTexture, Filter, Sampler, Texture, TextureError, TextureHandle, Textures, Wrap};
 pub use transform::{GlobalTransform, Transform, TransformError};
 
 /// The types most programs need, for `use glint_scene::prelude::*`.
 pub mod prelude {
     pub use crate::{
         Attenuation, Camera, GlobalAmbient, GlobalTransform, Light, Material, Mesh, MeshHandle, Meshes, OutputEncoding,
-        ScenePlugin, ShadingMode, SpecularModel, Spot, Transform, Viewer,
+        ScenePlugin, ShadingMode, SpecularModel, Spot, Texture, Textures, Transform, Viewer,
     };
 }

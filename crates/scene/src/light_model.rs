@@ -6,7 +6,7 @@
 //! For a surface point p with unit normal n, unit direction v towards the viewer and material m:
 //!
 //! ```text
-//! colour = G·m.ambient + Σ_i att_i · spot_i · ( L_i.ambient·m.ambient
+//! colour = m.emission + G·m.ambient + Σ_i att_i · spot_i · ( L_i.ambient·m.ambient
 //!                                              + max(n·l, 0) · L_i.diffuse·m.diffuse
 //!                                              + [n·l > 0] · s_i · L_i.specular·m.specular )
 //! alpha  = m.diffuse.a
@@ -157,20 +157,63 @@ pub fn matched_exponent(alpha: f64, l: DVec3, v: DVec3) -> f64 {
     2.0 * alpha * (l + v).length()
 }
 
+/// The light model's result split the way a texture modulates it (OpenGL's `GL_SEPARATE_SPECULAR_COLOR`): the
+/// primary part, which a vertex colour and a base-colour texture multiply, and the secondary part, which they do
+/// not. Linear, not clamped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LitColour {
+    /// Global ambient + every light's ambient and diffuse terms (+ emission for a material with tinted emission).
+    pub primary: DVec3,
+    /// Every light's specular term (+ emission, unless the material's emission is tinted).
+    pub secondary: DVec3,
+    /// The material's alpha.
+    pub alpha: f64,
+}
+
+impl LitColour {
+    /// The colour under a tint (a vertex colour times a texture sample, RGBA; `DVec4::ONE` for none):
+    /// `tint.rgb · primary + secondary`, alpha `tint.a · alpha`.
+    pub fn tinted(&self, tint: DVec4) -> DVec4 {
+        (tint.truncate() * self.primary + self.secondary).extend(tint.w * self.alpha)
+    }
+
+    /// The untinted colour: `primary + secondary`, the material's alpha.
+    pub fn combined(&self) -> DVec4 {
+        (self.primary + self.secondary).extend(self.alpha)
+    }
+}
+
 /// Emission + ambient + diffuse + specular at `point` for `material` under `lights` and the scene's global ambient term.
 /// Returns linear RGBA, not clamped; alpha is the material's diffuse alpha.
 pub fn shade(point: &SurfacePoint, material: &Material, lights: &[EyeLight], global_ambient: DVec4) -> DVec4 {
-    let n = safe_normalize(point.normal);
-    let v = safe_normalize(point.view);
-    let mut rgb = material.emission().truncate() + global_ambient.truncate() * material.ambient().truncate();
-    for light in lights {
-        rgb += light_contribution(point.position, n, v, material, light);
-    }
-    rgb.extend(material.alpha())
+    shade_parts(point, material, lights, global_ambient).combined()
 }
 
-/// One light's term of [`shade`]: n and v already unit (or zero).
-fn light_contribution(p: DVec3, n: DVec3, v: DVec3, m: &Material, light: &EyeLight) -> DVec3 {
+/// [`shade`] split into the part a tint modulates and the part it does not ([`LitColour`]).
+pub fn shade_parts(point: &SurfacePoint, material: &Material, lights: &[EyeLight], global_ambient: DVec4) -> LitColour {
+    let n = safe_normalize(point.normal);
+    let v = safe_normalize(point.view);
+    let emission = material.emission().truncate();
+    let ambient = global_ambient.truncate() * material.ambient().truncate();
+    let (mut primary, mut secondary) = if material.tinted_emission() {
+        (emission + ambient, DVec3::ZERO)
+    } else {
+        (ambient, emission)
+    };
+    for light in lights {
+        let (ambient_diffuse, specular) = light_contribution(point.position, n, v, material, light);
+        primary += ambient_diffuse;
+        secondary += specular;
+    }
+    LitColour {
+        primary,
+        secondary,
+        alpha: material.alpha(),
+    }
+}
+
+/// One light's terms of [`shade`], (ambient + diffuse, specular): n and v already unit (or zero).
+fn light_contribution(p: DVec3, n: DVec3, v: DVec3, m: &Material, light: &EyeLight) -> (DVec3, DVec3) {
     let (l, attenuation) = if light.position.w == 0.0 {
         (safe_normalize(light.position.truncate()), 1.0)
     } else {
@@ -217,7 +260,8 @@ fn light_contribution(p: DVec3, n: DVec3, v: DVec3, m: &Material, light: &EyeLig
     let ambient = light.ambient.truncate() * m.ambient().truncate();
     let diffuse = diffuse * light.diffuse.truncate() * m.diffuse().truncate();
     let specular = specular * light.specular.truncate() * m.specular().truncate();
-    attenuation * spot * (ambient + diffuse + specular)
+    let factor = attenuation * spot;
+    (factor * (ambient + diffuse), factor * specular)
 }
 
 #[cfg(test)]

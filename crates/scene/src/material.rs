@@ -18,6 +18,25 @@ pub enum MaterialError {
     /// The shininess exponent is negative or not finite.
     #[error("shininess {0} must be finite and ≥ 0")]
     Shininess(f64),
+    /// An alpha cut-off outside [0, 1].
+    #[error("alpha cut-off {0} is not in [0, 1]")]
+    Cutoff(f64),
+}
+
+/// How a material's alpha — the diffuse alpha times the vertex colour's and the base-colour texture's — is used.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub enum AlphaMode {
+    /// Blended where the material's own alpha is below 1, opaque (alpha stored, not blended) where it is 1.
+    #[default]
+    Auto,
+    /// Always drawn translucent, blended: for alpha that only a vertex colour or texture brings.
+    Blend,
+    /// Alpha-tested: fragments whose alpha is below the cut-off are discarded, the others drawn opaque with
+    /// alpha 1 (glTF's MASK).
+    Mask {
+        /// The cut-off, in [0, 1].
+        cutoff: f64,
+    },
 }
 
 /// The specular term of the light model.
@@ -46,6 +65,8 @@ pub struct Material {
     specular_model: SpecularModel,
     cull_back_faces: bool,
     two_sided: bool,
+    alpha_mode: AlphaMode,
+    tinted_emission: bool,
 }
 
 impl Default for Material {
@@ -60,6 +81,8 @@ impl Default for Material {
             specular_model: SpecularModel::Phong,
             cull_back_faces: true,
             two_sided: false,
+            alpha_mode: AlphaMode::Auto,
+            tinted_emission: false,
         }
     }
 }
@@ -93,6 +116,8 @@ impl Material {
             specular_model,
             cull_back_faces: true,
             two_sided: false,
+            alpha_mode: AlphaMode::Auto,
+            tinted_emission: false,
         })
     }
 
@@ -119,6 +144,50 @@ impl Material {
             return Err(MaterialError::Colour("emission"));
         }
         Ok(Self { emission, ..self })
+    }
+
+    /// This material with its alpha used as `mode` says (`AlphaMode::Auto` by default); a `Mask` cut-off must be
+    /// in [0, 1].
+    pub fn with_alpha_mode(self, mode: AlphaMode) -> Result<Self, MaterialError> {
+        if let AlphaMode::Mask { cutoff } = mode
+            && !(0.0..=1.0).contains(&cutoff)
+        {
+            return Err(MaterialError::Cutoff(cutoff));
+        }
+        Ok(Self {
+            alpha_mode: mode,
+            ..self
+        })
+    }
+
+    /// This material with its emission tinted (`true`) or not (`false`, the default) by the vertex colour and the
+    /// base-colour texture, as ambient and diffuse always are: an unlit surface (KHR_materials_unlit) shows its
+    /// base colour times its texture this way.
+    pub fn with_tinted_emission(self, tinted: bool) -> Self {
+        Self {
+            tinted_emission: tinted,
+            ..self
+        }
+    }
+
+    /// How the alpha is used.
+    pub fn alpha_mode(&self) -> AlphaMode {
+        self.alpha_mode
+    }
+
+    /// Whether the vertex colour and base-colour texture tint the emission.
+    pub fn tinted_emission(&self) -> bool {
+        self.tinted_emission
+    }
+
+    /// Whether the material is drawn translucent, blended after the opaque objects: `Blend`, or `Auto` with an
+    /// alpha below 1.
+    pub fn is_translucent(&self) -> bool {
+        match self.alpha_mode {
+            AlphaMode::Auto => self.alpha() < 1.0,
+            AlphaMode::Blend => true,
+            AlphaMode::Mask { .. } => false,
+        }
     }
 
     /// Emitted colour, RGBA (its alpha is not used).

@@ -6,7 +6,7 @@ pub mod primitives;
 use std::path::{Path, PathBuf};
 
 use bevy_ecs::{component::Component, resource::Resource};
-use glam::Vec3;
+use glam::{Vec2, Vec3, Vec4};
 use thiserror::Error;
 
 pub use normals::VertexNormalWeighting;
@@ -37,11 +37,17 @@ pub enum MeshError {
 
 /// An indexed triangle mesh in object space. Front faces wind counter-clockwise (right-hand rule: the face normal
 /// `(b − a) × (c − a)` points out of the front). Normals are unit length, or zero where none is defined.
+///
+/// A mesh may also carry texture coordinates (glTF's convention: (0, 0) the top-left corner of the image, u to
+/// the right, v down) and vertex colours (linear RGBA in [0, 1], which tint the material's ambient and diffuse
+/// terms and its alpha); a mesh without them stores nothing for them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mesh {
     positions: Vec<Vec3>,
     normals: Vec<Vec3>,
     indices: Vec<u32>,
+    texture_coordinates: Option<Vec<Vec2>>,
+    colours: Option<Vec<Vec4>>,
 }
 
 impl Mesh {
@@ -79,6 +85,50 @@ impl Mesh {
             positions,
             normals,
             indices,
+            texture_coordinates: None,
+            colours: None,
+        })
+    }
+
+    /// This mesh with texture coordinates, one per position, every one finite.
+    pub fn with_texture_coordinates(self, uvs: Vec<Vec2>) -> Result<Self, MeshError> {
+        if uvs.len() != self.positions.len() {
+            return Err(MeshError::Invalid(format!(
+                "{} texture coordinates for {} positions",
+                uvs.len(),
+                self.positions.len()
+            )));
+        }
+        if let Some(i) = uvs.iter().position(|t| !t.is_finite()) {
+            return Err(MeshError::Invalid(format!("texture coordinate {i} is not finite")));
+        }
+        Ok(Self {
+            texture_coordinates: Some(uvs),
+            ..self
+        })
+    }
+
+    /// This mesh with vertex colours, linear RGBA, one per position, every component in [0, 1].
+    pub fn with_colours(self, colours: Vec<Vec4>) -> Result<Self, MeshError> {
+        if colours.len() != self.positions.len() {
+            return Err(MeshError::Invalid(format!(
+                "{} colours for {} positions",
+                colours.len(),
+                self.positions.len()
+            )));
+        }
+        if let Some(i) = colours
+            .iter()
+            .position(|c| !(c.cmpge(Vec4::ZERO).all() && c.cmple(Vec4::ONE).all()))
+        {
+            return Err(MeshError::Invalid(format!(
+                "colour {i} ({}) is not in [0, 1]",
+                colours[i]
+            )));
+        }
+        Ok(Self {
+            colours: Some(colours),
+            ..self
         })
     }
 
@@ -95,7 +145,7 @@ impl Mesh {
     }
 
     /// The same triangles with no vertex shared, each vertex carrying its face's normal (flat normals, as glTF
-    /// requires for meshes that have none).
+    /// requires for meshes that have none) and its texture coordinates and colour.
     pub fn unwelded_with_face_normals(&self) -> Self {
         let mut positions = Vec::with_capacity(self.indices.len());
         let mut normals = Vec::with_capacity(self.indices.len());
@@ -111,7 +161,14 @@ impl Mesh {
             positions,
             normals,
             indices,
+            texture_coordinates: self.texture_coordinates.as_deref().map(|t| self.unweld(t)),
+            colours: self.colours.as_deref().map(|c| self.unweld(c)),
         }
+    }
+
+    /// A per-vertex array in triangle-corner order.
+    fn unweld<T: Copy>(&self, values: &[T]) -> Vec<T> {
+        self.indices.iter().map(|&i| values[i as usize]).collect()
     }
 
     /// Object-space vertex positions.
@@ -122,6 +179,16 @@ impl Mesh {
     /// Unit (or zero) object-space vertex normals, one per position.
     pub fn normals(&self) -> &[Vec3] {
         &self.normals
+    }
+
+    /// Texture coordinates, one per position, if the mesh has them.
+    pub fn texture_coordinates(&self) -> Option<&[Vec2]> {
+        self.texture_coordinates.as_deref()
+    }
+
+    /// Vertex colours (linear RGBA in [0, 1]), one per position, if the mesh has them.
+    pub fn colours(&self) -> Option<&[Vec4]> {
+        self.colours.as_deref()
     }
 
     /// Triangle list indices, three per triangle.
@@ -221,6 +288,26 @@ mod tests {
         bad[1].x = f32::NAN;
         assert!(Mesh::new(bad, vec![Vec3::Z; 3], vec![0, 1, 2]).is_err());
         assert!(Mesh::new(p, vec![Vec3::Z; 3], vec![0, 1, 2]).is_ok());
+    }
+
+    #[test]
+    fn texture_coordinates_and_colours_are_checked_and_kept_by_unwelding() {
+        let p = vec![Vec3::ZERO, Vec3::X, Vec3::Y];
+        let mesh = Mesh::new(p, vec![Vec3::Z; 3], vec![0, 1, 2]).unwrap();
+        assert!(mesh.clone().with_texture_coordinates(vec![Vec2::ZERO; 2]).is_err());
+        assert!(mesh.clone().with_texture_coordinates(vec![Vec2::NAN; 3]).is_err());
+        assert!(mesh.clone().with_colours(vec![Vec4::splat(1.5); 3]).is_err());
+        assert!(mesh.clone().with_colours(vec![Vec4::ONE; 4]).is_err());
+        let uv = [Vec2::ZERO, Vec2::X, Vec2::Y];
+        let colours = [Vec4::X, Vec4::Y, Vec4::Z];
+        let full = mesh
+            .with_texture_coordinates(uv.to_vec())
+            .unwrap()
+            .with_colours(colours.to_vec())
+            .unwrap();
+        let flat = full.unwelded_with_face_normals();
+        assert_eq!(flat.texture_coordinates(), Some(&uv[..]));
+        assert_eq!(flat.colours(), Some(&colours[..]));
     }
 
     #[test]

@@ -2,7 +2,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use glam::{DVec3, Vec3};
+use glam::{DVec3, Vec2, Vec3};
 
 use super::{Mesh, MeshError};
 
@@ -21,14 +21,17 @@ fn check_segments(primitive: &'static str, name: &str, value: u32, min: u32) -> 
 
 /// Builds a mesh from a (rows + 1) × (cols + 1) grid of vertices, two counter-clockwise triangles per cell, where
 /// `vertex(i, j)` gives position and normal for row i and column j (rows run down the front face, columns right).
+/// Texture coordinates span the grid: u = j/cols, v = i/rows.
 fn grid(rows: u32, cols: u32, vertex: impl Fn(u32, u32) -> (DVec3, DVec3)) -> Mesh {
     let mut positions = Vec::with_capacity(((rows + 1) * (cols + 1)) as usize);
     let mut normals = Vec::with_capacity(positions.capacity());
+    let mut uvs = Vec::with_capacity(positions.capacity());
     for i in 0..=rows {
         for j in 0..=cols {
             let (p, n) = vertex(i, j);
             positions.push(p.as_vec3());
             normals.push(n.normalize_or_zero().as_vec3());
+            uvs.push(Vec2::new(j as f32 / cols as f32, i as f32 / rows as f32));
         }
     }
     let at = |i: u32, j: u32| i * (cols + 1) + j;
@@ -43,11 +46,14 @@ fn grid(rows: u32, cols: u32, vertex: impl Fn(u32, u32) -> (DVec3, DVec3)) -> Me
         positions,
         normals,
         indices,
+        texture_coordinates: Some(uvs),
+        colours: None,
     }
 }
 
 /// A unit sphere centred on the origin with `sectors` segments around +Y and `stacks` from pole to pole; every
-/// normal is the analytic one, n = p/|p|, computed in f64. Triangles at the poles have zero area (the pole is
+/// normal is the analytic one, n = p/|p|, computed in f64. Texture coordinates are equirectangular: u around
+/// from +X, v from the north pole (v = 0) to the south pole. Triangles at the poles have zero area (the pole is
 /// repeated per sector) and draw nothing.
 pub fn uv_sphere(sectors: u32, stacks: u32) -> Result<Mesh, MeshError> {
     check_segments("uv_sphere", "sectors", sectors, 3)?;
@@ -82,7 +88,9 @@ pub fn torus(major: f64, minor: f64, major_segments: u32, minor_segments: u32) -
     }))
 }
 
-/// A flat square of side `size` in the XZ plane facing +Y, split into `subdivisions`² cells.
+/// A flat square of side `size` in the XZ plane facing +Y, split into `subdivisions`² cells; texture
+/// coordinates run from (0, 0) at (−x, −z) to (1, 1) at (+x, +z), the image upright when seen from above with −Z
+/// up.
 pub fn plane(size: f64, subdivisions: u32) -> Result<Mesh, MeshError> {
     if !(size > 0.0 && size.is_finite()) {
         return Err(MeshError::Parameters {
@@ -98,10 +106,12 @@ pub fn plane(size: f64, subdivisions: u32) -> Result<Mesh, MeshError> {
     }))
 }
 
-/// A cube from −1 to 1 on each axis: 24 vertices (4 per face) so that each face has its own normal.
+/// A cube from −1 to 1 on each axis: 24 vertices (4 per face) so that each face has its own normal; each face
+/// shows the whole texture.
 pub fn cube() -> Mesh {
     let mut positions = Vec::with_capacity(24);
     let mut normals = Vec::with_capacity(24);
+    let mut uvs = Vec::with_capacity(24);
     let mut indices = Vec::with_capacity(36);
     for axis in 0..3 {
         for sign in [1.0f32, -1.0] {
@@ -113,6 +123,7 @@ pub fn cube() -> Mesh {
             for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
                 positions.push(n + a * u + b * v);
                 normals.push(n);
+                uvs.push(Vec2::new((a + 1.0) / 2.0, (1.0 - b) / 2.0));
             }
             indices.extend([base, base + 1, base + 2, base, base + 2, base + 3]);
         }
@@ -121,6 +132,8 @@ pub fn cube() -> Mesh {
         positions,
         normals,
         indices,
+        texture_coordinates: Some(uvs),
+        colours: None,
     }
 }
 
