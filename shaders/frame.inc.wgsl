@@ -29,6 +29,15 @@ struct Object {
 @group(1) @binding(1) var<storage, read> normals: array<f32>;
 // Triangle-list indices (read by the flat mode, which draws unindexed).
 @group(1) @binding(2) var<storage, read> indices: array<u32>;
+// Packed uv pairs, one per vertex (a placeholder unless the object is textured).
+@group(1) @binding(3) var<storage, read> uvs: array<f32>;
+// Linear RGBA vertex colours (a placeholder unless the mesh has them).
+@group(1) @binding(4) var<storage, read> colours: array<vec4<f32>>;
+
+// The base-colour texture (Rgba8UnormSrgb, decoded to linear before filtering) and its sampler; a white placeholder
+// for untextured objects.
+@group(2) @binding(0) var base_colour_texture: texture_2d<f32>;
+@group(2) @binding(1) var base_colour_sampler: sampler;
 
 fn vertex_position(i: u32) -> vec3<f32> {
     return vec3<f32>(positions[3u * i], positions[3u * i + 1u], positions[3u * i + 2u]);
@@ -36,6 +45,37 @@ fn vertex_position(i: u32) -> vec3<f32> {
 
 fn vertex_normal(i: u32) -> vec3<f32> {
     return vec3<f32>(normals[3u * i], normals[3u * i + 1u], normals[3u * i + 2u]);
+}
+
+fn vertex_uv(object: Object, i: u32) -> vec2<f32> {
+    if has_flag(object.material, FLAG_TEXTURED) {
+        return vec2<f32>(uvs[2u * i], uvs[2u * i + 1u]);
+    }
+    return vec2<f32>(0.0);
+}
+
+// The vertex colour, or 1 where the mesh has none.
+fn vertex_tint(object: Object, i: u32) -> vec4<f32> {
+    if has_flag(object.material, FLAG_VERTEX_COLOURS) {
+        return colours[i];
+    }
+    return vec4<f32>(1.0);
+}
+
+// The base-colour texture at uv, or 1 for an untextured object (sampled either way: uniform control flow).
+fn texel(m: Material, uv: vec2<f32>) -> vec4<f32> {
+    let sample = textureSample(base_colour_texture, base_colour_sampler, uv);
+    return select(vec4<f32>(1.0), sample, has_flag(m, FLAG_TEXTURED));
+}
+
+// The alpha mask: false where the fragment is discarded (alpha below the material's cut-off).
+fn passes_mask(m: Material, c: vec4<f32>) -> bool {
+    return m.emission.w < 0.0 || c.a >= m.emission.w;
+}
+
+// A fragment's final colour after the mask: alpha 1 for a masked material.
+fn masked(m: Material, c: vec4<f32>) -> vec4<f32> {
+    return select(c, vec4<f32>(c.rgb, 1.0), m.emission.w >= 0.0);
 }
 
 fn to_eye(object: Object, p: vec3<f32>) -> vec3<f32> {
@@ -60,19 +100,40 @@ fn is_two_sided(m: Material) -> bool {
     return m.params.z != 0.0;
 }
 
-// A surface's clamped colour on each side: the front lit with `normal`, the back with `-normal` when the material
-// is two-sided (else the same as the front). Vertex-lit modes pass both on and pick one per fragment.
-struct SideColours {
-    front: vec4<f32>,
-    back: vec4<f32>,
+// What a vertex-lit mode (Gouraud per vertex, flat per triangle) carries to its fragments
+// (glint_reference's VertexLit): the clamped colour and, for a textured object, the clamped secondary part added after
+// the texture.
+struct VertexLit {
+    colour: vec4<f32>,
+    secondary: vec3<f32>,
 }
 
-fn shade_sides(p: vec3<f32>, normal: vec3<f32>, m: Material) -> SideColours {
-    let view = view_direction(p);
-    let front = clamp_colour(shade(p, normal, view, m));
+fn vertex_lit(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>) -> VertexLit {
+    let lit = shade_parts(p, normal, view_direction(p), m);
+    if has_flag(m, FLAG_TEXTURED) {
+        let primary = vec4<f32>(tint.rgb * lit.primary, tint.a * lit.alpha);
+        return VertexLit(clamp_colour(primary), clamp(lit.secondary, vec3<f32>(0.0), vec3<f32>(1.0)));
+    }
+    return VertexLit(clamp_colour(tinted(lit, tint)), vec3<f32>(0.0));
+}
+
+// A vertex-lit fragment: the texture modulates the colour, then the secondary part is added.
+fn textured_colour(lit: VertexLit, tex: vec4<f32>) -> vec4<f32> {
+    return clamp_colour(vec4<f32>(tex.rgb * lit.colour.rgb + lit.secondary, tex.a * lit.colour.a));
+}
+
+// A surface's colour parts on each side: the front lit with `normal`, the back with `-normal` when the material is
+// two-sided (else the same as the front). Vertex-lit modes pass both on and pick one per fragment.
+struct SideColours {
+    front: VertexLit,
+    back: VertexLit,
+}
+
+fn shade_sides(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>) -> SideColours {
+    let front = vertex_lit(p, normal, m, tint);
     var back = front;
     if is_two_sided(m) {
-        back = clamp_colour(shade(p, -normal, view, m));
+        back = vertex_lit(p, -normal, m, tint);
     }
     return SideColours(front, back);
 }

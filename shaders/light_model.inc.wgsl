@@ -30,10 +30,20 @@ struct Material {
     ambient: vec4<f32>,
     diffuse: vec4<f32>,
     specular: vec4<f32>,
-    // (shininess, specular model as f32: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0; unused)
+    // (shininess, specular model as f32: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0;
+    // the object's flags as f32, glint_render::gpu_types::flags)
     params: vec4<f32>,
-    // Emitted RGB (alpha unused), added whatever the lights.
+    // Emitted RGB, added whatever the lights; w: the alpha mask's cut-off, or -1 for none.
     emission: vec4<f32>,
+}
+
+// Bits of the object flags (glint_render::gpu_types::flags).
+const FLAG_TEXTURED: u32 = 1u;
+const FLAG_VERTEX_COLOURS: u32 = 2u;
+const FLAG_TINTED_EMISSION: u32 = 4u;
+
+fn has_flag(m: Material, flag: u32) -> bool {
+    return (u32(m.params.w) & flag) != 0u;
 }
 
 // x^e with the model's conventions: 1 for e = 0, 0 for x <= 0 and e > 0.
@@ -66,7 +76,13 @@ fn halfway(l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(0.0);
 }
 
-fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, light: Light) -> vec3<f32> {
+// One light's terms: (ambient + diffuse, specular).
+struct LightTerms {
+    ambient_diffuse: vec3<f32>,
+    specular: vec3<f32>,
+}
+
+fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, light: Light) -> LightTerms {
     var l: vec3<f32>;
     var attenuation = 1.0;
     if light.position.w == 0.0 {
@@ -107,17 +123,39 @@ fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, lig
     let ambient_term = light.ambient.rgb * m.ambient.rgb;
     let diffuse_term = diffuse * light.diffuse.rgb * m.diffuse.rgb;
     let specular_term = specular * light.specular.rgb * m.specular.rgb;
-    return attenuation * spot * (ambient_term + diffuse_term + specular_term);
+    let factor = attenuation * spot;
+    return LightTerms(factor * (ambient_term + diffuse_term), factor * specular_term);
 }
 
-// Emission + ambient + diffuse + specular at eye-space point p with normal `normal` seen from direction `view`; linear RGBA,
-// not clamped, alpha = the material's diffuse alpha. Reads the lights of the frame (frame.inc.wgsl).
-fn shade(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material) -> vec4<f32> {
+// The lit colour split as a texture modulates it (glint_scene::LitColour): the primary part, which the vertex colour
+// and base-colour texture multiply, and the secondary part, added after them. Linear, not clamped.
+struct LitColour {
+    primary: vec3<f32>,
+    secondary: vec3<f32>,
+    alpha: f32,
+}
+
+// Emission + ambient + diffuse + specular at eye-space point p with normal `normal` seen from direction `view`, split
+// into the primary and secondary parts. Reads the lights of the frame (frame.inc.wgsl).
+fn shade_parts(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material) -> LitColour {
     let n = safe_normalize(normal);
     let v = safe_normalize(view);
-    var rgb = m.emission.rgb + frame.global_ambient.rgb * m.ambient.rgb;
-    for (var i = 0u; i < frame.light_count; i++) {
-        rgb += light_contribution(p, n, v, m, lights[i]);
+    let ambient = frame.global_ambient.rgb * m.ambient.rgb;
+    var primary = ambient;
+    var secondary = m.emission.rgb;
+    if has_flag(m, FLAG_TINTED_EMISSION) {
+        primary = m.emission.rgb + ambient;
+        secondary = vec3<f32>(0.0);
     }
-    return vec4<f32>(rgb, m.diffuse.a);
+    for (var i = 0u; i < frame.light_count; i++) {
+        let terms = light_contribution(p, n, v, m, lights[i]);
+        primary += terms.ambient_diffuse;
+        secondary += terms.specular;
+    }
+    return LitColour(primary, secondary, m.diffuse.a);
+}
+
+// The colour under a tint (vertex colour times texture sample): tint.rgb * primary + secondary, alpha tint.a * alpha.
+fn tinted(lit: LitColour, tint: vec4<f32>) -> vec4<f32> {
+    return vec4<f32>(tint.rgb * lit.primary + lit.secondary, tint.a * lit.alpha);
 }

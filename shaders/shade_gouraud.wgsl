@@ -1,12 +1,17 @@
-// Gouraud shading: lighting per vertex, colours interpolated (perspective-correct) across the triangle.
+// Gouraud shading: lighting per vertex (with the vertex's colour), colours interpolated (perspective-correct) across
+// the triangle; a texture, sampled per fragment, modulates the interpolated colour before the specular part is added.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) colour: vec4<f32>,
+    @location(1) secondary: vec3<f32>,
     // The vertex lit with the flipped normal, used on back faces when the material is two-sided.
-    @location(1) back_colour: vec4<f32>,
+    @location(2) back_colour: vec4<f32>,
+    @location(3) back_secondary: vec3<f32>,
+    @location(4) uv: vec2<f32>,
+    @location(5) @interpolate(flat) instance: u32,
 }
 
 @vertex
@@ -16,13 +21,27 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     let normal = object.normal_matrix * vertex_normal(vertex);
     var out: VertexOut;
     out.clip = frame.projection * vec4<f32>(eye, 1.0);
-    let sides = shade_sides(eye, normal, object.material);
-    out.colour = sides.front;
-    out.back_colour = sides.back;
+    let sides = shade_sides(eye, normal, object.material, vertex_tint(object, vertex));
+    out.colour = sides.front.colour;
+    out.secondary = sides.front.secondary;
+    out.back_colour = sides.back.colour;
+    out.back_secondary = sides.back.secondary;
+    out.uv = vertex_uv(object, vertex);
+    out.instance = instance;
     return out;
 }
 
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    return select(in.back_colour, in.colour, front);
+    let material = objects[in.instance].material;
+    let tex = texel(material, in.uv);
+    var lit = VertexLit(in.colour, in.secondary);
+    if !front {
+        lit = VertexLit(in.back_colour, in.back_secondary);
+    }
+    let colour = textured_colour(lit, tex);
+    if !passes_mask(material, colour) {
+        discard;
+    }
+    return masked(material, colour);
 }

@@ -4,7 +4,7 @@ use std::collections::HashMap;
 
 use bevy_ecs::prelude::*;
 use glam::{DAffine3, DMat3, DMat4};
-use glint_scene::{Camera, EyeLight, GlobalTransform, Light, Material, MeshHandle, ShadingMode};
+use glint_scene::{BaseColourTexture, Camera, EyeLight, GlobalTransform, Light, Material, MeshHandle, ShadingMode};
 
 /// A camera's view (world → eye, the inverse of its world transform) and projection (eye → clip), both f64.
 #[derive(Component, Debug, Clone, Copy, PartialEq, Default)]
@@ -148,7 +148,7 @@ pub fn compute_view_matrices(mut cameras: Query<(&Camera, &GlobalTransform, &mut
 
 /// Updates each camera's [`ModelViews`]: `V · G` per drawable in f64, its normal matrix and mirror flag. All
 /// entries are recomputed when the camera's view changed; otherwise only those of drawables whose world transform,
-/// mesh, material or shading mode changed, or that were added or removed.
+/// mesh, material, shading mode or base-colour texture changed, or that were added or removed.
 ///
 /// Reads `ViewMatrices`, drawables' `GlobalTransform`, removed `MeshHandle`s; writes `ModelViews`. Set:
 /// `EyeSpace`, after [`compute_view_matrices`].
@@ -164,12 +164,15 @@ pub fn compute_model_views(
                 Changed<MeshHandle>,
                 Changed<Material>,
                 Changed<ShadingMode>,
+                Changed<BaseColourTexture>,
             )>,
         ),
     >,
     mut removed: RemovedComponents<MeshHandle>,
+    mut untextured: RemovedComponents<BaseColourTexture>,
 ) {
     let removed: Vec<Entity> = removed.read().collect();
+    let untextured: Vec<Entity> = untextured.read().collect();
     for (matrices, mut views) in &mut cameras {
         let views = views.as_mut();
         views.changed.clear();
@@ -187,7 +190,7 @@ pub fn compute_model_views(
                     views.remove(entity);
                 }
             }
-            for (entity, global) in &moved {
+            for (entity, global) in moved.iter().chain(untextured.iter().filter_map(|&e| all.get(e).ok())) {
                 views.upsert(object_view(&matrices.view, entity, global));
             }
         }

@@ -3,7 +3,7 @@
 //! Sutherland–Hodgman, one plane after the other; new vertices interpolate every attribute linearly in clip
 //! space, as a GPU's clipper does. x and y need no clipping: the rasteriser bounds its loop to the image.
 
-use glam::{DVec3, DVec4};
+use glam::{DVec2, DVec3, DVec4};
 
 /// A vertex after the vertex stage: its clip-space position and the attributes the shading modes interpolate.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -14,10 +14,18 @@ pub(crate) struct ClipVertex {
     pub eye: DVec3,
     /// Eye-space normal, not normalised (Phong).
     pub normal: DVec3,
-    /// Lit, clamped vertex colour, linear RGBA (Gouraud).
+    /// Texture coordinates (zero without).
+    pub uv: DVec2,
+    /// The vertex colour, linear RGBA (1 without).
+    pub tint: DVec4,
+    /// Lit, clamped vertex colour, linear RGBA (Gouraud; the tinted primary part for a textured object).
     pub colour: DVec4,
-    /// The same lit with the flipped normal (Gouraud, back faces of two-sided materials).
+    /// The clamped secondary part added after the texture (Gouraud, textured; zero otherwise).
+    pub secondary: DVec3,
+    /// `colour` lit with the flipped normal (Gouraud, back faces of two-sided materials).
     pub back_colour: DVec4,
+    /// `secondary` lit with the flipped normal.
+    pub back_secondary: DVec3,
 }
 
 impl ClipVertex {
@@ -27,8 +35,12 @@ impl ClipVertex {
             clip: self.clip.lerp(other.clip, t),
             eye: self.eye.lerp(other.eye, t),
             normal: self.normal.lerp(other.normal, t),
+            uv: self.uv.lerp(other.uv, t),
+            tint: self.tint.lerp(other.tint, t),
             colour: self.colour.lerp(other.colour, t),
+            secondary: self.secondary.lerp(other.secondary, t),
             back_colour: self.back_colour.lerp(other.back_colour, t),
+            back_secondary: self.back_secondary.lerp(other.back_secondary, t),
         }
     }
 }
@@ -148,6 +160,7 @@ mod tests {
             normal: DVec3::ZERO,
             colour: DVec4::splat(colour),
             back_colour: DVec4::splat(colour),
+            ..Default::default()
         }
     }
 

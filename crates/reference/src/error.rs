@@ -28,6 +28,20 @@ pub enum ReferenceError {
         /// The handle's index.
         mesh: usize,
     },
+    /// An object's `BaseColourTexture` names a texture that is not in the world's `Textures` store.
+    #[error("entity {entity} refers to texture {texture}, which is not in the Textures store")]
+    MissingTexture {
+        /// The drawable entity.
+        entity: Entity,
+        /// The handle's index.
+        texture: usize,
+    },
+    /// An object has a base-colour texture but its mesh has no texture coordinates.
+    #[error("entity {entity} has a base-colour texture but its mesh has no texture coordinates")]
+    NoTextureCoordinates {
+        /// The drawable entity.
+        entity: Entity,
+    },
     /// Two images (or an image and a mask) that must have the same size do not.
     #[error("size mismatch: {expected_width}×{expected_height} against {found_width}×{found_height}")]
     SizeMismatch {

@@ -96,7 +96,7 @@ pub(crate) fn fill_triangle(
     mut shade: impl FnMut([f64; 3]) -> DVec4,
 ) -> usize {
     fill_triangle_faces(image, vertices, front, Sides::Front, false, id, |weights, _| {
-        shade(weights)
+        Some(shade(weights))
     })
 }
 
@@ -112,7 +112,7 @@ pub(crate) enum Sides {
 }
 
 /// [`fill_triangle`] keeping the faces `sides` says; `shade` is told whether the triangle is front-facing (as
-/// WGSL's `front_facing`). With `blend`, the fragment is composited over the stored colour (colour = src·α +
+/// WGSL's `front_facing`) and may return `None` to discard the fragment (an alpha mask). With `blend`, the fragment is composited over the stored colour (colour = src·α +
 /// dst·(1 − α), alpha = α + dst·(1 − α)) and the depth is tested but not written, as in the translucent passes.
 pub(crate) fn fill_triangle_faces(
     image: &mut ReferenceImage,
@@ -121,7 +121,7 @@ pub(crate) fn fill_triangle_faces(
     sides: Sides,
     blend: bool,
     id: TriangleId,
-    mut shade: impl FnMut([f64; 3], bool) -> DVec4,
+    mut shade: impl FnMut([f64; 3], bool) -> Option<DVec4>,
 ) -> usize {
     let [p0, p1, p2] = vertices.map(|v| v.position);
     let signed_area = edge(p0, p1, p2);
@@ -175,7 +175,10 @@ pub(crate) fn fill_triangle_faces(
             for k in 0..3 {
                 weights[order[k]] = q[k] / sum;
             }
-            let src = clamp_colour(shade(weights, front_facing));
+            let Some(src) = shade(weights, front_facing) else {
+                continue;
+            };
+            let src = clamp_colour(src);
             if blend {
                 let dst = image.colour[i];
                 let a = src.w;

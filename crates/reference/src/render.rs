@@ -2,10 +2,12 @@
 //! drawable it sees.
 
 use bevy_ecs::{component::Component, entity::Entity, world::World};
-use glam::DMat4;
+use glam::{DMat4, DVec2, DVec4};
 use glint_motion::{EyeLights, ModelViews, ObjectView, ShellSide, TranslucentShells, ViewMatrices, is_translucent};
 use glint_scene::mesh::normals::face_normal;
-use glint_scene::{Camera, EyeLight, GlobalAmbient, Material, Mesh, MeshHandle, Meshes, ShadingMode};
+use glint_scene::{
+    BaseColourTexture, Camera, EyeLight, GlobalAmbient, Material, Mesh, MeshHandle, Meshes, ShadingMode, Textures,
+};
 
 use crate::clip::{ClipVertex, clip_triangle};
 use crate::raster::{FrontFace, ScreenVertex, Sides, TriangleId, fill_triangle_faces};
@@ -15,8 +17,8 @@ use crate::{ReferenceError, ReferenceImage};
 /// Renders what `camera` sees, as the GPU renderer's opaque pass would, in f64.
 ///
 /// Reads the camera's `Camera`, `ViewMatrices`, `ModelViews` and `EyeLights` (so the app's systems must have run
-/// since the last change), the `Meshes` and `GlobalAmbient` resources (default ambient if absent) and each drawable's
-/// `MeshHandle`, `Material` and `ShadingMode`. Objects are drawn in `ModelViews` order, triangles in mesh order,
+/// since the last change), the `Meshes`, `Textures` and `GlobalAmbient` resources (default ambient if absent) and
+/// each drawable's `MeshHandle`, `Material`, `ShadingMode` and `BaseColourTexture` (if any). Objects are drawn in `ModelViews` order, triangles in mesh order,
 /// without blending (a material's alpha is stored, not blended). A missing component, resource or mesh is an error.
 pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, ReferenceError> {
     if !world.entities().contains(camera) {
@@ -53,6 +55,7 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
             lights,
             global_ambient,
             viewer: settings.viewer(),
+            texture: texture(world, view.entity, mesh)?,
         };
         let opaque = !is_translucent(shading.material);
         let (sides, blend) = match draw {
@@ -114,6 +117,29 @@ pub(crate) fn check_finite(
     Ok(())
 }
 
+/// `entity`'s base-colour texture and sampler, if it has one: the texture must be in the world's `Textures` and
+/// the mesh must have texture coordinates.
+fn texture<'w>(
+    world: &'w World,
+    entity: Entity,
+    mesh: &Mesh,
+) -> Result<Option<(&'w glint_scene::Texture, glint_scene::Sampler)>, ReferenceError> {
+    let Some(binding) = world.get::<BaseColourTexture>(entity) else {
+        return Ok(None);
+    };
+    let texture = world
+        .get_resource::<Textures>()
+        .and_then(|t| t.get(binding.texture))
+        .ok_or(ReferenceError::MissingTexture {
+            entity,
+            texture: binding.texture.index(),
+        })?;
+    if mesh.texture_coordinates().is_none() {
+        return Err(ReferenceError::NoTextureCoordinates { entity });
+    }
+    Ok(Some((texture, binding.sampler)))
+}
+
 /// `entity`'s `T`, or the error naming what is missing.
 fn component<T: Component>(world: &World, entity: Entity) -> Result<&T, ReferenceError> {
     world.get::<T>(entity).ok_or(ReferenceError::MissingComponent {
@@ -135,19 +161,30 @@ fn draw_object(
     sides: Sides,
     blend: bool,
 ) {
+    let uv = |i: usize| mesh.texture_coordinates().map_or(DVec2::ZERO, |t| t[i].as_dvec2());
+    let tint = |i: usize| mesh.colours().map_or(DVec4::ONE, |c| c[i].as_dvec4());
     let vertices: Vec<ClipVertex> = mesh
         .positions()
         .iter()
         .zip(mesh.normals())
-        .map(|(p, n)| {
+        .enumerate()
+        .map(|(i, (p, n))| {
             let eye = view.model_view.transform_point3(p.as_dvec3());
             let normal = view.normal_matrix * n.as_dvec3();
+            let (front, back) = (
+                shading.vertex_colour(eye, normal, tint(i)),
+                shading.vertex_colour(eye, -normal, tint(i)),
+            );
             ClipVertex {
                 clip: *projection * eye.extend(1.0),
                 eye,
                 normal,
-                colour: shading.vertex_colour(eye, normal),
-                back_colour: shading.vertex_colour(eye, -normal),
+                uv: uv(i),
+                tint: tint(i),
+                colour: front.colour,
+                secondary: front.secondary,
+                back_colour: back.colour,
+                back_secondary: back.secondary,
             }
         })
         .collect();
@@ -166,7 +203,7 @@ fn draw_object(
             *flat_colours[usize::from(front)].get_or_insert_with(|| {
                 let p = indices.map(|i| mesh.positions()[i as usize]);
                 let face_normal = view.normal_matrix * face_normal(p);
-                shading.flat_colour(corners.map(|v| v.eye), face_normal, front)
+                shading.flat_colour(corners.map(|v| v.eye), corners.map(|v| v.tint), face_normal, front)
             })
         };
         let id = TriangleId {

@@ -1,15 +1,28 @@
-//! The three shading modes as the GPU pipelines compute them, on top of the f64 light model `glint_scene::shade`.
+//! The three shading modes as the GPU pipelines compute them, on top of the f64 light model `glint_scene::shade`,
+//! with vertex colours and the base-colour texture tinting the lit colour's primary part.
+//!
+//! Per mode, with vc the vertex colour (1 without), tex the texture sample (1 without), P/S the light model's
+//! primary and secondary parts (`glint_scene::LitColour`) and ⌊·⌋ clamping to [0, 1]:
+//!
+//! ```text
+//! Phong:    ⌊(vc·tex).rgb·P + S, α·vc.a·tex.a⌋, lit per fragment with interpolated vc
+//! Gouraud:  per vertex  untextured: c = ⌊vc.rgb·P + S, α·vc.a⌋, s = 0;  textured: c = ⌊vc.rgb·P, α·vc.a⌋, s = ⌊S⌋
+//!           per fragment ⌊tex.rgb·c.rgb + s, tex.a·c.a⌋ of the interpolated c and s
+//! Flat:     the same as Gouraud's, once per triangle at its centroid with the mean vc of its corners
+//! ```
+//!
+//! then a masked material discards fragments whose alpha is below its cut-off and draws the rest with alpha 1.
 
-use glam::{DVec3, DVec4};
-use glint_scene::{EyeLight, Material, ShadingMode, SurfacePoint, Viewer, shade};
+use glam::{DVec2, DVec3, DVec4};
+use glint_scene::{AlphaMode, EyeLight, LitColour, Material, Sampler, ShadingMode, SurfacePoint, Texture, Viewer, shade_parts};
 
 use crate::clip::ClipVertex;
 
 #[cfg(test)]
 mod tests;
 
-/// Everything one object's shading needs besides geometry: its material and mode, the camera's eye-space lights
-/// and the scene's global ambient term.
+/// Everything one object's shading needs besides geometry: its material, mode and texture, the camera's eye-space
+/// lights and the scene's global ambient term.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct ObjectShading<'a> {
     /// The object's material.
@@ -22,6 +35,18 @@ pub(crate) struct ObjectShading<'a> {
     pub global_ambient: DVec4,
     /// Where the light model's viewer is.
     pub viewer: Viewer,
+    /// The base-colour texture and how it is read, if the object has one.
+    pub texture: Option<(&'a Texture, Sampler)>,
+}
+
+/// What a vertex-lit mode (Gouraud per vertex, flat per triangle) carries to its fragments: the clamped colour
+/// and, for a textured object, the clamped secondary (specular) part added after the texture.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct VertexLit {
+    /// RGBA: the whole colour untextured, the tinted primary part textured.
+    pub colour: DVec4,
+    /// The part added after the texture (zero untextured).
+    pub secondary: DVec3,
 }
 
 /// RGB and alpha clamped to [0, 1], as the classic pipeline clamps per-vertex colours (`clamp_colour` in WGSL).
@@ -38,9 +63,9 @@ where
 }
 
 impl ObjectShading<'_> {
-    /// The light model at an eye-space point and (unnormalised) normal, seen by the camera's viewer.
-    fn lit(&self, position: DVec3, normal: DVec3) -> DVec4 {
-        shade(
+    /// The light model's parts at an eye-space point and (unnormalised) normal, seen by the camera's viewer.
+    fn lit(&self, position: DVec3, normal: DVec3) -> LitColour {
+        shade_parts(
             &SurfacePoint {
                 position,
                 normal,
@@ -52,11 +77,28 @@ impl ObjectShading<'_> {
         )
     }
 
-    /// Gouraud's vertex colour: lit at the vertex, clamped; zero for the other modes, which do not use it.
-    pub fn vertex_colour(&self, eye: DVec3, normal: DVec3) -> DVec4 {
+    /// The clamped colour parts of a vertex-lit mode, lit at `position` with `normal` and tinted by `tint`.
+    fn vertex_lit(&self, position: DVec3, normal: DVec3, tint: DVec4) -> VertexLit {
+        let lit = self.lit(position, normal);
+        if self.texture.is_some() {
+            VertexLit {
+                colour: clamp_colour((tint.truncate() * lit.primary).extend(tint.w * lit.alpha)),
+                secondary: lit.secondary.clamp(DVec3::ZERO, DVec3::ONE),
+            }
+        } else {
+            VertexLit {
+                colour: clamp_colour(lit.tinted(tint)),
+                secondary: DVec3::ZERO,
+            }
+        }
+    }
+
+    /// Gouraud's vertex colour parts (lit at the vertex with its colour `tint`); zero for the other modes, which
+    /// do not use them.
+    pub fn vertex_colour(&self, eye: DVec3, normal: DVec3, tint: DVec4) -> VertexLit {
         match self.mode {
-            ShadingMode::Gouraud => clamp_colour(self.lit(eye, normal)),
-            ShadingMode::Flat | ShadingMode::Phong => DVec4::ZERO,
+            ShadingMode::Gouraud => self.vertex_lit(eye, normal, tint),
+            ShadingMode::Flat | ShadingMode::Phong => VertexLit::default(),
         }
     }
 
@@ -69,32 +111,55 @@ impl ObjectShading<'_> {
         }
     }
 
-    /// Flat shading's triangle colour: lit once at the eye-space centroid of the (unclipped) triangle with its
-    /// eye-space face normal (flipped for the back side of a two-sided material), clamped.
-    pub fn flat_colour(&self, eye: [DVec3; 3], face_normal: DVec3, front_facing: bool) -> DVec4 {
+    /// Flat shading's triangle colour parts: lit once at the eye-space centroid of the (unclipped) triangle with
+    /// its eye-space face normal (flipped for the back side of a two-sided material) and the mean of its corners'
+    /// colours.
+    pub fn flat_colour(&self, eye: [DVec3; 3], tints: [DVec4; 3], face_normal: DVec3, front_facing: bool) -> VertexLit {
         let centroid = (eye[0] + eye[1] + eye[2]) / 3.0;
-        clamp_colour(self.lit(centroid, self.sided(face_normal, front_facing)))
+        let tint = (tints[0] + tints[1] + tints[2]) / 3.0;
+        self.vertex_lit(centroid, self.sided(face_normal, front_facing), tint)
+    }
+
+    /// The texture's sample at `uv`, or 1 without a texture.
+    fn texel(&self, uv: DVec2) -> DVec4 {
+        self.texture.map_or(DVec4::ONE, |(texture, sampler)| sampler.sample(texture, uv))
     }
 
     /// A fragment's colour from the three (clipped) vertices of its screen triangle, its perspective-correct
-    /// weights and the side it shows; `flat` gives the triangle's colour for a side.
+    /// weights and the side it shows; `flat` gives the triangle's colour parts for a side. `None`: discarded by
+    /// the material's alpha mask.
     pub fn fragment_colour(
         &self,
         vertices: &[ClipVertex; 3],
         weights: [f64; 3],
         front_facing: bool,
-        flat: &mut impl FnMut(bool) -> DVec4,
-    ) -> DVec4 {
-        match self.mode {
-            ShadingMode::Flat => flat(front_facing),
-            ShadingMode::Gouraud if self.material.two_sided() && !front_facing => {
-                interpolate(vertices.map(|v| v.back_colour), weights)
+        flat: &mut impl FnMut(bool) -> VertexLit,
+    ) -> Option<DVec4> {
+        let tex = self.texel(interpolate(vertices.map(|v| v.uv), weights));
+        let textured = |lit: VertexLit| {
+            clamp_colour((tex.truncate() * lit.colour.truncate() + lit.secondary).extend(tex.w * lit.colour.w))
+        };
+        let back = self.material.two_sided() && !front_facing;
+        let colour = match self.mode {
+            ShadingMode::Flat => textured(flat(front_facing)),
+            ShadingMode::Gouraud => textured(VertexLit {
+                colour: interpolate(vertices.map(|v| if back { v.back_colour } else { v.colour }), weights),
+                secondary: interpolate(
+                    vertices.map(|v| if back { v.back_secondary } else { v.secondary }),
+                    weights,
+                ),
+            }),
+            ShadingMode::Phong => {
+                let lit = self.lit(
+                    interpolate(vertices.map(|v| v.eye), weights),
+                    self.sided(interpolate(vertices.map(|v| v.normal), weights), front_facing),
+                );
+                clamp_colour(lit.tinted(interpolate(vertices.map(|v| v.tint), weights) * tex))
             }
-            ShadingMode::Gouraud => interpolate(vertices.map(|v| v.colour), weights),
-            ShadingMode::Phong => self.lit(
-                interpolate(vertices.map(|v| v.eye), weights),
-                self.sided(interpolate(vertices.map(|v| v.normal), weights), front_facing),
-            ),
+        };
+        match self.material.alpha_mode() {
+            AlphaMode::Mask { cutoff } => (colour.w >= cutoff).then(|| colour.truncate().extend(1.0)),
+            AlphaMode::Auto | AlphaMode::Blend => Some(colour),
         }
     }
 }

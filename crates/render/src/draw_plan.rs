@@ -1,24 +1,26 @@
 //! What one frame draws, read from a camera's derived state: the object records in upload order and the draws —
-//! opaque runs of (pipeline, mesh) as instanced draws, then the translucent shells back to front.
+//! opaque runs of (pipeline, mesh, texture) as instanced draws, then the translucent shells back to front.
 
 use std::collections::HashMap;
 
 use bevy_ecs::{entity::Entity, world::World};
 use glint_motion::{ModelViews, ShellSide, TranslucentShells, is_translucent};
-use glint_scene::{Material, MeshHandle, Meshes, ShadingMode};
+use glint_scene::{BaseColourTexture, Material, MeshHandle, Meshes, ShadingMode, Textures};
 
 use crate::RenderError;
-use crate::gpu_types::ObjectData;
+use crate::gpu_types::{ObjectData, flags};
 use crate::pipelines::{Pass, PipelineKey};
 
-/// One draw call: instances `first..first + count` of the object buffer, one pipeline, one mesh. The key's
-/// `samples` is 1 here; the renderer sets the target's.
+/// One draw call: instances `first..first + count` of the object buffer, one pipeline, one mesh, one texture.
+/// The key's `samples` is 1 here; the renderer sets the target's.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Draw {
     /// The pipeline.
     pub key: PipelineKey,
     /// The mesh.
     pub mesh: MeshHandle,
+    /// The base-colour texture, if the objects have one.
+    pub texture: Option<BaseColourTexture>,
     /// First object record.
     pub first: u32,
     /// Number of consecutive records.
@@ -32,6 +34,7 @@ struct Placement {
     /// The opaque pipeline, or `None` for a translucent object.
     key: Option<PipelineKey>,
     mesh: MeshHandle,
+    texture: Option<BaseColourTexture>,
     mirrored: bool,
     mode: ShadingMode,
 }
@@ -45,6 +48,8 @@ pub struct DrawPlan {
     pub draws: Vec<Draw>,
     /// Meshes the frame uses.
     pub meshes: Vec<MeshHandle>,
+    /// Textures (with their samplers) the frame uses.
+    pub textures: Vec<BaseColourTexture>,
     placements: HashMap<Entity, Placement>,
     /// Number of opaque draws at the start of `draws`.
     opaque_draws: usize,
@@ -62,6 +67,7 @@ fn placement(d: &Drawable, mirrored: bool, slot: u32) -> Placement {
         slot,
         key,
         mesh: d.mesh,
+        texture: d.texture,
         mirrored,
         mode: d.mode,
     }
@@ -71,6 +77,15 @@ struct Drawable<'w> {
     mesh: MeshHandle,
     material: &'w Material,
     mode: ShadingMode,
+    texture: Option<BaseColourTexture>,
+    /// The object record's flags.
+    flags: u32,
+}
+
+impl Drawable<'_> {
+    fn record(&self, view: &glint_motion::ObjectView) -> ObjectData {
+        ObjectData::new(view, self.material, self.flags)
+    }
 }
 
 fn drawable<'w>(world: &'w World, entity: Entity, meshes: Option<&Meshes>) -> Result<Drawable<'w>, RenderError> {
@@ -78,10 +93,28 @@ fn drawable<'w>(world: &'w World, entity: Entity, meshes: Option<&Meshes>) -> Re
     let mesh = *world.get::<MeshHandle>(entity).ok_or(error("no MeshHandle"))?;
     let material = world.get::<Material>(entity).ok_or(error("no Material"))?;
     let mode = *world.get::<ShadingMode>(entity).ok_or(error("no ShadingMode"))?;
-    meshes
+    let data = meshes
         .and_then(|m| m.get(mesh))
         .ok_or(error("its mesh is not in the Meshes store"))?;
-    Ok(Drawable { mesh, material, mode })
+    let texture = world.get::<BaseColourTexture>(entity).copied();
+    if let Some(t) = texture {
+        world
+            .get_resource::<Textures>()
+            .and_then(|store| store.get(t.texture))
+            .ok_or(error("its base-colour texture is not in the Textures store"))?;
+        if data.texture_coordinates().is_none() {
+            return Err(error("it has a base-colour texture but its mesh has no texture coordinates"));
+        }
+    }
+    let flags = if texture.is_some() { flags::TEXTURED } else { 0 }
+        | if data.colours().is_some() { flags::VERTEX_COLOURS } else { 0 };
+    Ok(Drawable {
+        mesh,
+        material,
+        mode,
+        texture,
+        flags,
+    })
 }
 
 impl DrawPlan {
@@ -99,7 +132,7 @@ impl DrawPlan {
                 });
             }
             let d = drawable(world, view.entity, meshes)?;
-            let record = ObjectData::new(view, d.material);
+            let record = d.record(view);
             let place = placement(&d, view.mirrored, 0);
             if place.key.is_some() {
                 opaque.push((view.entity, place, record));
@@ -107,19 +140,21 @@ impl DrawPlan {
                 translucent.push((view.entity, place, record));
             }
         }
-        opaque.sort_by_key(|(_, p, _)| (p.key, p.mesh));
+        opaque.sort_by_key(|(_, p, _)| (p.key, p.mesh, p.texture));
         let mut plan = Self::default();
         for (entity, mut place, record) in opaque.into_iter().chain(translucent) {
             place.slot = plan.objects.len() as u32;
             plan.objects.push(record);
             plan.placements.insert(entity, place);
             plan.meshes.push(place.mesh);
+            plan.textures.extend(place.texture);
             let Some(key) = place.key else { continue };
             match plan.draws.last_mut() {
-                Some(d) if d.key == key && d.mesh == place.mesh => d.count += 1,
+                Some(d) if d.key == key && d.mesh == place.mesh && d.texture == place.texture => d.count += 1,
                 _ => plan.draws.push(Draw {
                     key,
                     mesh: place.mesh,
+                    texture: place.texture,
                     first: place.slot,
                     count: 1,
                 }),
@@ -128,6 +163,8 @@ impl DrawPlan {
         plan.opaque_draws = plan.draws.len();
         plan.meshes.sort();
         plan.meshes.dedup();
+        plan.textures.sort();
+        plan.textures.dedup();
         plan.order_translucent(shells);
         Ok(plan)
     }
@@ -153,6 +190,7 @@ impl DrawPlan {
             self.draws.push(Draw {
                 key,
                 mesh: p.mesh,
+                texture: p.texture,
                 first: p.slot,
                 count: 1,
             });
@@ -161,7 +199,7 @@ impl DrawPlan {
 
     /// Brings the plan up to date with the entries of `views` listed in `changed`, in place: their records are
     /// rewritten and the translucent order redone. Returns the slots rewritten, or `None` when a change moves an
-    /// object to another draw (another mesh, mode, winding, culling or translucency) or an entry is unknown: then
+    /// object to another draw (another mesh, texture, mode, winding, culling or translucency) or an entry is unknown: then
     /// a new plan is needed.
     pub fn update(
         &mut self,
@@ -189,7 +227,7 @@ impl DrawPlan {
             if placement(&d, view.mirrored, old.slot) != old {
                 return Ok(None);
             }
-            self.objects[old.slot as usize] = ObjectData::new(view, d.material);
+            self.objects[old.slot as usize] = d.record(view);
             slots.push(old.slot);
         }
         self.order_translucent(shells);

@@ -3,7 +3,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec4, Mat3, Mat4};
 use glint_motion::ObjectView;
-use glint_scene::{EyeLight, Material, SpecularModel, Viewer};
+use glint_scene::{AlphaMode, EyeLight, Material, SpecularModel, Viewer};
 
 /// Mirrors WGSL `Frame` (frame.inc.wgsl): projection, global ambient and the number of lights.
 #[repr(C)]
@@ -51,10 +51,21 @@ pub struct MaterialData {
     pub diffuse: [f32; 4],
     /// Specular RGBA.
     pub specular: [f32; 4],
-    /// (shininess, specular model: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0; 0).
+    /// (shininess, specular model: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0;
+    /// the object's [`flags`] as an exact small integer).
     pub params: [f32; 4],
-    /// Emitted RGBA (alpha unused).
+    /// Emitted RGB; w: the alpha mask's cut-off, or −1 for none.
     pub emission: [f32; 4],
+}
+
+/// Bits of an object's flags (`Material.params.w` in WGSL).
+pub mod flags {
+    /// The object samples its base-colour texture (group 2).
+    pub const TEXTURED: u32 = 1;
+    /// The object's mesh has vertex colours (group 1, binding 4).
+    pub const VERTEX_COLOURS: u32 = 2;
+    /// The material's emission is tinted like its ambient and diffuse terms.
+    pub const TINTED_EMISSION: u32 = 4;
 }
 
 /// Mirrors WGSL `Object` (frame.inc.wgsl): one drawable as the current camera sees it.
@@ -105,31 +116,45 @@ impl From<&EyeLight> for LightData {
     }
 }
 
-impl From<&Material> for MaterialData {
-    fn from(m: &Material) -> Self {
+impl MaterialData {
+    /// A material's GPU record, for an object with the given [`flags`] (`TEXTURED` and `VERTEX_COLOURS`; the
+    /// material adds `TINTED_EMISSION`).
+    pub fn new(m: &Material, object_flags: u32) -> Self {
         let model = match m.specular_model() {
             SpecularModel::Phong => 0.0,
             SpecularModel::BlinnPhong => 1.0,
             SpecularModel::BlinnPhongMatched => 2.0,
         };
+        let bits = object_flags | if m.tinted_emission() { flags::TINTED_EMISSION } else { 0 };
+        let cutoff = match m.alpha_mode() {
+            AlphaMode::Mask { cutoff } => cutoff as f32,
+            AlphaMode::Auto | AlphaMode::Blend => -1.0,
+        };
+        let e = m.emission().as_vec4();
         Self {
             ambient: v4(m.ambient()),
             diffuse: v4(m.diffuse()),
             specular: v4(m.specular()),
-            params: [m.shininess() as f32, model, if m.two_sided() { 1.0 } else { 0.0 }, 0.0],
-            emission: v4(m.emission()),
+            params: [
+                m.shininess() as f32,
+                model,
+                if m.two_sided() { 1.0 } else { 0.0 },
+                bits as f32,
+            ],
+            emission: [e.x, e.y, e.z, cutoff],
         }
     }
 }
 
 impl ObjectData {
-    /// A drawable's GPU record: its f64 model-view and normal matrix cast to f32, and its material.
-    pub fn new(view: &ObjectView, material: &Material) -> Self {
+    /// A drawable's GPU record: its f64 model-view and normal matrix cast to f32, and its material with the
+    /// object's [`flags`].
+    pub fn new(view: &ObjectView, material: &Material, object_flags: u32) -> Self {
         let n: Mat3 = view.normal_matrix.as_mat3();
         Self {
             model_view: Mat4::from(view.model_view.as_affine3a()).to_cols_array_2d(),
             normal_matrix: [n.x_axis.extend(0.0), n.y_axis.extend(0.0), n.z_axis.extend(0.0)].map(|c| c.to_array()),
-            material: MaterialData::from(material),
+            material: MaterialData::new(material, object_flags),
         }
     }
 }

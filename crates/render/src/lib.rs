@@ -14,6 +14,7 @@ mod plugin;
 mod renderer;
 pub mod shader;
 mod target;
+mod texture_store;
 mod window_target;
 
 pub use context::{AdapterPreference, GpuContext};

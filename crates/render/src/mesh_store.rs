@@ -8,7 +8,8 @@ use wgpu::util::DeviceExt;
 
 /// One uploaded mesh.
 pub struct GpuMesh {
-    /// Positions, normals and indices, bound as group 1.
+    /// Positions, normals, indices, texture coordinates and colours, bound as group 1 (the last two a 16-byte
+    /// placeholder where the mesh has none: the object's flags say whether to read them).
     pub bind_group: wgpu::BindGroup,
     /// The indices, also bound as the index buffer for the indexed (Gouraud, Phong) draws.
     pub indices: wgpu::Buffer,
@@ -56,6 +57,12 @@ impl MeshStore {
                 bytemuck::cast_slice(mesh.indices()),
                 storage | wgpu::BufferUsages::INDEX,
             );
+            let uvs = buffer(
+                "texture coordinates",
+                bytemuck::cast_slice(mesh.texture_coordinates().unwrap_or_default()),
+                storage,
+            );
+            let colours = buffer("colours", bytemuck::cast_slice(mesh.colours().unwrap_or_default()), storage);
             let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("glint mesh"),
                 layout,
@@ -71,6 +78,14 @@ impl MeshStore {
                     wgpu::BindGroupEntry {
                         binding: 2,
                         resource: indices.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 3,
+                        resource: uvs.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 4,
+                        resource: colours.as_entire_binding(),
                     },
                 ],
             });

@@ -39,8 +39,10 @@ pub struct PipelineKey {
 pub struct Pipelines {
     /// Group 0: frame uniform, lights, objects.
     pub frame_layout: wgpu::BindGroupLayout,
-    /// Group 1: a mesh's positions, normals and indices.
+    /// Group 1: a mesh's positions, normals, indices, texture coordinates and colours.
     pub mesh_layout: wgpu::BindGroupLayout,
+    /// Group 2: the base-colour texture and its sampler.
+    pub texture_layout: wgpu::BindGroupLayout,
     pipelines: HashMap<(PipelineKey, wgpu::TextureFormat), wgpu::RenderPipeline>,
     modules: HashMap<ShadingMode, wgpu::ShaderModule>,
     layout: wgpu::PipelineLayout,
@@ -91,11 +93,39 @@ impl Pipelines {
         let vertex = wgpu::ShaderStages::VERTEX;
         let mesh_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("glint mesh"),
-            entries: &[storage(0, vertex), storage(1, vertex), storage(2, vertex)],
+            entries: &[
+                storage(0, vertex),
+                storage(1, vertex),
+                storage(2, vertex),
+                storage(3, vertex),
+                storage(4, vertex),
+            ],
+        });
+        let fragment = wgpu::ShaderStages::FRAGMENT;
+        let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("glint base colour"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: fragment,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: fragment,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("glint shading"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&mesh_layout)],
+            bind_group_layouts: &[Some(&frame_layout), Some(&mesh_layout), Some(&texture_layout)],
             immediate_size: 0,
         });
         let mut modules = HashMap::new();
@@ -118,6 +148,7 @@ impl Pipelines {
         Ok(Self {
             frame_layout,
             mesh_layout,
+            texture_layout,
             pipelines: HashMap::new(),
             modules,
             layout,

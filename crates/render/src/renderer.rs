@@ -7,7 +7,7 @@ use bevy_ecs::{
     world::{World, WorldId},
 };
 use glint_motion::{EyeLights, ModelViews, TranslucentShells, ViewMatrices};
-use glint_scene::{Camera, GlobalAmbient, Meshes, ShadingMode};
+use glint_scene::{Camera, GlobalAmbient, Meshes, ShadingMode, Textures};
 use image::RgbaImage;
 
 use crate::draw_plan::DrawPlan;
@@ -18,6 +18,7 @@ use crate::gpu_types::{FrameUniform, LightData};
 use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
+use crate::texture_store::TextureStore;
 use crate::{AdapterPreference, GpuContext, RenderError};
 
 /// Which object records a frame uploads.
@@ -33,6 +34,7 @@ pub struct Renderer {
     context: GpuContext,
     pipelines: Pipelines,
     meshes: MeshStore,
+    textures: TextureStore,
     bindings: FrameBindings,
     target: Option<ImageTarget>,
     stats: FrameStats,
@@ -67,10 +69,12 @@ impl Renderer {
         let pipelines = Pipelines::new(&context.device)?;
         let bindings = FrameBindings::new(&context.device);
         let timer = PassTimer::new(&context.device, &context.queue);
+        let textures = TextureStore::new(&context.device, &context.queue, &pipelines.texture_layout);
         Ok(Self {
             context,
             pipelines,
             meshes: MeshStore::default(),
+            textures,
             bindings,
             target: None,
             stats: FrameStats::default(),
@@ -186,6 +190,19 @@ impl Renderer {
                 self.meshes.ensure(device, &self.pipelines.mesh_layout, handle, mesh);
             }
         }
+        self.textures.use_world(world.id());
+        if let Some(store) = world.get_resource::<Textures>() {
+            for &binding in &plan.textures {
+                let texture = store.get(binding.texture).expect("the plan checked every texture");
+                self.textures.ensure(
+                    device,
+                    &self.context.queue,
+                    &self.pipelines.texture_layout,
+                    binding,
+                    texture,
+                );
+            }
+        }
         let group = self.bindings.upload(
             device,
             &self.context.queue,
@@ -261,6 +278,7 @@ impl Renderer {
                 let instances = draw.first..draw.first + draw.count;
                 pass.set_pipeline(pipeline);
                 pass.set_bind_group(1, &mesh.bind_group, &[]);
+                pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
                 if draw.key.mode == ShadingMode::Flat {
                     pass.draw(0..mesh.index_count, instances);
                 } else {
