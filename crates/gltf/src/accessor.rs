@@ -126,7 +126,11 @@ fn read_component(bytes: &[u8], ct: ComponentType, normalized: bool) -> f64 {
 }
 
 /// The bytes of a buffer view, checked to lie inside its buffer, and its byte stride (if any).
-fn view_bytes<'b>(root: &Root, buffers: &'b [Vec<u8>], view: usize) -> Result<(&'b [u8], Option<usize>), String> {
+pub(crate) fn view_bytes<'b>(
+    root: &Root,
+    buffers: &'b [Vec<u8>],
+    view: usize,
+) -> Result<(&'b [u8], Option<usize>), String> {
     let v = root
         .buffer_views
         .get(view)

@@ -39,6 +39,11 @@ impl MemoryBudget {
         self.charge(bytes, what)
     }
 
+    /// The bytes still available.
+    pub fn remaining(&self) -> u64 {
+        self.remaining
+    }
+
     /// Gives back bytes charged for something that has been freed.
     pub fn refund(&mut self, bytes: u64) {
         self.remaining = self.remaining.saturating_add(bytes);

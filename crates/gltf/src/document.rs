@@ -1,6 +1,7 @@
 //! Loading a glTF file into [`GltfScene`]: read with a cap, split, parse, validate, resolve buffers, check every
-//! accessor and buffer view, and convert meshes, materials, cameras, lights, nodes, animations and scenes. All of
-//! it happens before anything is spawned, so a file that fails leaves the world untouched.
+//! accessor and buffer view, decode the images base-colour textures use, and convert textures, meshes,
+//! materials, cameras, lights, nodes, animations and scenes. All of it happens before anything is spawned, so a
+//! file that fails leaves the world untouched.
 
 use std::path::{Path, PathBuf};
 
@@ -11,11 +12,13 @@ use crate::animation::{self, AnimationDesc};
 use crate::budget::{DEFAULT_MEMORY_BUDGET, MemoryBudget};
 use crate::camera::{self, CameraDesc};
 use crate::error::{GltfError, GltfWarning, Problem, WarningKind, Warnings};
+use crate::image::{self, ImageDesc};
 use crate::light::{self, LightDesc};
-use crate::material::{self, MaterialDesc};
+use crate::material::{self, MaterialDesc, TextureInput};
 use crate::mesh::{self, MeshInput, Primitive};
 use crate::node::{self, NodeDesc};
 use crate::source::{self, BufferSource};
+use crate::texture::{self, TextureDesc};
 use crate::{accessor, json_shape};
 
 /// The extensions glint implements; a file that requires any other is refused.
@@ -53,6 +56,8 @@ pub struct GltfScene {
     pub(crate) nodes: Vec<NodeDesc>,
     pub(crate) meshes: Vec<MeshEntry>,
     pub(crate) materials: Vec<MaterialDesc>,
+    pub(crate) images: Vec<ImageDesc>,
+    pub(crate) textures: Vec<TextureDesc>,
     pub(crate) cameras: Vec<Option<CameraDesc>>,
     pub(crate) lights: Vec<Option<LightDesc>>,
     pub(crate) animations: Vec<AnimationDesc>,
@@ -76,10 +81,14 @@ pub(crate) struct MeshEntry {
 pub struct FileCounts {
     /// Skins (not drawn).
     pub skins: usize,
-    /// Textures (not drawn).
+    /// Textures (those a material uses as its base colour are drawn).
     pub textures: usize,
-    /// Images (not decoded).
+    /// Samplers.
+    pub samplers: usize,
+    /// Images.
     pub images: usize,
+    /// Images decoded: those a base-colour texture uses and that could be read.
+    pub images_decoded: usize,
     /// Accessors.
     pub accessors: usize,
     /// Buffers.
@@ -144,6 +153,25 @@ impl GltfScene {
     /// The file's materials, converted.
     pub fn materials(&self) -> &[MaterialDesc] {
         &self.materials
+    }
+
+    /// The file's images: where each comes from and, for those a base-colour texture uses, the decoded texels
+    /// (`None` where decoding failed; there is a warning for it).
+    pub fn images(&self) -> &[ImageDesc] {
+        &self.images
+    }
+
+    /// The file's textures: each one's image index and sampler.
+    pub fn textures(&self) -> &[TextureDesc] {
+        &self.textures
+    }
+
+    /// The decoded image and the sampler of glTF texture `index` (`None` where it does not exist or its image was
+    /// not decoded).
+    pub fn texture(&self, index: usize) -> Option<(&glint_scene::Texture, glint_scene::Sampler)> {
+        let t = self.textures.get(index)?;
+        let image = self.images.get(t.image?)?.texture.as_ref()?;
+        Some((image, t.sampler))
     }
 
     /// The file's cameras (`None` where one could not be used; there is a warning for it).
@@ -218,6 +246,9 @@ fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<G
     let (buffers, placeholders) = load_buffers(&root, container.bin, base, &mut budget, &mut warnings)?;
     check_views(&root, &buffers, &placeholders, &mut warnings)?;
     check_accessors(&root, &buffers, &placeholders, &mut budget, &mut warnings)?;
+    let used_images = texture::used_images(&root);
+    let images = image::load(&root, &buffers, base, &used_images, &mut budget, &mut warnings);
+    let textures = texture::convert(&root, &mut warnings);
     let input = MeshInput {
         root: &root,
         buffers: &buffers,
@@ -230,12 +261,17 @@ fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<G
             declared: m.primitives.len(),
         });
     }
-    let materials = root
+    let texture_input = TextureInput {
+        textures: &textures,
+        images: &images,
+    };
+    let materials: Vec<MaterialDesc> = root
         .materials
         .iter()
         .enumerate()
-        .map(|(i, m)| material::convert(m, &format!("materials[{i}]"), &mut warnings))
+        .map(|(i, m)| material::convert(m, &format!("materials[{i}]"), &texture_input, &mut warnings))
         .collect();
+    check_texture_coordinates(&meshes, &materials, &mut warnings);
     let cameras = root
         .cameras
         .iter()
@@ -294,7 +330,9 @@ fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<G
     let counts = FileCounts {
         skins: root.skins.len(),
         textures: root.textures.len(),
+        samplers: root.samplers.len(),
         images: root.images.len(),
+        images_decoded: images.iter().filter(|i| i.texture.is_some()).count(),
         accessors: root.accessors.len(),
         buffers: root.buffers.len(),
     };
@@ -306,13 +344,6 @@ fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<G
                 "{} skins are not supported: meshes are drawn in their bind pose",
                 counts.skins
             ),
-        );
-    }
-    if counts.images > 0 {
-        warnings.push(
-            WarningKind::Unsupported,
-            "images",
-            format!("{} images are not decoded (glint draws no textures)", counts.images),
         );
     }
     let default_scene = root.scene.map(|s| s.value());
@@ -327,6 +358,8 @@ fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<G
         nodes,
         meshes,
         materials,
+        images,
+        textures,
         cameras,
         lights,
         animations,
@@ -359,13 +392,41 @@ fn check_extensions(root: &Root, warnings: &mut Warnings) -> Result<(), Problem>
         .iter()
         .filter(|e| !SUPPORTED_EXTENSIONS.contains(&e.as_str()))
     {
+        let consequence = if ext == "KHR_texture_transform" {
+            "textures are drawn without their offset, rotation and scale"
+        } else {
+            "ignored"
+        };
         warnings.push(
             WarningKind::Unsupported,
             "extensionsUsed",
-            format!("extension {ext} is not supported: ignored"),
+            format!("extension {ext} is not supported: {consequence}"),
         );
     }
     Ok(())
+}
+
+/// A primitive whose material has a base-colour texture but which has no TEXCOORD_0 is drawn untextured: say so.
+fn check_texture_coordinates(meshes: &[MeshEntry], materials: &[MaterialDesc], warnings: &mut Warnings) {
+    for (m, mesh) in meshes.iter().enumerate() {
+        for p in &mesh.primitives {
+            let textured = p
+                .material
+                .and_then(|i| materials.get(i))
+                .is_some_and(|mat| mat.base_colour_texture.is_some());
+            if textured && p.mesh.texture_coordinates().is_none() {
+                warnings.push(
+                    WarningKind::Repaired,
+                    format!("meshes[{m}].primitives[{}]", p.index),
+                    format!(
+                        "material {} has a base-colour texture but the primitive has no TEXCOORD_0: drawn \
+                         without the texture",
+                        p.material.unwrap_or_default()
+                    ),
+                );
+            }
+        }
+    }
 }
 
 fn check_asset(root: &Root, warnings: &mut Warnings) -> Result<(), Problem> {
@@ -430,16 +491,23 @@ fn validate(root: &Root) -> Result<(), Problem> {
 
 /// What gltf-json 1.4.1 reports as missing but glTF 2.0 allows: an accessor with neither `bufferView` nor
 /// `sparse` (it is all zeros, §3.6.2.2), a texture without `source` (an extension may supply it), a primitive
-/// without POSITION (it is not drawn, §3.7.2.1).
+/// without POSITION (it is not drawn, §3.7.2.1). And the unresolved references glint reports as warnings
+/// instead (the material is drawn without its texture): a base-colour texture, a texture's source or sampler,
+/// an image's buffer view.
 fn is_valid_gltf(path: &str, error: gltf::json::validation::Error) -> bool {
-    use gltf::json::validation::Error::Missing;
+    use gltf::json::validation::Error::{IndexOutOfBounds, Missing};
     let is = |prefix: &str, suffix: &str| {
         path.strip_prefix(prefix)
             .and_then(|rest| rest.strip_suffix(suffix))
             .is_some_and(|index| index.chars().all(|c| c.is_ascii_digit() || c == '[' || c == ']'))
     };
     let no_position = path.starts_with("meshes") && path.ends_with(".attributes[\"POSITION\"]");
-    error == Missing && (is("accessors", ".bufferView") || is("textures", ".source") || no_position)
+    let warned = is("materials", ".pbrMetallicRoughness.baseColorTexture.index")
+        || is("textures", ".source")
+        || is("textures", ".sampler")
+        || is("images", ".bufferView");
+    (error == Missing && (is("accessors", ".bufferView") || is("textures", ".source") || no_position))
+        || (error == IndexOutOfBounds && warned)
 }
 
 fn load_buffers(

@@ -1,5 +1,6 @@
-//! A plain-text account of a loaded file: scenes, nodes, meshes, materials, cameras, lights, animations, bounds,
-//! and what glint does not draw or has repaired (the warnings). `glint inspect` prints it.
+//! A plain-text account of a loaded file: scenes, nodes, meshes (and which primitives have TEXCOORD_0 and
+//! COLOR_0), materials (and their base-colour textures), textures, images (size and source), cameras, lights,
+//! animations, bounds, and what glint does not draw or has repaired (the warnings). `glint inspect` prints it.
 
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -85,9 +86,16 @@ impl GltfScene {
                 let material = p
                     .material
                     .map_or("default material".into(), |m| format!("material {m}"));
+                let mut attributes = String::new();
+                if p.mesh.texture_coordinates().is_some() {
+                    attributes.push_str(", TEXCOORD_0");
+                }
+                if p.mesh.colours().is_some() {
+                    attributes.push_str(", COLOR_0");
+                }
                 writeln!(
                     o,
-                    "      primitive {}: {} vertices, {} triangles, {material}",
+                    "      primitive {}: {} vertices, {} triangles{attributes}, {material}",
                     p.index,
                     p.mesh.positions().len(),
                     p.mesh.triangle_count()
@@ -102,11 +110,20 @@ impl GltfScene {
             let alpha = match m.alpha {
                 AlphaUse::Opaque => "OPAQUE".to_string(),
                 AlphaUse::Blend => format!("BLEND (alpha {:.3})", c.alpha()),
-                AlphaUse::Mask { cutoff } => format!("MASK at {cutoff}{}", if m.visible { "" } else { ": cut away" }),
+                AlphaUse::Mask { cutoff } => format!(
+                    "MASK at {cutoff} (alpha {:.3}){}",
+                    c.alpha(),
+                    if m.visible { "" } else { ": cut away" }
+                ),
             };
+            let texture = m
+                .base_colour_texture
+                .map(|t| format!(", base-colour texture {t}"))
+                .unwrap_or_default();
             writeln!(
                 o,
-                "  [{i}]{}: diffuse ({:.3}, {:.3}, {:.3}), specular ({:.3}, {:.3}, {:.3}), shininess {:.1}, {alpha}{}{}",
+                "  [{i}]{}: diffuse ({:.3}, {:.3}, {:.3}), specular ({:.3}, {:.3}, {:.3}), shininess {:.1}, \
+                 {alpha}{}{}{texture}",
                 name(&m.name),
                 d.x,
                 d.y,
@@ -118,6 +135,25 @@ impl GltfScene {
                 if c.two_sided() { ", double-sided" } else { "" },
                 if m.unlit { ", unlit" } else { "" }
             )?;
+        }
+        writeln!(o, "textures: {}", self.textures.len())?;
+        for (i, t) in self.textures.iter().enumerate() {
+            let s = t.sampler;
+            let image = t.image.map_or("no image".into(), |i| format!("image {i}"));
+            writeln!(
+                o,
+                "  [{i}]: {image}, wrap {:?}/{:?}, filter {:?}",
+                s.wrap_u, s.wrap_v, s.filter
+            )?;
+        }
+        writeln!(o, "images: {}", self.images.len())?;
+        for (i, im) in self.images.iter().enumerate() {
+            let state = match &im.texture {
+                Some(t) => format!("{}×{} texels", t.width(), t.height()),
+                None if im.used => "not usable (see the warnings)".into(),
+                None => "not decoded (no base-colour texture uses it)".into(),
+            };
+            writeln!(o, "  [{i}]{}: {}, {state}", name(&im.name), im.source)?;
         }
         writeln!(o, "cameras: {}", self.cameras.len())?;
         for (i, c) in self.cameras.iter().enumerate() {

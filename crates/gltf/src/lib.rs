@@ -9,12 +9,14 @@
 
 mod accessor;
 pub mod animation;
+mod attribute;
 mod bounds;
 mod budget;
 pub mod camera;
 mod document;
 mod error;
 mod first_mesh;
+pub mod image;
 mod inspect;
 mod json_shape;
 pub mod light;
@@ -24,6 +26,7 @@ pub mod node;
 mod plugin;
 mod source;
 mod spawn;
+pub mod texture;
 
 pub use animation::AnimationDesc;
 pub use bounds::{Bounds, framing_camera};
@@ -32,9 +35,11 @@ pub use camera::{CameraDesc, CameraProjection};
 pub use document::{FileCounts, GltfScene, LoadOptions, SUPPORTED_EXTENSIONS, SceneDesc};
 pub use error::{GltfError, GltfWarning, Problem, WarningKind};
 pub use first_mesh::read_first_mesh;
+pub use image::{ImageDesc, ImageSource};
 pub use light::{LightDesc, LightKind};
 pub use material::{AlphaUse, MaterialDesc};
 pub use node::NodeDesc;
 pub use plugin::GltfPlugin;
 pub use source::MAX_FILE_BYTES;
 pub use spawn::{AnimationChoice, GltfNode, GltfPrimitive, SpawnOptions, SpawnedGltf};
+pub use texture::TextureDesc;

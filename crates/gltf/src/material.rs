@@ -8,20 +8,29 @@
 //!   surface (including glTF's default material) has no highlight.
 //! - **shininess** (Blinn-Phong) = 2/α² − 2 with α = roughness² (the Blinn-Phong exponent whose lobe matches a GGX
 //!   lobe of width α), clamped to [1, 10⁴].
-//! - **alphaMode**: OPAQUE forces alpha 1; BLEND keeps the base colour's alpha (the renderer draws alpha < 1
-//!   translucent); MASK draws the primitive opaque where its alpha ≥ `alphaCutoff` (default ½) and not at all
-//!   where it is below (the alpha is one value per material while glint has no textures or vertex colours).
+//! - **baseColorTexture** (texCoord 0) and COLOR_0: glint multiplies ambient and diffuse (and the alpha) by the
+//!   texture's sample and the vertex colour (the renderer does it per fragment; see `glint_scene::texture`), so
+//!   ambient = diffuse = base colour × texture × COLOR_0, as glTF's base colour is. The texture is resolved here
+//!   ([`MaterialDesc::base_colour_texture`]); the other textures are not drawn.
+//! - **alphaMode**: OPAQUE forces alpha 1 (`AlphaMode::Auto`); BLEND keeps the base colour's alpha and is always
+//!   blended (`AlphaMode::Blend`: the texture or COLOR_0 may bring alpha the factor lacks); MASK keeps the base
+//!   alpha and tests base alpha × texture alpha × COLOR_0 alpha against `alphaCutoff` (default ½) per fragment
+//!   (`AlphaMode::Mask`). Since texture and vertex alpha only ever lower the alpha, a MASK material whose base
+//!   alpha is already below the cut-off hides its primitives whole ([`MaterialDesc::visible`]).
 //! - **doubleSided**: back faces drawn and lit with the flipped normal (`with_faces(false, true)`).
 //! - **emissiveFactor** → emission (added whatever the lights).
-//! - **KHR_materials_unlit**: emission = base colour, and no ambient, diffuse or specular: the surface shows its
-//!   base colour whatever the lights.
+//! - **KHR_materials_unlit**: emission = base colour, tinted by the texture and COLOR_0
+//!   (`with_tinted_emission`), and no ambient, diffuse or specular: the surface shows its base colour whatever the
+//!   lights.
 
 use glam::{DVec3, DVec4};
-use glint_scene::{Material, SpecularModel};
+use glint_scene::{AlphaMode as GlintAlpha, Material, SpecularModel};
 use gltf::json::material::AlphaMode;
 use gltf::json::validation::Checked;
 
 use crate::error::{WarningKind, Warnings};
+use crate::image::ImageDesc;
+use crate::texture::TextureDesc;
 
 /// How a material's alpha is used.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -46,12 +55,17 @@ pub struct MaterialDesc {
     pub material: Material,
     /// The glTF alpha mode.
     pub alpha: AlphaUse,
-    /// False when MASK cuts the whole primitive away: it is spawned without a mesh.
+    /// False when MASK cuts the whole primitive away (its base alpha is below the cut-off, and texture and
+    /// vertex alpha can only lower it): it is spawned without a mesh.
     pub visible: bool,
     /// KHR_materials_unlit.
     pub unlit: bool,
-    /// Textures the material names (glint draws none of them).
-    pub textures: Vec<&'static str>,
+    /// The glTF texture (an index into [`GltfScene::textures`](crate::GltfScene::textures)) its base colour is
+    /// multiplied by: set only where the texture exists, its image decoded and its texCoord is 0.
+    pub base_colour_texture: Option<usize>,
+    /// The textures the material names that glint does not draw (metallicRoughnessTexture, normalTexture,
+    /// occlusionTexture, emissiveTexture).
+    pub ignored_textures: Vec<&'static str>,
 }
 
 /// The classic material for glTF's default material (no `material` on the primitive): base colour 1, metallic 1,
@@ -79,10 +93,17 @@ fn classic(
     name: Option<String>,
 ) -> MaterialDesc {
     let rgb = base.truncate();
-    let (opacity, visible) = match alpha {
-        AlphaUse::Opaque => (1.0, true),
-        AlphaUse::Blend => (base.w, true),
-        AlphaUse::Mask { cutoff } => (1.0, base.w >= cutoff),
+    let (opacity, visible, mode) = match alpha {
+        AlphaUse::Opaque => (1.0, true, GlintAlpha::Auto),
+        AlphaUse::Blend => (base.w, true, GlintAlpha::Blend),
+        // A cut-off above 1 hides everything (visible is false); the material's is kept in [0, 1].
+        AlphaUse::Mask { cutoff } => (
+            base.w,
+            base.w >= cutoff,
+            GlintAlpha::Mask {
+                cutoff: cutoff.clamp(0.0, 1.0),
+            },
+        ),
     };
     let f0 = DVec3::splat(0.04).lerp(rgb, metallic);
     let specular = (f0 * (1.0 - roughness)).extend(1.0);
@@ -105,6 +126,8 @@ fn classic(
         SpecularModel::BlinnPhong,
     )
     .unwrap_or_default();
+    // The cut-off is in [0, 1], so the mode is always accepted.
+    let material = material.with_alpha_mode(mode).unwrap_or(material);
     let material = if double_sided {
         material.with_faces(false, true)
     } else {
@@ -112,7 +135,10 @@ fn classic(
     };
     // Base colours are clamped to [0, 1] by the caller, so the emission is always accepted.
     let material = if unlit {
-        material.with_emission(rgb.extend(1.0)).unwrap_or(material)
+        material
+            .with_emission(rgb.extend(1.0))
+            .unwrap_or(material)
+            .with_tinted_emission(true)
     } else {
         material
     };
@@ -122,7 +148,8 @@ fn classic(
         alpha,
         visible,
         unlit,
-        textures: Vec::new(),
+        base_colour_texture: None,
+        ignored_textures: Vec::new(),
     }
 }
 
@@ -139,8 +166,50 @@ fn clamp_unit(value: f64, what: &str, at: &str, warnings: &mut Warnings) -> f64 
     fixed
 }
 
+/// What a material's textures can refer to.
+pub(crate) struct TextureInput<'a> {
+    /// The file's textures, converted.
+    pub textures: &'a [TextureDesc],
+    /// The file's images, decoded where used.
+    pub images: &'a [ImageDesc],
+}
+
+/// The texture a material's `baseColorTexture` draws, or `None` with a warning saying why not.
+fn base_colour_texture(
+    info: &gltf::json::texture::Info,
+    at: &str,
+    input: &TextureInput,
+    warnings: &mut Warnings,
+) -> Option<usize> {
+    let at = format!("{at}.pbrMetallicRoughness.baseColorTexture");
+    let t = info.index.value();
+    let why_not = match input.textures.get(t) {
+        None => format!("texture {t} does not exist"),
+        Some(_) if info.tex_coord != 0 => {
+            format!("texCoord {} is not read (glint reads TEXCOORD_0 only)", info.tex_coord)
+        }
+        Some(TextureDesc { image: None, .. }) => format!("textures[{t}] has no image"),
+        Some(TextureDesc { image: Some(i), .. }) => match input.images.get(*i) {
+            Some(image) if image.texture.is_some() => return Some(t),
+            _ => format!("textures[{t}]: images[{i}] could not be used (see its warning)"),
+        },
+    };
+    let kind = if info.tex_coord != 0 {
+        WarningKind::Unsupported
+    } else {
+        WarningKind::Repaired
+    };
+    warnings.push(kind, at, format!("{why_not}: drawn without a texture"));
+    None
+}
+
 /// Converts material JSON, clamping out-of-range factors with a warning.
-pub(crate) fn convert(json: &gltf::json::Material, at: &str, warnings: &mut Warnings) -> MaterialDesc {
+pub(crate) fn convert(
+    json: &gltf::json::Material,
+    at: &str,
+    input: &TextureInput,
+    warnings: &mut Warnings,
+) -> MaterialDesc {
     let pbr = &json.pbr_metallic_roughness;
     let mut base = DVec4::from_array(pbr.base_color_factor.0.map(f64::from));
     for i in 0..4 {
@@ -189,23 +258,29 @@ pub(crate) fn convert(json: &gltf::json::Material, at: &str, warnings: &mut Warn
             desc.material = m;
         }
     }
+    desc.base_colour_texture = pbr
+        .base_color_texture
+        .as_ref()
+        .and_then(|info| base_colour_texture(info, at, input, warnings));
     let textures = [
-        ("baseColorTexture", pbr.base_color_texture.is_some()),
         ("metallicRoughnessTexture", pbr.metallic_roughness_texture.is_some()),
         ("normalTexture", json.normal_texture.is_some()),
         ("occlusionTexture", json.occlusion_texture.is_some()),
         ("emissiveTexture", json.emissive_texture.is_some()),
     ];
-    desc.textures = textures
+    desc.ignored_textures = textures
         .iter()
         .filter(|(_, used)| *used)
         .map(|(name, _)| *name)
         .collect();
-    if !desc.textures.is_empty() {
+    if !desc.ignored_textures.is_empty() {
         warnings.push(
             WarningKind::Unsupported,
             at,
-            format!("textures are not drawn: {} ignored", desc.textures.join(", ")),
+            format!(
+                "glint draws base-colour textures only: {} ignored",
+                desc.ignored_textures.join(", ")
+            ),
         );
     }
     desc
@@ -247,21 +322,22 @@ mod tests {
     #[test]
     fn alpha_modes_set_opacity_and_mask_hides_what_is_below_the_cutoff() {
         let c = DVec4::new(1.0, 1.0, 1.0, 0.4);
-        assert_eq!(
-            classic(c, 0.0, 1.0, AlphaUse::Opaque, false, false, None)
-                .material
-                .alpha(),
-            1.0
-        );
-        assert_eq!(
-            classic(c, 0.0, 1.0, AlphaUse::Blend, false, false, None)
-                .material
-                .alpha(),
-            0.4
+        let opaque = classic(c, 0.0, 1.0, AlphaUse::Opaque, false, false, None).material;
+        assert_eq!((opaque.alpha(), opaque.alpha_mode()), (1.0, GlintAlpha::Auto));
+        let blend = classic(c, 0.0, 1.0, AlphaUse::Blend, false, false, None).material;
+        assert_eq!((blend.alpha(), blend.alpha_mode()), (0.4, GlintAlpha::Blend));
+        let solid_blend = classic(DVec4::ONE, 0.0, 1.0, AlphaUse::Blend, false, false, None).material;
+        assert!(
+            solid_blend.is_translucent(),
+            "BLEND blends even at alpha 1: a texture may bring alpha"
         );
         assert!(!classic(c, 0.0, 1.0, AlphaUse::Mask { cutoff: 0.5 }, false, false, None).visible);
         let kept = classic(c, 0.0, 1.0, AlphaUse::Mask { cutoff: 0.3 }, false, false, None);
-        assert!(kept.visible && kept.material.alpha() == 1.0);
+        assert!(kept.visible && kept.material.alpha() == 0.4);
+        assert_eq!(kept.material.alpha_mode(), GlintAlpha::Mask { cutoff: 0.3 });
+        assert!(!kept.material.is_translucent());
+        let never = classic(DVec4::ONE, 0.0, 1.0, AlphaUse::Mask { cutoff: 1.5 }, false, false, None);
+        assert!(!never.visible, "a cut-off above 1 hides everything");
         let two = classic(c, 0.0, 1.0, AlphaUse::Opaque, true, false, None).material;
         assert!(!two.cull_back_faces() && two.two_sided());
     }
@@ -279,6 +355,7 @@ mod tests {
         )
         .material;
         assert_eq!(m.emission().truncate(), DVec3::new(0.2, 0.6, 0.9));
+        assert!(m.tinted_emission(), "the texture and COLOR_0 tint the unlit colour");
         assert_eq!(
             m.ambient().truncate() + m.diffuse().truncate() + m.specular().truncate(),
             DVec3::ZERO

@@ -1,16 +1,17 @@
 //! glTF mesh primitives → glint meshes: POSITION and NORMAL (flat normals where a primitive has none, as glTF 2.0
-//! §3.7.2.1 requires), u8/u16/u32 indices or none, TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN as triangle lists.
-//! Points and lines are reported and skipped.
+//! §3.7.2.1 requires), TEXCOORD_0 and COLOR_0 (`attribute.rs`; kept through the flat-normal unwelding),
+//! u8/u16/u32 indices or none, TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN as triangle lists. Points and lines are
+//! reported and skipped; TEXCOORD_1 and above, COLOR_1 and above are not read.
 
 use glam::Vec3;
 use glint_scene::Mesh;
-use glint_scene::mesh::normals::unit_face_normal;
 use gltf::json::Root;
 use gltf::json::accessor::ComponentType;
 use gltf::json::mesh::{Mode, Semantic};
 use gltf::json::validation::Checked;
 
 use crate::accessor::{self, Values};
+use crate::attribute;
 use crate::budget::MemoryBudget;
 use crate::error::{Problem, WarningKind, Warnings};
 
@@ -139,31 +140,58 @@ fn convert_primitive(
         warnings.push(WarningKind::Repaired, at, "no complete triangle: primitive skipped");
         return Ok(None);
     }
+    let count = positions.len();
+    let uvs = attribute(Semantic::TexCoords(0))
+        .map(|i| attribute::texture_coordinates(input, i, count, at, budget))
+        .transpose()?;
+    let colours = attribute(Semantic::Colors(0))
+        .map(|i| attribute::colours(input, i, count, at, budget, warnings))
+        .transpose()?;
     let mesh = match normals {
         Some(normals) => {
-            budget.charge_elements(positions.len() as u64, 24, at)?;
-            Mesh::new(positions, normals, triangles)
+            budget.charge_elements(count as u64, 24, at)?;
+            Mesh::new(positions, normals, triangles).and_then(|m| with_attributes(m, uvs, colours))
         }
         None => {
-            budget.charge_elements(triangles.len() as u64, 28, at)?;
-            flat_shaded(&positions, &triangles)
+            // Per corner: position and normal (24 bytes), index (4), texture coordinates (8), colour (16); and the
+            // indexed mesh's placeholder normals while it is unwelded.
+            let corner = 28 + if uvs.is_some() { 8 } else { 0 } + if colours.is_some() { 16 } else { 0 };
+            budget.charge_elements(triangles.len() as u64, corner, at)?;
+            budget.charge_elements(count as u64, 12, at)?;
+            let flat = flat_shaded(positions, triangles, uvs, colours);
+            budget.refund(count as u64 * 12);
+            flat
         }
     };
     mesh.map(Some).map_err(|e| fail(e.to_string()))
 }
 
-/// Unwelds every triangle and gives its three vertices its face normal.
-fn flat_shaded(positions: &[Vec3], triangles: &[u32]) -> Result<Mesh, glint_scene::MeshError> {
-    let mut p = Vec::with_capacity(triangles.len());
-    let mut n = Vec::with_capacity(triangles.len());
-    for tri in triangles.chunks_exact(3) {
-        let corners = [0, 1, 2].map(|k| positions[tri[k] as usize]);
-        let normal = unit_face_normal(corners);
-        p.extend(corners);
-        n.extend([normal; 3]);
+/// A mesh with the texture coordinates and colours it has.
+fn with_attributes(
+    mesh: Mesh,
+    uvs: Option<Vec<glam::Vec2>>,
+    colours: Option<Vec<glam::Vec4>>,
+) -> Result<Mesh, glint_scene::MeshError> {
+    let mesh = match uvs {
+        Some(uvs) => mesh.with_texture_coordinates(uvs)?,
+        None => mesh,
+    };
+    match colours {
+        Some(colours) => mesh.with_colours(colours),
+        None => Ok(mesh),
     }
-    let indices = (0..p.len() as u32).collect();
-    Mesh::new(p, n, indices)
+}
+
+/// Unwelds every triangle and gives its three vertices its face normal, their texture coordinates and colours.
+fn flat_shaded(
+    positions: Vec<Vec3>,
+    triangles: Vec<u32>,
+    uvs: Option<Vec<glam::Vec2>>,
+    colours: Option<Vec<glam::Vec4>>,
+) -> Result<Mesh, glint_scene::MeshError> {
+    let placeholder = vec![Vec3::ZERO; positions.len()];
+    let indexed = with_attributes(Mesh::new(positions, placeholder, triangles)?, uvs, colours)?;
+    Ok(indexed.unwelded_with_face_normals())
 }
 
 /// The triangle list of a primitive's vertex order (glTF 2.0 §3.7.2.1): lists as they are (a trailing partial
@@ -247,11 +275,16 @@ mod tests {
     }
 
     #[test]
-    fn flat_shading_gives_each_triangle_its_own_vertices_and_face_normal() {
-        let p = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::new(0.0, 0.0, -1.0)];
-        let m = flat_shaded(&p, &[0, 1, 2, 0, 3, 1]).unwrap();
+    fn flat_shading_gives_each_triangle_its_own_vertices_face_normal_uvs_and_colours() {
+        let p = vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::new(0.0, 0.0, -1.0)];
+        let uvs = (0..4).map(|i| glam::Vec2::splat(i as f32)).collect();
+        let colours = (0..4).map(|i| glam::Vec4::splat(i as f32 / 4.0)).collect();
+        let m = flat_shaded(p, vec![0, 1, 2, 0, 3, 1], Some(uvs), Some(colours)).unwrap();
         assert_eq!(m.positions().len(), 6);
         assert_eq!(m.normals()[0], Vec3::Z);
         assert_eq!(m.normals()[3], Vec3::NEG_Y);
+        let corner_uvs: Vec<f32> = m.texture_coordinates().unwrap().iter().map(|t| t.x).collect();
+        assert_eq!(corner_uvs, [0.0, 1.0, 2.0, 0.0, 3.0, 1.0]);
+        assert_eq!(m.colours().unwrap()[4], glam::Vec4::splat(0.75));
     }
 }

@@ -1,10 +1,13 @@
 //! Spawning a loaded file into a world: one entity per node of the scene (with `ChildOf` for the hierarchy),
-//! and one child entity per drawable primitive of the node's mesh.
+//! and one child entity per drawable primitive of the node's mesh. Meshes go into the world's `Meshes` store
+//! once per glTF primitive, decoded images into its `Textures` store once per image (each initialised if
+//! absent); a primitive whose material has a base-colour texture and whose mesh has texture coordinates gets a
+//! `BaseColourTexture` (the image's handle and the glTF texture's sampler).
 //!
 //! Why a child per primitive rather than one merged mesh: glint's `Material` and `ShadingMode` are per entity,
 //! and glTF gives each primitive its own material, so a merged mesh would lose them. Node entities carry the
-//! node's `Transform`, its camera, light and animation player; primitive entities carry the mesh, the material
-//! and the shading mode, at the identity transform under their node.
+//! node's `Transform`, its camera, light and animation player; primitive entities carry the mesh, the material,
+//! the shading mode and the base-colour texture, at the identity transform under their node.
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -12,7 +15,7 @@ use std::sync::Arc;
 use bevy_ecs::prelude::*;
 use glint_motion::animation::PlayingClip;
 use glint_motion::{AnimationPlayer, Repeat};
-use glint_scene::{MeshHandle, Meshes, ShadingMode, Transform};
+use glint_scene::{BaseColourTexture, MeshHandle, Meshes, ShadingMode, TextureHandle, Textures, Transform};
 
 use crate::document::GltfScene;
 use crate::error::{GltfError, Problem};
@@ -99,6 +102,10 @@ pub struct SpawnedGltf {
     pub animated: Vec<Entity>,
     /// Meshes added to the world's `Meshes` store (one per drawable primitive of each mesh used).
     pub meshes_added: usize,
+    /// Primitive entities that carry a `BaseColourTexture`.
+    pub textured: Vec<Entity>,
+    /// Textures added to the world's `Textures` store (one per decoded image used by a spawned primitive).
+    pub textures_added: usize,
 }
 
 impl SpawnedGltf {
@@ -143,6 +150,8 @@ impl GltfScene {
             .map_err(|e| fail(Problem::data("image size", e.to_string())))?;
         let order = self.spawn_order(scene);
         world.init_resource::<Meshes>();
+        world.init_resource::<Textures>();
+        let mut texture_handles: HashMap<usize, TextureHandle> = HashMap::new();
         let mut handles: HashMap<(usize, usize), MeshHandle> = HashMap::new();
         let mut spawned = SpawnedGltf {
             scene,
@@ -214,6 +223,22 @@ impl GltfScene {
                     if material.visible {
                         child.insert((handles[&(m, k)], material.material, options.shading));
                         spawned.drawables.push(child.id());
+                        let texture = material
+                            .base_colour_texture
+                            .filter(|_| p.mesh.texture_coordinates().is_some())
+                            .and_then(|t| Some((self.textures.get(t)?.image?, self.texture(t)?)));
+                        if let Some((image, (texels, sampler))) = texture {
+                            let child_id = child.id();
+                            let handle = *texture_handles.entry(image).or_insert_with(|| {
+                                spawned.textures_added += 1;
+                                world.resource_mut::<Textures>().add(texels.clone())
+                            });
+                            world.entity_mut(child_id).insert(BaseColourTexture {
+                                texture: handle,
+                                sampler,
+                            });
+                            spawned.textured.push(child_id);
+                        }
                     } else {
                         spawned.hidden.push(child.id());
                     }
