@@ -7,7 +7,8 @@ use glint_scene::{Mesh, MeshError};
 use crate::document::GltfScene;
 
 /// Reads the first mesh of a .gltf/.glb file, every drawable primitive merged into one mesh (materials are not
-/// kept: the scene file gives the node its material). Primitives without normals have flat normals.
+/// kept: the scene file gives the node its material; nor are texture coordinates and vertex colours). Primitives
+/// without normals have flat normals.
 pub fn read_first_mesh(path: &Path) -> Result<Mesh, MeshError> {
     let file_error = |reason: String| MeshError::File {
         path: path.to_path_buf(),

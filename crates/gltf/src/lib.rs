@@ -1,9 +1,11 @@
-//! glint_gltf: glTF 2.0 files as glint scenes — meshes, the node hierarchy, cameras, KHR_lights_punctual lights,
-//! metallic-roughness materials mapped to the classic model, and animations as glint_motion clips.
+//! glint_gltf: glTF 2.0 files as glint scenes — meshes (with TEXCOORD_0 and COLOR_0), the node hierarchy,
+//! cameras, KHR_lights_punctual lights, metallic-roughness materials mapped to the classic model with their
+//! base-colour textures (PNG and JPEG images, glTF samplers) and alpha modes, and animations as glint_motion clips.
 //!
 //! Untrusted input is read defensively: files are read with a size cap, GLB containers and buffer URIs are
 //! handled here (not by the gltf crate's importers), every accessor range is checked with overflow-checked
-//! arithmetic before a byte is read, and one memory budget per file bounds everything allocated. Bad input is an
+//! arithmetic before a byte is read, images are decoded under size and memory limits, and one memory budget per
+//! file bounds everything allocated. Bad input is an
 //! error naming the file, or a warning ([`GltfWarning`]) where glint can use the rest; never a panic.
 //! `docs/gltf.md` documents the mappings and every warning.
 
