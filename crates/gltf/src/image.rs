@@ -125,13 +125,18 @@ pub(crate) fn load(
         };
         if used {
             let at = format!("images[{i}]");
+            let before = budget.remaining();
             match read_and_decode(root, buffers, base, json, budget, &at, warnings) {
                 Ok(texture) => desc.texture = Some(texture),
-                Err(f) => warnings.push(
-                    f.kind,
-                    &at,
-                    format!("{}: materials using it are drawn without a texture", f.reason),
-                ),
+                Err(f) => {
+                    // Whatever a failed image had charged (bytes read before a decoding error) is given back.
+                    budget.refund(before.saturating_sub(budget.remaining()));
+                    warnings.push(
+                        f.kind,
+                        &at,
+                        format!("{}: materials using it are drawn without a texture", f.reason),
+                    );
+                }
             }
         } else {
             unused.push(i);
@@ -400,6 +405,39 @@ mod tests {
         let f = decode(&png_header(8192, 8192), Format::Png, &mut small).err().unwrap();
         assert_eq!(f.kind, WarningKind::Unsupported, "{}", f.reason);
         assert_eq!(small.remaining(), 1 << 20);
+    }
+
+    #[test]
+    fn a_failed_image_gives_back_what_it_charged() {
+        use base64::Engine;
+        let uri = |bytes: &[u8]| {
+            format!(
+                "data:image/png;base64,{}",
+                base64::engine::general_purpose::STANDARD.encode(bytes)
+            )
+        };
+        // 80000 base64 characters charged as 60000 bytes, then refused for the bad last character.
+        let bad_base64 = format!("data:image/png;base64,{}!", "A".repeat(79_999));
+        let text = format!(
+            r#"{{"asset":{{"version":"2.0"}},"images":[{{"uri":"{bad_base64}"}},{{"uri":"{bad_base64}"}},{{"uri":"{}"}}]}}"#,
+            uri(&png(1, 1, &[1, 2, 3, 4]))
+        );
+        let root = Root::from_str(&text).unwrap();
+        // Room for the bad image's charge once, not twice.
+        let mut budget = MemoryBudget::new(100_000);
+        let mut warnings = Warnings::default();
+        let images = load(
+            &root,
+            &[],
+            Path::new("."),
+            &[true, true, true],
+            &mut budget,
+            &mut warnings,
+        );
+        assert!(images[2].texture.is_some(), "{:?}", warnings.0);
+        assert_eq!(warnings.0.len(), 2);
+        assert!(warnings.0[1].message.contains("base64"), "{}", warnings.0[1]);
+        assert_eq!(budget.remaining(), 100_000 - 4, "only the decoded texels stay charged");
     }
 
     #[test]
