@@ -25,7 +25,11 @@ fn holes() -> Texture {
 
 /// A colour per vertex from its position: RGB = (p + 1)/2, alpha 1.
 fn with_position_colours(mesh: Mesh) -> Mesh {
-    let colours = mesh.positions().iter().map(|p| ((*p + Vec3::ONE) * 0.5).extend(1.0)).collect();
+    let colours = mesh
+        .positions()
+        .iter()
+        .map(|p| ((*p + Vec3::ONE) * 0.5).extend(1.0))
+        .collect();
     mesh.with_colours(colours).unwrap()
 }
 
@@ -66,7 +70,9 @@ fn compare_case(case: Case) -> glint_reference::DiffStats {
     if case.coloured {
         mesh = with_position_colours(mesh);
     }
-    let material = shiny(SpecularModel::BlinnPhong, 30.0).with_alpha_mode(case.alpha).unwrap();
+    let material = shiny(SpecularModel::BlinnPhong, 30.0)
+        .with_alpha_mode(case.alpha)
+        .unwrap();
     let sphere = spawn_object(
         &mut app,
         mesh,
@@ -75,7 +81,11 @@ fn compare_case(case: Case) -> glint_reference::DiffStats {
         case.mode,
     );
     if case.textured {
-        let texture = if matches!(case.alpha, AlphaMode::Auto) { checker() } else { holes() };
+        let texture = if matches!(case.alpha, AlphaMode::Auto) {
+            checker()
+        } else {
+            holes()
+        };
         let binding = add_texture(&mut app, texture, Filter::Linear);
         app.world_mut().entity_mut(sphere).insert(binding);
     }
@@ -88,7 +98,13 @@ fn compare_case(case: Case) -> glint_reference::DiffStats {
     )
     .unwrap();
     let plane = Transform::from_xyz(0.0, 0.0, -2.0).with_rotation(DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2));
-    spawn_object(&mut app, primitives::plane(8.0, 1).unwrap(), plane, backdrop, ShadingMode::Phong);
+    spawn_object(
+        &mut app,
+        primitives::plane(8.0, 1).unwrap(),
+        plane,
+        backdrop,
+        ShadingMode::Phong,
+    );
     spawn_key_light(&mut app);
     app.update();
     let (gpu_image, reference) = render_both(&mut renderer, &app, camera);
@@ -116,7 +132,10 @@ fn textured_and_vertex_coloured_objects_match_the_reference_in_every_mode() {
                 coloured,
                 alpha: AlphaMode::Auto,
             });
-            assert!(stats.share_within(1.0) >= 0.995, "{mode:?} {textured} {coloured}: {stats}");
+            assert!(
+                stats.share_within(1.0) >= 0.995,
+                "{mode:?} {textured} {coloured}: {stats}"
+            );
             assert!(stats.max <= 3.0, "{mode:?} {textured} {coloured}: {stats}");
         }
     }
@@ -134,7 +153,11 @@ fn alpha_masks_and_blended_textures_match_the_reference() {
             });
             // Where the filtered alpha crosses the cut-off, a pixel may be kept on one side and discarded on the
             // other: a thin line along the holes' edges, so the share is lower than for opaque surfaces.
-            let share = if matches!(alpha, AlphaMode::Mask { .. }) { 0.98 } else { 0.995 };
+            let share = if matches!(alpha, AlphaMode::Mask { .. }) {
+                0.99
+            } else {
+                0.995
+            };
             assert!(stats.share_within(1.0) >= share, "{mode:?} {alpha:?}: {stats}");
         }
     }
@@ -160,7 +183,13 @@ fn the_texture_appears_upright_with_its_first_texel_top_left() {
     app.insert_resource(GlobalAmbient(DVec4::ONE));
     let material = Material::new(DVec4::ONE, DVec4::ONE, DVec4::ZERO, 1.0, SpecularModel::Phong).unwrap();
     for mode in modes() {
-        let entity = spawn_object(&mut app, primitives::plane(2.0, 2).unwrap(), Transform::IDENTITY, material, mode);
+        let entity = spawn_object(
+            &mut app,
+            primitives::plane(2.0, 2).unwrap(),
+            Transform::IDENTITY,
+            material,
+            mode,
+        );
         app.world_mut().entity_mut(entity).insert(binding);
         app.update();
         let image = renderer.render(app.world(), camera).unwrap();
@@ -183,10 +212,18 @@ fn rgb_triangle(mode: ShadingMode) -> (App, Entity) {
     app.add_plugins(glint::DefaultPlugins);
     let camera = Camera::orthographic(1.0, 1.0, 0.1, 10.0, WIDTH, HEIGHT).unwrap();
     let camera = app.world_mut().spawn((camera, Transform::from_xyz(0.0, 0.0, 5.0))).id();
-    let positions = vec![Vec3::new(-0.9, -0.9, 0.0), Vec3::new(0.9, -0.9, 0.0), Vec3::new(0.0, 0.9, 0.0)];
+    let positions = vec![
+        Vec3::new(-0.9, -0.9, 0.0),
+        Vec3::new(0.9, -0.9, 0.0),
+        Vec3::new(0.0, 0.9, 0.0),
+    ];
     let mesh = Mesh::new(positions, vec![Vec3::Z; 3], vec![0, 1, 2])
         .unwrap()
-        .with_colours(vec![Vec4::new(1.0, 0.0, 0.0, 1.0), Vec4::new(0.0, 1.0, 0.0, 1.0), Vec4::new(0.0, 0.0, 1.0, 1.0)])
+        .with_colours(vec![
+            Vec4::new(1.0, 0.0, 0.0, 1.0),
+            Vec4::new(0.0, 1.0, 0.0, 1.0),
+            Vec4::new(0.0, 0.0, 1.0, 1.0),
+        ])
         .unwrap()
         .with_texture_coordinates(vec![Vec2::ZERO; 3])
         .unwrap();
@@ -243,7 +280,13 @@ fn a_texture_without_texture_coordinates_or_missing_from_the_store_is_an_error_n
     let mut renderer = gpu();
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.0, 4.0));
     let bare = Mesh::new(vec![Vec3::ZERO, Vec3::X, Vec3::Y], vec![Vec3::Z; 3], vec![0, 1, 2]).unwrap();
-    let entity = spawn_object(&mut app, bare, Transform::IDENTITY, Material::default(), ShadingMode::Phong);
+    let entity = spawn_object(
+        &mut app,
+        bare,
+        Transform::IDENTITY,
+        Material::default(),
+        ShadingMode::Phong,
+    );
     let binding = add_texture(&mut app, checker(), Filter::Linear);
     app.world_mut().entity_mut(entity).insert(binding);
     app.update();

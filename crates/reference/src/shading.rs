@@ -14,7 +14,9 @@
 //! then a masked material discards fragments whose alpha is below its cut-off and draws the rest with alpha 1.
 
 use glam::{DVec2, DVec3, DVec4};
-use glint_scene::{AlphaMode, EyeLight, LitColour, Material, Sampler, ShadingMode, SurfacePoint, Texture, Viewer, shade_parts};
+use glint_scene::{
+    AlphaMode, EyeLight, LitColour, Material, Sampler, ShadingMode, SurfacePoint, Texture, Viewer, shade_parts,
+};
 
 use crate::clip::ClipVertex;
 
@@ -122,7 +124,8 @@ impl ObjectShading<'_> {
 
     /// The texture's sample at `uv`, or 1 without a texture.
     fn texel(&self, uv: DVec2) -> DVec4 {
-        self.texture.map_or(DVec4::ONE, |(texture, sampler)| sampler.sample(texture, uv))
+        self.texture
+            .map_or(DVec4::ONE, |(texture, sampler)| sampler.sample(texture, uv))
     }
 
     /// A fragment's colour from the three (clipped) vertices of its screen triangle, its perspective-correct

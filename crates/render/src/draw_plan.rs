@@ -103,11 +103,17 @@ fn drawable<'w>(world: &'w World, entity: Entity, meshes: Option<&Meshes>) -> Re
             .and_then(|store| store.get(t.texture))
             .ok_or(error("its base-colour texture is not in the Textures store"))?;
         if data.texture_coordinates().is_none() {
-            return Err(error("it has a base-colour texture but its mesh has no texture coordinates"));
+            return Err(error(
+                "it has a base-colour texture but its mesh has no texture coordinates",
+            ));
         }
     }
     let flags = if texture.is_some() { flags::TEXTURED } else { 0 }
-        | if data.colours().is_some() { flags::VERTEX_COLOURS } else { 0 };
+        | if data.colours().is_some() {
+            flags::VERTEX_COLOURS
+        } else {
+            0
+        };
     Ok(Drawable {
         mesh,
         material,

@@ -62,7 +62,11 @@ impl MeshStore {
                 bytemuck::cast_slice(mesh.texture_coordinates().unwrap_or_default()),
                 storage,
             );
-            let colours = buffer("colours", bytemuck::cast_slice(mesh.colours().unwrap_or_default()), storage);
+            let colours = buffer(
+                "colours",
+                bytemuck::cast_slice(mesh.colours().unwrap_or_default()),
+                storage,
+            );
             let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("glint mesh"),
                 layout,

@@ -59,7 +59,11 @@ pub struct Texture {
 /// sRGB-encoded value (0–255) → linear, by the exact piecewise formula.
 fn srgb_to_linear(value: u8) -> f64 {
     let c = f64::from(value) / 255.0;
-    if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
 }
 
 impl Texture {
@@ -302,7 +306,11 @@ mod tests {
         assert_eq!(clamp.sample(&t, DVec2::new(0.25, 0.5)), DVec4::ZERO);
         assert_eq!(clamp.sample(&t, DVec2::new(0.5, 0.5)), DVec4::splat(0.5));
         assert_eq!(clamp.sample(&t, DVec2::new(0.75, 0.5)), DVec4::ONE);
-        assert_eq!(clamp.sample(&t, DVec2::new(1.5, 0.5)), DVec4::ONE, "clamped past the edge");
+        assert_eq!(
+            clamp.sample(&t, DVec2::new(1.5, 0.5)),
+            DVec4::ONE,
+            "clamped past the edge"
+        );
         // Repeat: at u = 0 the left texel's neighbour is the right one, wrapped round.
         let repeat = Sampler::default();
         assert_eq!(repeat.sample(&t, DVec2::new(0.0, 0.5)), DVec4::splat(0.5));
