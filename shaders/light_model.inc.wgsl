@@ -17,7 +17,7 @@ struct Light {
     specular: vec4<f32>,
     // w = 1: a point in eye space; w = 0: a unit direction towards the light.
     position: vec4<f32>,
-    // (constant, linear, quadratic, unused)
+    // (constant, linear, quadratic, range or 0 for none)
     attenuation: vec4<f32>,
     // (unit cone axis, cos cut-off)
     spot_direction: vec4<f32>,
@@ -93,7 +93,14 @@ fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, lig
         let a = light.attenuation;
         let denominator = a.x + a.y * d + a.z * d * d;
         l = safe_normalize(to_light);
-        attenuation = 1.0 / max(denominator, MIN_ATTENUATION_DENOMINATOR);
+        var window = 1.0;
+        if a.w > 0.0 {
+            // The range window clamp(1 - (d/range)^4, 0, 1)^2 (glint_scene::light_model::range_window).
+            let ratio = d / a.w;
+            let w = clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
+            window = w * w;
+        }
+        attenuation = window / max(denominator, MIN_ATTENUATION_DENOMINATOR);
     }
     var spot = 1.0;
     if light.spot_params.y != 0.0 {

@@ -196,3 +196,52 @@ fn gouraud_matched_blinn_phong_torus_matches_reference() {
         false,
     );
 }
+
+/// A point light with a range over a large plane: the lit disc ends where the range says, and the GPU matches the
+/// reference inside it, across the smooth window and outside it.
+#[test]
+fn a_light_with_a_range_matches_the_reference_and_lights_nothing_beyond_it() {
+    let mut renderer = gpu();
+    let (mut app, camera) = app_with_camera(DVec3::new(0.0, 4.0, 3.0));
+    let matte = Material::new(DVec4::ZERO, DVec4::ONE, DVec4::ZERO, 1.0, SpecularModel::Phong).unwrap();
+    spawn_object(
+        &mut app,
+        primitives::plane(8.0, 8).unwrap(),
+        Transform::IDENTITY,
+        matte,
+        ShadingMode::Phong,
+    );
+    let light = Light::point().with_range(Some(1.5)).unwrap();
+    app.world_mut().spawn((light, Transform::from_xyz(0.0, 0.5, 0.0)));
+    app.update();
+    let (gpu_image, reference) = render_both(&mut renderer, &app, camera);
+    let stats = compare(
+        "ranged light",
+        &gpu_image,
+        &reference,
+        &Mask::object_interiors(&reference, 1),
+    );
+    assert!(stats.share_within(1.0) >= 0.995 && stats.max <= 3.0, "{stats}");
+    // Beyond the range (1.5 from the light, so √(1.5² − 0.5²) ≈ 1.41 on the plane) nothing is lit.
+    let lit = reference.colour.iter().filter(|c| c.x > 0.0).count();
+    assert!(lit > 1000, "{lit} lit pixels");
+    let view = app.world().get::<glint_motion::ViewMatrices>(camera).unwrap();
+    for (i, c) in reference.colour.iter().enumerate() {
+        if reference.object[i].is_none() || c.x == 0.0 {
+            continue;
+        }
+        // A lit pixel lies within the range: unproject its depth to the plane point.
+        let (x, y) = ((i as u32 % WIDTH) as f64, (i as u32 / WIDTH) as f64);
+        let ndc = DVec3::new(
+            (x + 0.5) / f64::from(WIDTH) * 2.0 - 1.0,
+            1.0 - (y + 0.5) / f64::from(HEIGHT) * 2.0,
+            reference.depth[i],
+        );
+        let eye = view.projection.inverse().project_point3(ndc);
+        let world = view.view.inverse().transform_point3(eye);
+        assert!(
+            world.distance(DVec3::new(0.0, 0.5, 0.0)) <= 1.5 + 1e-6,
+            "{world} is lit"
+        );
+    }
+}

@@ -33,7 +33,7 @@ pub struct LightData {
     pub specular: [f32; 4],
     /// Eye-space homogeneous position (w = 0: unit direction towards the light).
     pub position: [f32; 4],
-    /// (constant, linear, quadratic, 0).
+    /// (constant, linear, quadratic, range or 0 for none).
     pub attenuation: [f32; 4],
     /// (unit cone axis, cos cut-off).
     pub spot_direction: [f32; 4],
@@ -109,7 +109,12 @@ impl From<&EyeLight> for LightData {
             diffuse: v4(light.diffuse),
             specular: v4(light.specular),
             position: v4(light.position),
-            attenuation: [a.constant as f32, a.linear as f32, a.quadratic as f32, 0.0],
+            attenuation: [
+                a.constant as f32,
+                a.linear as f32,
+                a.quadratic as f32,
+                light.range.unwrap_or(0.0) as f32,
+            ],
             spot_direction: v4(spot_direction),
             spot_params,
         }

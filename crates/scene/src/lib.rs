@@ -22,7 +22,7 @@ pub use light_model::{EyeLight, LitColour, SurfacePoint, shade, shade_parts};
 pub use material::{AlphaMode, Material, MaterialError, SpecularModel};
 pub use mesh::{Mesh, MeshError, MeshFileReader, MeshHandle, Meshes, VertexNormalWeighting};
 pub use plugin::ScenePlugin;
-pub use scene_file::{SceneError, SceneFile, SpawnedScene};
+pub use scene_file::{SceneError, SceneFile, SpawnedScene, TextureFileReader};
 pub use shading::ShadingMode;
 pub use texture::{BaseColourTexture, Filter, Sampler, Texture, TextureError, TextureHandle, Textures, Wrap};
 pub use transform::{GlobalTransform, Transform, TransformError};

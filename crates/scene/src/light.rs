@@ -29,6 +29,9 @@ pub enum LightError {
     /// Spot parameters out of range.
     #[error("spot light: {0}")]
     Spot(&'static str),
+    /// A range that is not finite and positive.
+    #[error("light range {0} must be finite and > 0")]
+    Range(f64),
 }
 
 /// Distance attenuation `1 / (constant + linear·d + quadratic·d²)`, applied to point lights only.
@@ -114,6 +117,7 @@ pub struct Light {
     position: DVec4,
     attenuation: Attenuation,
     spot: Option<Spot>,
+    range: Option<f64>,
     enabled: bool,
 }
 
@@ -127,6 +131,7 @@ impl Light {
             position: DVec4::new(0.0, 0.0, 0.0, 1.0),
             attenuation: Attenuation::NONE,
             spot: None,
+            range: None,
             enabled: true,
         }
     }
@@ -177,6 +182,23 @@ impl Light {
     /// This light with distance attenuation (used by point lights; ignored by directional ones).
     pub fn with_attenuation(self, attenuation: Attenuation) -> Self {
         Self { attenuation, ..self }
+    }
+
+    /// This point light with a range (finite, > 0) or none (the default): beyond it the light contributes
+    /// nothing, and its attenuation is multiplied by the smooth window `clamp(1 − (d/range)⁴, 0, 1)²` that reaches
+    /// 0 there (KHR_lights_punctual's recommended falloff). Ignored by directional lights.
+    pub fn with_range(self, range: Option<f64>) -> Result<Self, LightError> {
+        if let Some(r) = range
+            && !(r.is_finite() && r > 0.0)
+        {
+            return Err(LightError::Range(r));
+        }
+        Ok(Self { range, ..self })
+    }
+
+    /// The range, if any.
+    pub fn range(&self) -> Option<f64> {
+        self.range
     }
 
     /// This point light restricted to a spot cone.

@@ -13,7 +13,8 @@
 //! Phong:        s = max(r·v, 0)^α,  r = 2(n·l)n − l
 //! Blinn-Phong matched to Phong: the same with β = 2α·|l + v| (= 4α·cos(φ/2), φ the angle between l and v)
 //! Blinn-Phong:  s = max(n·h, 0)^β,  h = (l + v)/|l + v|, or 0 where |l + v|² ≤ MIN_HALFWAY_LENGTH_SQUARED
-//! att   = 1 / max(a + b·d + c·d², MIN_ATTENUATION_DENOMINATOR)   for point lights, 1 for directional ones
+//! att   = 1 / max(a + b·d + c·d², MIN_ATTENUATION_DENOMINATOR)   for point lights, 1 for directional ones,
+//!         times clamp(1 − (d/range)⁴, 0, 1)² for a point light with a range
 //! spot  = max(−l·s_dir, 0)^exponent inside the cone (−l·s_dir ≥ cos cut-off), 0 outside, 1 without a cone
 //! ```
 //!
@@ -66,6 +67,8 @@ pub struct EyeLight {
     pub attenuation: Attenuation,
     /// Spot cone, if any.
     pub spot: Option<EyeSpot>,
+    /// Range (point lights only), if any.
+    pub range: Option<f64>,
 }
 
 impl EyeLight {
@@ -94,6 +97,7 @@ impl EyeLight {
             position,
             attenuation: light.attenuation(),
             spot,
+            range: light.range(),
         }
     }
 }
@@ -212,6 +216,13 @@ pub fn shade_parts(point: &SurfacePoint, material: &Material, lights: &[EyeLight
     }
 }
 
+/// The range window `clamp(1 − (d/range)⁴, 0, 1)²`: 1 at the light, 0 from `range` on.
+pub fn range_window(d: f64, range: f64) -> f64 {
+    let ratio = d / range;
+    let w = (1.0 - ratio * ratio * ratio * ratio).clamp(0.0, 1.0);
+    w * w
+}
+
 /// One light's terms of [`shade`], (ambient + diffuse, specular): n and v already unit (or zero).
 fn light_contribution(p: DVec3, n: DVec3, v: DVec3, m: &Material, light: &EyeLight) -> (DVec3, DVec3) {
     let (l, attenuation) = if light.position.w == 0.0 {
@@ -221,9 +232,10 @@ fn light_contribution(p: DVec3, n: DVec3, v: DVec3, m: &Material, light: &EyeLig
         let d = to_light.length();
         let a = light.attenuation;
         let denominator = a.constant + a.linear * d + a.quadratic * d * d;
+        let window = light.range.map_or(1.0, |r| range_window(d, r));
         (
             safe_normalize(to_light),
-            1.0 / denominator.max(MIN_ATTENUATION_DENOMINATOR),
+            window / denominator.max(MIN_ATTENUATION_DENOMINATOR),
         )
     };
     let spot = match light.spot {
@@ -374,6 +386,27 @@ mod tests {
         };
         let c = shade(&p, &m, &lights, DVec4::ZERO);
         assert!((c.x - 1.0 / (1.0 + 1.0 + 1.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn range_fades_the_light_smoothly_to_zero_at_its_end() {
+        let light = Light::point().with_range(Some(4.0)).unwrap();
+        assert!(Light::point().with_range(Some(0.0)).is_err());
+        assert!(Light::point().with_range(Some(f64::NAN)).is_err());
+        let lights = [EyeLight::new(&light, &DAffine3::IDENTITY)];
+        let m = Material::new(DVec4::ZERO, DVec4::ONE, DVec4::ZERO, 1.0, SpecularModel::Phong).unwrap();
+        let at = |z: f64| {
+            let p = SurfacePoint {
+                position: DVec3::new(0.0, 0.0, -z),
+                normal: DVec3::Z,
+                view: DVec3::Z,
+            };
+            shade(&p, &m, &lights, DVec4::ZERO).x
+        };
+        assert!((at(2.0) - (1.0 - 1.0 / 16.0f64).powi(2)).abs() < 1e-12);
+        assert_eq!(at(4.0), 0.0);
+        assert_eq!(at(5.0), 0.0);
+        assert!(at(1.0) > at(2.0) && at(2.0) > at(3.0) && at(3.0) > 0.0);
     }
 
     #[test]

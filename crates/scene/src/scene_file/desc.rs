@@ -4,7 +4,10 @@
 use glam::{DQuat, DVec3, DVec4};
 use serde::Deserialize;
 
-use crate::{Attenuation, Light, Material, OutputEncoding, ShadingMode, SpecularModel, Spot, Transform};
+use crate::{
+    AlphaMode, Attenuation, Filter, Light, Material, OutputEncoding, Sampler, ShadingMode, SpecularModel, Spot,
+    Transform, Wrap,
+};
 
 /// RGBA colour as written in a scene file.
 pub type Rgba = (f64, f64, f64, f64);
@@ -132,6 +135,9 @@ pub struct NodeDesc {
     /// The drawable's shading mode.
     #[serde(default)]
     pub shading: ShadingMode,
+    /// The drawable's base-colour texture (its mesh needs texture coordinates; every primitive has them).
+    #[serde(default)]
+    pub texture: Option<TextureDesc>,
     /// A light attached to the node (it moves with the node).
     #[serde(default)]
     pub light: Option<LightDesc>,
@@ -253,6 +259,56 @@ pub enum MeshDesc {
     },
 }
 
+/// A base-colour texture: where its texels come from and how they are read.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TextureDesc {
+    /// The texels.
+    pub image: ImageDesc,
+    /// Wrapping along u.
+    #[serde(default)]
+    pub wrap_u: Wrap,
+    /// Wrapping along v.
+    #[serde(default)]
+    pub wrap_v: Wrap,
+    /// The filter.
+    #[serde(default)]
+    pub filter: Filter,
+}
+
+impl TextureDesc {
+    /// The sampler the description asks for.
+    pub fn sampler(&self) -> Sampler {
+        Sampler {
+            wrap_u: self.wrap_u,
+            wrap_v: self.wrap_v,
+            filter: self.filter,
+        }
+    }
+}
+
+/// Where a texture's texels come from.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+pub enum ImageDesc {
+    /// An image file (PNG or JPEG), relative to the scene file's folder, read by the world's
+    /// `TextureFileReader` (`DefaultPlugins` registers one).
+    File {
+        /// The file.
+        path: String,
+    },
+    /// A `size`×`size` checkerboard of `squares`×`squares` squares of colours `a` (top left) and `b`, sRGB RGBA8.
+    Checkerboard {
+        /// Texels per side.
+        size: u32,
+        /// Squares per side.
+        squares: u32,
+        /// The top-left square's colour.
+        a: (u8, u8, u8, u8),
+        /// The other squares' colour.
+        b: (u8, u8, u8, u8),
+    },
+}
+
 /// A material; colours RGBA.
 #[derive(Debug, Clone, Copy, Deserialize)]
 #[serde(try_from = "RawMaterial")]
@@ -275,6 +331,10 @@ struct RawMaterial {
     two_sided: bool,
     #[serde(default = "black")]
     emission: Rgba,
+    #[serde(default)]
+    alpha_mode: AlphaMode,
+    #[serde(default)]
+    tinted_emission: bool,
 }
 
 fn yes() -> bool {
@@ -296,7 +356,14 @@ impl TryFrom<RawMaterial> for MaterialDesc {
             m.specular_model,
         )
         .and_then(|material| material.with_emission(rgba(m.emission)))
-        .map(|material| Self(material.with_faces(m.cull_back_faces, m.two_sided)))
+        .and_then(|material| material.with_alpha_mode(m.alpha_mode))
+        .map(|material| {
+            Self(
+                material
+                    .with_faces(m.cull_back_faces, m.two_sided)
+                    .with_tinted_emission(m.tinted_emission),
+            )
+        })
         .map_err(|e| format!("material: {e}"))
     }
 }
@@ -320,6 +387,8 @@ struct RawLight {
     attenuation: Xyz,
     #[serde(default)]
     spot: Option<SpotDesc>,
+    #[serde(default)]
+    range: Option<f64>,
     #[serde(default = "yes")]
     enabled: bool,
 }
@@ -352,6 +421,8 @@ impl TryFrom<RawLight> for LightDesc {
             .with_colours(rgba(l.ambient), rgba(l.diffuse), rgba(l.specular))
             .map_err(e)?
             .with_attenuation(Attenuation::new(a, b, c).map_err(e)?)
+            .with_range(l.range)
+            .map_err(e)?
             .with_enabled(l.enabled);
         if let Some(s) = l.spot {
             let spot = Spot::new(xyz(s.direction), s.cutoff_degrees.to_radians(), s.exponent).map_err(e)?;

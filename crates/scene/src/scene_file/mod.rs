@@ -10,8 +10,16 @@ use bevy_ecs::{entity::Entity, hierarchy::ChildOf, world::World};
 use thiserror::Error;
 
 use crate::mesh::primitives;
-use crate::{GlobalAmbient, Mesh, MeshError, MeshFileReader, MeshHandle, Meshes};
-use desc::{MeshDesc, NodeDesc, SceneDesc};
+use crate::{
+    BaseColourTexture, GlobalAmbient, Mesh, MeshError, MeshFileReader, MeshHandle, Meshes, Texture, TextureHandle,
+    Textures,
+};
+use desc::{ImageDesc, MeshDesc, NodeDesc, SceneDesc};
+
+/// Reads the image file a scene file's texture names (`File(path: …)`) into a texture; `DefaultPlugins` registers
+/// one (PNG and JPEG, size-capped). Without this resource such scenes fail with an error that says so.
+#[derive(bevy_ecs::resource::Resource, Debug, Clone, Copy)]
+pub struct TextureFileReader(pub fn(&Path) -> Result<Texture, String>);
 
 /// The embedded default scene: a sphere, a torus and a cube, one per shading mode, under a point light with
 /// attenuation and a directional light.
@@ -49,6 +57,16 @@ pub enum SceneError {
         node: String,
         /// The reason.
         source: MeshError,
+    },
+    /// A texture the scene refers to could not be made.
+    #[error("{path}: node {node}: texture: {reason}")]
+    Texture {
+        /// The scene file.
+        path: PathBuf,
+        /// Where the node is, and its name.
+        node: String,
+        /// What is wrong.
+        reason: String,
     },
     /// The scene has no camera.
     #[error("{path}: the scene has no camera")]
@@ -138,14 +156,27 @@ impl SceneFile {
     /// Spawns the scene into `world`: meshes into its [`Meshes`] store (identical descriptions share one mesh),
     /// entities with `ChildOf` for the hierarchy, the global ambient resource. Nothing is spawned if a mesh fails.
     /// `Gltf(path: …)` meshes are read by the world's [`MeshFileReader`] (glint_gltf's `GltfPlugin` registers it).
+    ///
+    /// Textures go into its [`Textures`] store the same way (identical images shared); `File(path: …)` images are
+    /// read by the world's [`TextureFileReader`].
     pub fn spawn(&self, world: &mut World) -> Result<SpawnedScene, SceneError> {
         let mut meshes: HashMap<String, Mesh> = HashMap::new();
         let reader = world.get_resource::<MeshFileReader>().copied();
         self.build_meshes(&self.desc.nodes, "nodes", reader, &mut meshes)?;
+        let mut textures: HashMap<String, Texture> = HashMap::new();
+        let texture_reader = world.get_resource::<TextureFileReader>().copied();
+        self.build_textures(&self.desc.nodes, "nodes", texture_reader, &mut textures)?;
         world.init_resource::<Meshes>();
-        let handles: HashMap<String, MeshHandle> = {
-            let mut store = world.resource_mut::<Meshes>();
-            meshes.into_iter().map(|(key, mesh)| (key, store.add(mesh))).collect()
+        world.init_resource::<Textures>();
+        let handles = Handles {
+            meshes: {
+                let mut store = world.resource_mut::<Meshes>();
+                meshes.into_iter().map(|(key, mesh)| (key, store.add(mesh))).collect()
+            },
+            textures: {
+                let mut store = world.resource_mut::<Textures>();
+                textures.into_iter().map(|(key, t)| (key, store.add(t))).collect()
+            },
         };
         world.insert_resource(GlobalAmbient(self.desc.global_ambient.0));
         let mut spawned = SpawnedScene::default();
@@ -153,6 +184,60 @@ impl SceneFile {
             self.spawn_node(world, node, None, &handles, &mut spawned);
         }
         Ok(spawned)
+    }
+
+    /// Where node `i` of `at` is, with its name, for messages.
+    fn node_name(node: &NodeDesc, here: &str) -> String {
+        match &node.name {
+            Some(name) => format!("{here} ({name:?})"),
+            None => here.to_string(),
+        }
+    }
+
+    fn build_textures(
+        &self,
+        nodes: &[NodeDesc],
+        at: &str,
+        reader: Option<TextureFileReader>,
+        out: &mut HashMap<String, Texture>,
+    ) -> Result<(), SceneError> {
+        for (i, node) in nodes.iter().enumerate() {
+            let here = format!("{at}[{i}]");
+            if let Some(desc) = &node.texture {
+                let key = format!("{:?}", desc.image);
+                if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(key) {
+                    let texture = self
+                        .make_texture(&desc.image, reader)
+                        .map_err(|reason| SceneError::Texture {
+                            path: self.path.clone(),
+                            node: Self::node_name(node, &here),
+                            reason,
+                        })?;
+                    slot.insert(texture);
+                }
+            }
+            self.build_textures(&node.children, &format!("{here}.children"), reader, out)?;
+        }
+        Ok(())
+    }
+
+    fn make_texture(&self, desc: &ImageDesc, reader: Option<TextureFileReader>) -> Result<Texture, String> {
+        match desc {
+            ImageDesc::Checkerboard { size, squares, a, b } => {
+                let rgba = |c: &(u8, u8, u8, u8)| [c.0, c.1, c.2, c.3];
+                Texture::checkerboard(*size, *squares, rgba(a), rgba(b)).map_err(|e| e.to_string())
+            }
+            ImageDesc::File { path } => {
+                let file = self.path.parent().unwrap_or(Path::new(".")).join(path);
+                match reader {
+                    Some(TextureFileReader(read)) => read(&file),
+                    None => Err(format!(
+                        "{}: no image reader is registered (DefaultPlugins includes one)",
+                        file.display()
+                    )),
+                }
+            }
+        }
     }
 
     fn build_meshes(
@@ -169,10 +254,7 @@ impl SceneFile {
                 if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(key) {
                     let mesh = self.make_mesh(desc, reader).map_err(|source| SceneError::Mesh {
                         path: self.path.clone(),
-                        node: match &node.name {
-                            Some(name) => format!("{here} ({name:?})"),
-                            None => here.clone(),
-                        },
+                        node: Self::node_name(node, &here),
                         source,
                     })?;
                     slot.insert(mesh);
@@ -214,7 +296,7 @@ impl SceneFile {
         world: &mut World,
         node: &NodeDesc,
         parent: Option<Entity>,
-        handles: &HashMap<String, MeshHandle>,
+        handles: &Handles,
         spawned: &mut SpawnedScene,
     ) {
         let mut entity = world.spawn(node.transform.0);
@@ -223,7 +305,13 @@ impl SceneFile {
         }
         if let Some(mesh) = &node.mesh {
             let material = node.material.map(|m| m.0).unwrap_or_default();
-            entity.insert((handles[&format!("{mesh:?}")], material, node.shading));
+            entity.insert((handles.meshes[&format!("{mesh:?}")], material, node.shading));
+            if let Some(texture) = &node.texture {
+                entity.insert(BaseColourTexture {
+                    texture: handles.textures[&format!("{:?}", texture.image)],
+                    sampler: texture.sampler(),
+                });
+            }
         }
         if let Some(light) = node.light {
             entity.insert(light.0);
@@ -247,6 +335,12 @@ impl SceneFile {
             self.spawn_node(world, child, Some(id), handles, spawned);
         }
     }
+}
+
+/// The store handles of a scene's meshes and textures, by description.
+struct Handles {
+    meshes: HashMap<String, MeshHandle>,
+    textures: HashMap<String, TextureHandle>,
 }
 
 #[cfg(test)]

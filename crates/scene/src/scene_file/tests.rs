@@ -114,3 +114,52 @@ fn material_emission_is_read_and_checked() {
     let (_, message) = parse_error(&text.replace("(0.2, 0.1, 0.0, 1.0)", "(-1.0, 0.0, 0.0, 1.0)"));
     assert!(message.contains("emission"), "{message}");
 }
+
+#[test]
+fn textures_alpha_modes_and_light_ranges_are_read() {
+    let text = r#"Scene(nodes: [
+        (camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0)),
+        (mesh: Plane(size: 1.0, subdivisions: 1),
+         material: (ambient: (1.0, 1.0, 1.0, 1.0), diffuse: (1.0, 1.0, 1.0, 1.0), alpha_mode: Mask(cutoff: 0.25)),
+         texture: (image: Checkerboard(size: 8, squares: 2, a: (255, 0, 0, 255), b: (0, 0, 0, 0)), filter: Nearest,
+                   wrap_v: ClampToEdge)),
+        (mesh: Cube, texture: (image: Checkerboard(size: 8, squares: 2, a: (255, 0, 0, 255), b: (0, 0, 0, 0)))),
+        (light: (position: (0.0, 1.0, 0.0, 1.0), range: 5.0)),
+    ])"#;
+    let scene = SceneFile::parse(text, Path::new("inline.ron")).unwrap();
+    let mut world = World::new();
+    let spawned = scene.spawn(&mut world).unwrap();
+    let plane = spawned.entities[1];
+    let binding = *world.get::<crate::BaseColourTexture>(plane).unwrap();
+    assert_eq!(binding.sampler.filter, crate::Filter::Nearest);
+    assert_eq!(binding.sampler.wrap_v, crate::Wrap::ClampToEdge);
+    assert_eq!(binding.sampler.wrap_u, crate::Wrap::Repeat);
+    let cube = world.get::<crate::BaseColourTexture>(spawned.entities[2]).unwrap();
+    assert_eq!(cube.texture, binding.texture, "one image, stored once");
+    assert_eq!(world.resource::<crate::Textures>().len(), 1);
+    assert_eq!(
+        world.get::<crate::Material>(plane).unwrap().alpha_mode(),
+        crate::AlphaMode::Mask { cutoff: 0.25 }
+    );
+    assert_eq!(world.get::<Light>(spawned.entities[3]).unwrap().range(), Some(5.0));
+}
+
+#[test]
+fn a_texture_file_without_a_reader_or_a_bad_range_names_the_node() {
+    let text = r#"Scene(nodes: [
+        (camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0)),
+        (name: "wall", mesh: Cube, texture: (image: File(path: "brick.png"))),
+    ])"#;
+    let scene = SceneFile::parse(text, Path::new("dir/inline.ron")).unwrap();
+    let error = scene.spawn(&mut World::new()).unwrap_err().to_string();
+    assert!(
+        error.contains("nodes[1] (\"wall\")") && error.contains("brick.png"),
+        "{error}"
+    );
+    let bad = r#"Scene(nodes: [
+        (camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0)),
+        (light: (position: (0.0, 1.0, 0.0, 1.0), range: -1.0)),
+    ])"#;
+    let error = SceneFile::parse(bad, Path::new("bad.ron")).unwrap_err().to_string();
+    assert!(error.contains("bad.ron:3:") && error.contains("range"), "{error}");
+}
