@@ -155,6 +155,17 @@ pub(crate) fn load(
     out
 }
 
+/// Reads a PNG or JPEG file into a texture (a scene file's `File(path: …)` texture; [`crate::GltfPlugin`]
+/// registers this as the world's `TextureFileReader`): read with the glTF files' size cap and decoded under the
+/// same limits, within [`crate::DEFAULT_MEMORY_BUDGET`]. The error names the file and what is wrong.
+pub fn read_texture_file(path: &Path) -> Result<Texture, String> {
+    let mut budget = MemoryBudget::new(crate::DEFAULT_MEMORY_BUDGET);
+    let named = |reason: String| format!("{}: {reason}", path.display());
+    let bytes = source::read_capped(path, &mut budget).map_err(|e| named(e.to_string()))?;
+    let format = Format::of_bytes(&bytes).ok_or_else(|| named("neither a PNG nor a JPEG image".into()))?;
+    decode(&bytes, format, &mut budget).map_err(|f| named(f.reason))
+}
+
 /// The image formats glint decodes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Format {

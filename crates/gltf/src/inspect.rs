@@ -195,7 +195,7 @@ impl GltfScene {
                         );
                     }
                     if let Some(r) = l.range {
-                        let _ = write!(line, ", range {r} (not applied)");
+                        let _ = write!(line, ", range {r}");
                     }
                     writeln!(o, "{line}")?;
                 }

@@ -8,8 +8,9 @@
 //!   position w = 0 with direction +Z (towards the light).
 //! - **point and spot** (`intensity` I in candela): diffuse = specular = color, attenuation
 //!   (a, b, c) = (1, 0, π/I): 1/(1 + π d²/I) is glTF's inverse-square law I/(π d²) wherever that is below 1, and
-//!   stays bounded (at the colour) as d → 0 where the inverse-square law would blow up. `range` is not
-//!   representable by classic attenuation and is not applied (reported by `glint inspect`).
+//!   stays bounded (at the colour) as d → 0 where the inverse-square law would blow up.
+//! - **range**: the light's range (`Light::with_range`), with the specification's recommended smooth window
+//!   clamp(1 − (d/range)⁴, 0, 1)² on top of the attenuation: nothing is lit beyond it.
 //! - **spot cone**: cut-off = `outerConeAngle`; the exponent e makes cos(θ)^e fall to ½ halfway between the inner and
 //!   outer cone angles, e = ln ½ / ln cos((inner + outer)/2), clamped to [0, 128]; a hard-edged cone
 //!   (inner = outer) gets e = 0.
@@ -38,7 +39,7 @@ pub struct LightDesc {
     pub kind: LightKind,
     /// The classic light.
     pub light: Light,
-    /// The file's `range`, which glint does not apply.
+    /// The file's `range` (applied to point and spot lights).
     pub range: Option<f64>,
 }
 
@@ -88,7 +89,9 @@ pub(crate) fn convert(json: &LightJson) -> Result<LightDesc, String> {
             let mut light = Light::point()
                 .with_colours(black, c, c)
                 .map_err(e)?
-                .with_attenuation(Attenuation::new(1.0, 0.0, quadratic).map_err(e)?);
+                .with_attenuation(Attenuation::new(1.0, 0.0, quadratic).map_err(e)?)
+                .with_range(range)
+                .map_err(e)?;
             if kind == LightKind::Spot {
                 let spot = json.spot.as_ref().ok_or("type is spot but there is no spot object")?;
                 let (inner, outer) = (f64::from(spot.inner_cone_angle), f64::from(spot.outer_cone_angle));
@@ -109,6 +112,16 @@ pub(crate) fn convert(json: &LightJson) -> Result<LightDesc, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn range_becomes_the_lights_range_and_a_bad_one_is_refused() {
+        let json = |range: &str| -> LightJson {
+            gltf::json::deserialize::from_str(&format!(r#"{{"type":"point","intensity":10{range}}}"#)).unwrap()
+        };
+        assert_eq!(convert(&json(r#","range":4"#)).unwrap().light.range(), Some(4.0));
+        assert_eq!(convert(&json("")).unwrap().light.range(), None);
+        assert!(convert(&json(r#","range":-1"#)).is_err());
+    }
 
     #[test]
     fn spot_exponent_halves_the_intensity_midway_between_the_cones() {

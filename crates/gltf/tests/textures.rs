@@ -463,3 +463,30 @@ fn every_image_of_the_validator_corpus_decodes_or_warns() {
         );
     }
 }
+
+#[test]
+fn scene_files_read_image_files_through_the_same_decoder() {
+    let dir = temp_dir("texture file");
+    let good = write(&dir, "green.png", &png(2, 1, &[0, 255, 0, 255, 0, 128, 0, 255]));
+    let texture = glint_gltf::image::read_texture_file(&good).unwrap();
+    assert_eq!((texture.width(), texture.height()), (2, 1));
+    assert_eq!(texture.rgba8(), [0, 255, 0, 255, 0, 128, 0, 255]);
+    let text = write(&dir, "notes.png", b"not an image");
+    let error = glint_gltf::image::read_texture_file(&text).unwrap_err();
+    assert!(
+        error.contains("notes.png") && error.contains("neither a PNG nor a JPEG"),
+        "{error}"
+    );
+    let error = glint_gltf::image::read_texture_file(&dir.join("absent.png")).unwrap_err();
+    assert!(error.contains("absent.png"), "{error}");
+}
+
+#[test]
+fn the_first_mesh_of_the_textured_quad_keeps_its_texture_coordinates_and_colours() {
+    let mesh = glint_gltf::read_first_mesh(&asset()).unwrap();
+    let uvs = mesh
+        .texture_coordinates()
+        .expect("every primitive of mesh 0 has TEXCOORD_0");
+    assert_eq!(uvs.len(), mesh.positions().len());
+    assert!(mesh.colours().is_some());
+}
