@@ -1,7 +1,8 @@
 //! glTF models rendered: every sample model in ../shared/gltf-samples (skipped with a printed reason where absent)
 //! and the project's assets/gltf/lit_room.gltf render on the GPU without error and match the f64 reference
 //! rasteriser on the same meshes (over triangle interiors eroded by one pixel: at least 99.5% within 1/255, none
-//! over 3/255); the CLI renders a frame range and inspects a file.
+//! over 3/255); textured and vertex-coloured models show their colours; the CLI renders a frame range and inspects
+//! a file.
 
 mod common;
 
@@ -26,7 +27,8 @@ fn samples() -> Option<PathBuf> {
 }
 
 fn models() -> Vec<PathBuf> {
-    let mut files = vec![Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/gltf/lit_room.gltf")];
+    let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/gltf");
+    let mut files = vec![assets.join("lit_room.gltf"), assets.join("textured_quad.gltf")];
     if let Some(dir) = samples() {
         let mut names: Vec<_> = std::fs::read_dir(&dir)
             .unwrap()
@@ -212,6 +214,114 @@ fn unlit_materials_show_their_base_colour_in_every_shading_mode() {
             reference.to_rgba8().get_pixel(32, 32).0,
             expected,
             "{shading:?} reference"
+        );
+    }
+}
+
+/// The project's textured quad in every shading mode: each of the 16 checkerboard squares shows red or white as the
+/// texture says (red top left), tinted by the vertex colours (white at the bottom edge, yellowish at the top), and
+/// the vertex-coloured triangle beside it is red, green and blue towards its corners.
+#[test]
+fn the_textured_quad_shows_its_checkerboard_and_vertex_colours_in_every_mode() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/gltf/textured_quad.gltf");
+    let scene = GltfScene::load(&file).unwrap();
+    let mut renderer = common::gpu();
+    for shading in glint_scene::ShadingMode::ALL {
+        let options = GltfViewOptions {
+            image_size: Some((192, 128)),
+            shading,
+            ..GltfViewOptions::default()
+        };
+        let (app, view) = gltf_app(&scene, &options).unwrap();
+        let (gpu, reference) = common::render_both(&mut renderer, &app, view.camera);
+        let stats = common::compare(
+            &format!("textured quad {shading:?}"),
+            &gpu,
+            &reference,
+            &Mask::triangle_interiors(&reference, 1),
+        );
+        assert!(
+            stats.share_within(1.0) >= 0.995 && stats.max <= 3.0,
+            "{shading:?}: {stats}"
+        );
+        // The quad spans x in [-1.2, -0.2] and y in [-0.5, 0.5] at distance 3 (field of view 34.38°): project the
+        // centre of square (i, j), column i from the left, row j from the top.
+        let project = |x: f64, y: f64| {
+            let scale = 64.0 / (3.0 * (34.38f64.to_radians() / 2.0).tan());
+            ((96.0 + x * scale) as u32, (64.0 - y * scale) as u32)
+        };
+        let mut white_blue = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
+        for j in 0..4 {
+            for i in 0..4 {
+                let (x, y) = (-1.2 + 0.25 * (f64::from(i) + 0.5), 0.5 - 0.25 * (f64::from(j) + 0.5));
+                let (px, py) = project(x, y);
+                let [r, g, b, _] = gpu.get_pixel(px, py).0;
+                if (i + j) % 2 == 0 {
+                    assert!(
+                        r > 200 && g < 60 && b < 60,
+                        "{shading:?}: square ({i}, {j}) is {r} {g} {b}, not red"
+                    );
+                } else {
+                    assert!(
+                        r > 200 && g > 180,
+                        "{shading:?}: square ({i}, {j}) is {r} {g} {b}, not white"
+                    );
+                    white_blue[j as usize].push(f64::from(b));
+                }
+            }
+        }
+        // Yellowish at the top: the top row's white squares have less blue than the bottom row's (flat shading
+        // gives each of the quad's two triangles the mean of its corners, the same at the top and the bottom).
+        let mean = |v: &Vec<f64>| v.iter().sum::<f64>() / v.len() as f64;
+        if shading != glint_scene::ShadingMode::Flat {
+            assert!(
+                mean(&white_blue[0]) + 20.0 < mean(&white_blue[3]),
+                "{shading:?}: blue of the white squares by row {white_blue:?}"
+            );
+        }
+        if shading != glint_scene::ShadingMode::Flat {
+            // The triangle's corners at (0.2, -0.5) red, (1.2, -0.5) green, (0.7, 0.5) blue: near each, its colour wins.
+            for (x, y, channel) in [(0.3, -0.45, 0), (1.1, -0.45, 1), (0.7, 0.35, 2)] {
+                let (px, py) = project(x, y);
+                let p = gpu.get_pixel(px, py).0;
+                let strongest = (0..3).max_by_key(|&k| p[k]).unwrap();
+                assert_eq!(
+                    strongest, channel,
+                    "{shading:?}: near corner {channel} the colour is {p:?}"
+                );
+            }
+        }
+    }
+}
+
+/// BoxVertexColors: its material is white, so every hue on screen comes from COLOR_0.
+#[test]
+fn box_vertex_colors_shows_its_vertex_colours() {
+    let Some(dir) = samples() else { return };
+    let scene = GltfScene::load(dir.join("BoxVertexColors/BoxVertexColors.gltf")).unwrap();
+    let mut renderer = common::gpu();
+    for shading in glint_scene::ShadingMode::ALL {
+        let options = GltfViewOptions {
+            image_size: Some((128, 128)),
+            shading,
+            ..GltfViewOptions::default()
+        };
+        let (app, view) = gltf_app(&scene, &options).unwrap();
+        let image = renderer.render(app.world(), view.camera).unwrap();
+        let mut dominant = [0usize; 3];
+        let mut saturated = 0;
+        for p in image.pixels() {
+            let (max, min) = (p[0].max(p[1]).max(p[2]), p[0].min(p[1]).min(p[2]));
+            if max > 100 && max - min > 100 {
+                saturated += 1;
+                dominant[(0..3).max_by_key(|&k| p[k]).unwrap()] += 1;
+            }
+        }
+        println!("BoxVertexColors {shading:?}: {saturated} saturated pixels, dominant channels {dominant:?}");
+        assert!(saturated > 2000, "{shading:?}: {saturated} saturated pixels");
+        assert!(
+            dominant.iter().filter(|&&n| n > 100).count() >= 2,
+            "{shading:?}: {dominant:?}"
         );
     }
 }
