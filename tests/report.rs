@@ -47,6 +47,7 @@ fn quick_report_writes_finite_rows_a_pareto_front_and_error_that_falls_with_tess
     let plot = image::open(dir.join("speed_vs_error.png")).unwrap();
     assert!(plot.width() > 600 && plot.height() > 300);
     check_scene_costs_and_precision(&dir);
+    check_texture_filtering(&dir);
     let markdown = std::fs::read_to_string(dir.join("speed_vs_error.md")).unwrap();
     assert!(markdown.contains("p99 ≤ 2/255 on the sphere"), "{markdown}");
 
@@ -115,4 +116,32 @@ fn check_scene_costs_and_precision(dir: &std::path::Path) {
         "glint keeps its error at 10^8: {far:?}"
     );
     assert!(far[3] > 20.0, "the naive f32 pipeline fails at 10^8: {far:?}");
+}
+
+/// The third file: mipmaps cut the error against the supersampled truth, and the GPU follows the sampling rule.
+fn check_texture_filtering(dir: &std::path::Path) {
+    let text = std::fs::read_to_string(dir.join("texture_filtering.md")).unwrap();
+    let cells = |prefix: &str| -> Vec<f64> {
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(prefix))
+            .unwrap_or_else(|| panic!("no row {prefix:?}"));
+        line.split('|')
+            .skip(2)
+            .filter_map(|c| c.trim().split(',').next()?.trim().parse().ok())
+            .collect()
+    };
+    let nearest = cells("| level 0, nearest |");
+    let trilinear = cells("| trilinear |");
+    assert!(nearest.len() >= 5 && trilinear.len() >= 5, "{text}");
+    assert!(
+        trilinear[1] < 0.6 * nearest[1],
+        "mipmaps reduce aliasing: RMSE {} against {}",
+        trilinear[1],
+        nearest[1]
+    );
+    assert!(
+        trilinear[4] <= 6.0 && nearest[4] <= 1.0,
+        "GPU against its reference: {text}"
+    );
 }

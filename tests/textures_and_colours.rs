@@ -40,7 +40,9 @@ fn add_texture(app: &mut App, texture: Texture, filter: Filter) -> BaseColourTex
         sampler: Sampler {
             wrap_u: Wrap::Repeat,
             wrap_v: Wrap::ClampToEdge,
-            filter,
+            mag_filter: filter,
+            min_filter: filter,
+            mipmap_filter: Some(Filter::Linear),
         },
     }
 }
@@ -309,4 +311,55 @@ fn a_texture_without_texture_coordinates_or_missing_from_the_store_is_an_error_n
     assert!(gpu_error.contains("Textures store"), "{gpu_error}");
     let reference_error = glint_reference::render(app.world(), camera).unwrap_err().to_string();
     assert!(reference_error.contains("Textures store"), "{reference_error}");
+}
+
+/// A checkerboard floor running to the horizon (a 256×256 texture of 8×8 squares repeated twice across an 8×8
+/// floor): near the camera the texture is magnified, far away minified by up to hundreds of texels per pixel,
+/// through every mipmap level. The GPU's level of detail (from 2×2-quad differences) and filtering match the
+/// reference's for each mipmap mode, the linear blend between levels up to the GPU's precision.
+#[test]
+fn minified_textures_match_the_reference_for_every_mipmap_mode() {
+    let mut renderer = gpu();
+    let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.6, 4.0));
+    let texture = Texture::checkerboard(256, 8, [240, 240, 240, 255], [30, 60, 160, 255]).unwrap();
+    let handle = app.world_mut().resource_mut::<Textures>().add(texture);
+    let mut floor = primitives::plane(8.0, 1).unwrap();
+    let uvs = floor.texture_coordinates().unwrap().iter().map(|t| *t * 2.0).collect();
+    floor = floor.with_texture_coordinates(uvs).unwrap();
+    app.insert_resource(GlobalAmbient(DVec4::ONE));
+    let opaque_black = DVec4::new(0.0, 0.0, 0.0, 1.0);
+    let material = Material::new(DVec4::ONE, opaque_black, DVec4::ZERO, 1.0, SpecularModel::Phong).unwrap();
+    let entity = spawn_object(
+        &mut app,
+        floor,
+        Transform::from_xyz(0.0, 0.0, -2.0),
+        material,
+        ShadingMode::Phong,
+    );
+    for mipmap_filter in [Some(Filter::Linear), Some(Filter::Nearest), None] {
+        let sampler = Sampler {
+            mipmap_filter,
+            ..Sampler::default()
+        };
+        app.world_mut().entity_mut(entity).insert(BaseColourTexture {
+            texture: handle,
+            sampler,
+        });
+        app.update();
+        let (gpu_image, reference) = render_both(&mut renderer, &app, camera);
+        let stats = compare(
+            &format!("floor, mipmaps {mipmap_filter:?}"),
+            &gpu_image,
+            &reference,
+            &Mask::object_interiors(&reference, 1),
+        );
+        assert!(stats.pixels > 10_000, "{stats}");
+        if mipmap_filter == Some(Filter::Linear) {
+            // The level choice agrees exactly (nearest-mipmap below); the blend between two levels is off by a
+            // few 1/255 where the GPU's λ fraction is approximate (lavapipe: max 3/255, 9% of pixels over 1/255).
+            assert!(stats.percentile(0.99) <= 3.0 && stats.max <= 6.0, "trilinear: {stats}");
+        } else {
+            assert!(stats.share_within(1.0) >= 0.995, "mipmaps {mipmap_filter:?}: {stats}");
+        }
+    }
 }

@@ -1,6 +1,8 @@
 //! `glint report`: speed against error. For a shiny sphere and a torus under 1, 8 and 64 point or directional
 //! lights, every shading mode × tessellation × specular model (Phong, Blinn-Phong, Blinn-Phong matched) is timed on the GPU and compared with the exact
-//! reference; the results go to `speed_vs_error.md` (tables and findings), `.csv` and `.png` (the plot).
+//! reference; the results go to `speed_vs_error.md` (tables and findings), `.csv` and `.png` (the plot). The costs of
+//! unused features and the precision far from the origin go to `scene_costs_and_precision.md`, texture filtering's
+//! speed and error to `texture_filtering.md`.
 
 mod analysis;
 mod features;
@@ -9,6 +11,7 @@ mod measure;
 mod plot;
 mod precision;
 mod scenes;
+mod texturing;
 mod write;
 
 use std::path::PathBuf;
@@ -175,10 +178,15 @@ pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
     let precision = precision::precision_markdown(&mut renderer, plan.size)?;
     let scene_md = options.out_dir.join("scene_costs_and_precision.md");
     write::write_file(&scene_md, format!("{features}\n{precision}").as_bytes())?;
+    progress_note("texture filtering");
+    let (size, samples) = if options.quick { (128, 4) } else { (256, 8) };
+    let filtering = texturing::texturing_markdown(&mut renderer, size, frames, samples)?;
+    let filtering_md = options.out_dir.join("texture_filtering.md");
+    write::write_file(&filtering_md, filtering.as_bytes())?;
     for group in &headline {
         for sentence in analysis::bound_sentences(&measurements, group) {
             println!("{sentence}");
         }
     }
-    Ok(vec![md, csv, png, scene_md])
+    Ok(vec![md, csv, png, scene_md, filtering_md])
 }

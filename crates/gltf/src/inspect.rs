@@ -142,8 +142,13 @@ impl GltfScene {
             let image = t.image.map_or("no image".into(), |i| format!("image {i}"));
             writeln!(
                 o,
-                "  [{i}]: {image}, wrap {:?}/{:?}, filter {:?}",
-                s.wrap_u, s.wrap_v, s.filter
+                "  [{i}]: {image}, wrap {:?}/{:?}, filters {:?}/{:?}, {}",
+                s.wrap_u,
+                s.wrap_v,
+                s.mag_filter,
+                s.min_filter,
+                s.mipmap_filter
+                    .map_or("no mipmaps".to_string(), |f| format!("mipmaps {f:?}"))
             )?;
         }
         writeln!(o, "images: {}", self.images.len())?;

@@ -1,13 +1,14 @@
 //! glTF textures and samplers → an image index and a glint [`Sampler`].
 //!
-//! Samplers: `wrapS`/`wrapT` map to [`Wrap`] one for one (REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE); glint samples
-//! mip level 0 only, with one filter, so `magFilter` decides it (NEAREST → [`Filter::Nearest`], LINEAR or absent
-//! → [`Filter::Linear`]) and `minFilter` is ignored. A texture without a sampler gets glTF's default: repeat on
-//! both axes, linear.
+//! Samplers: `wrapS`/`wrapT` map to [`Wrap`] one for one (REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE); `magFilter`
+//! NEAREST/LINEAR to the magnification filter; `minFilter` to the minification filter and the mipmap filter:
+//! NEAREST and LINEAR read level 0 only, `X_MIPMAP_Y` filters within a level by X and between levels by Y.
+//! glTF leaves absent filters to the implementation: glint uses linear magnification and trilinear
+//! (LINEAR_MIPMAP_LINEAR) minification. A texture without a sampler gets that too, with repeat on both axes.
 
 use glint_scene::{Filter, Sampler, Wrap};
 use gltf::json::Root;
-use gltf::json::texture::{MagFilter, WrappingMode};
+use gltf::json::texture::{MagFilter, MinFilter, WrappingMode};
 use gltf::json::validation::Checked;
 
 use crate::error::{WarningKind, Warnings};
@@ -28,13 +29,25 @@ pub fn sampler(json: &gltf::json::texture::Sampler) -> Sampler {
         Checked::Valid(WrappingMode::MirroredRepeat) => Wrap::MirroredRepeat,
         Checked::Valid(WrappingMode::Repeat) | Checked::Invalid => Wrap::Repeat,
     };
+    let (min_filter, mipmap_filter) = match json.min_filter {
+        Some(Checked::Valid(MinFilter::Nearest)) => (Filter::Nearest, None),
+        Some(Checked::Valid(MinFilter::Linear)) => (Filter::Linear, None),
+        Some(Checked::Valid(MinFilter::NearestMipmapNearest)) => (Filter::Nearest, Some(Filter::Nearest)),
+        Some(Checked::Valid(MinFilter::LinearMipmapNearest)) => (Filter::Linear, Some(Filter::Nearest)),
+        Some(Checked::Valid(MinFilter::NearestMipmapLinear)) => (Filter::Nearest, Some(Filter::Linear)),
+        Some(Checked::Valid(MinFilter::LinearMipmapLinear)) | Some(Checked::Invalid) | None => {
+            (Filter::Linear, Some(Filter::Linear))
+        }
+    };
     Sampler {
         wrap_u: wrap(json.wrap_s),
         wrap_v: wrap(json.wrap_t),
-        filter: match json.mag_filter {
+        mag_filter: match json.mag_filter {
             Some(Checked::Valid(MagFilter::Nearest)) => Filter::Nearest,
             _ => Filter::Linear,
         },
+        min_filter,
+        mipmap_filter,
     }
 }
 
@@ -108,16 +121,8 @@ mod tests {
     }
 
     #[test]
-    fn samplers_map_wrap_modes_and_the_magnification_filter() {
+    fn samplers_map_wrap_modes_and_filters() {
         assert_eq!(sampler(&parse("{}")), Sampler::default());
-        assert_eq!(
-            Sampler::default(),
-            Sampler {
-                wrap_u: Wrap::Repeat,
-                wrap_v: Wrap::Repeat,
-                filter: Filter::Linear
-            }
-        );
         let s = sampler(&parse(
             r#"{"magFilter":9728,"minFilter":9987,"wrapS":33071,"wrapT":33648}"#,
         ));
@@ -126,11 +131,21 @@ mod tests {
             Sampler {
                 wrap_u: Wrap::ClampToEdge,
                 wrap_v: Wrap::MirroredRepeat,
-                filter: Filter::Nearest
+                mag_filter: Filter::Nearest,
+                min_filter: Filter::Linear,
+                mipmap_filter: Some(Filter::Linear),
             }
         );
-        // minFilter alone does not choose the filter.
-        assert_eq!(sampler(&parse(r#"{"minFilter":9728}"#)).filter, Filter::Linear);
+        let level_zero = sampler(&parse(r#"{"minFilter":9728}"#));
+        assert_eq!(
+            (level_zero.mag_filter, level_zero.min_filter, level_zero.mipmap_filter),
+            (Filter::Linear, Filter::Nearest, None)
+        );
+        let nearest_levels = sampler(&parse(r#"{"minFilter":9986}"#));
+        assert_eq!(
+            (nearest_levels.min_filter, nearest_levels.mipmap_filter),
+            (Filter::Nearest, Some(Filter::Linear))
+        );
         assert_eq!(
             sampler(&parse(r#"{"magFilter":9729,"wrapS":10497}"#)),
             Sampler::default()

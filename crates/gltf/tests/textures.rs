@@ -104,11 +104,7 @@ fn the_textured_quad_decodes_its_checkerboard_and_spawns_it_with_its_sampler() {
     assert_eq!(&texels.rgba8()[..8], &[255, 0, 0, 255, 255, 255, 255, 255]);
     assert_eq!(
         sampler,
-        Sampler {
-            wrap_u: Wrap::ClampToEdge,
-            wrap_v: Wrap::ClampToEdge,
-            filter: Filter::Nearest
-        }
+        Sampler::single_level(Wrap::ClampToEdge, Wrap::ClampToEdge, Filter::Nearest)
     );
     assert_eq!(scene.counts().images_decoded, 1);
     assert_eq!(scene.materials()[0].base_colour_texture, Some(0));
@@ -144,7 +140,7 @@ fn the_textured_quad_decodes_its_checkerboard_and_spawns_it_with_its_sampler() {
         "4×4 texels",
         "base-colour texture 0",
         "TEXCOORD_0, COLOR_0",
-        "wrap ClampToEdge/ClampToEdge, filter Nearest",
+        "wrap ClampToEdge/ClampToEdge, filters Nearest/Nearest, no mipmaps",
     ] {
         assert!(text.contains(line), "{line}: {text}");
     }
@@ -182,7 +178,8 @@ fn an_image_shared_by_two_textures_is_decoded_and_stored_once() {
         Sampler {
             wrap_u: Wrap::MirroredRepeat,
             wrap_v: Wrap::Repeat,
-            filter: Filter::Nearest
+            mag_filter: Filter::Nearest,
+            ..Sampler::default()
         }
     );
 }

@@ -95,9 +95,63 @@ pub(crate) fn fill_triangle(
     id: TriangleId,
     mut shade: impl FnMut([f64; 3]) -> DVec4,
 ) -> usize {
-    fill_triangle_faces(image, vertices, front, Sides::Front, false, id, |weights, _| {
-        Some(shade(weights))
+    fill_triangle_faces(image, vertices, front, Sides::Front, false, id, |fragment| {
+        Some(shade(fragment.weights))
     })
+}
+
+/// What perspective-correct weights need of a screen triangle, to evaluate them anywhere (inside or not).
+struct WeightSetup {
+    /// The edges of the triangle oriented clockwise on screen; edge k is opposite oriented vertex k.
+    edges: [(DVec2, DVec2); 3],
+    /// Twice the triangle's area.
+    area: f64,
+    /// 1/w of the oriented vertices.
+    inv_w: [f64; 3],
+    /// Oriented vertex k is vertex `order[k]` of the caller's triangle.
+    order: [usize; 3],
+}
+
+impl WeightSetup {
+    /// The perspective-correct barycentric weights at screen point `p`, in the caller's vertex order.
+    fn weights_at(&self, p: DVec2) -> [f64; 3] {
+        let l = self.edges.map(|(from, to)| edge(from, to, p) / self.area);
+        let q = [0, 1, 2].map(|k| l[k] * self.inv_w[k]);
+        let sum = q[0] + q[1] + q[2];
+        let mut weights = [0.0; 3];
+        for k in 0..3 {
+            weights[self.order[k]] = q[k] / sum;
+        }
+        weights
+    }
+}
+
+/// One fragment handed to a shading function: its weights, the side it shows, and (on demand) how its weights
+/// change across its 2×2 pixel quad, as a GPU's implicit derivatives see them.
+pub(crate) struct Fragment<'a> {
+    /// Perspective-correct barycentric weights of the pixel centre, in the triangle's vertex order, summing to 1.
+    pub weights: [f64; 3],
+    /// The triangle is front-facing (WGSL's `front_facing`).
+    pub front_facing: bool,
+    x: u32,
+    y: u32,
+    setup: &'a WeightSetup,
+}
+
+impl Fragment<'_> {
+    /// The change of the weights one pixel right and one pixel down within the fragment's 2×2 quad, both taken
+    /// from the quad's top-left pixel (coarse derivatives: one level of detail per quad, as GPUs compute it),
+    /// whether or not those pixels are covered.
+    pub fn quad_differences(&self) -> ([f64; 3], [f64; 3]) {
+        let (x0, y0) = (f64::from(self.x & !1) + 0.5, f64::from(self.y & !1) + 0.5);
+        let origin = self.setup.weights_at(DVec2::new(x0, y0));
+        let right = self.setup.weights_at(DVec2::new(x0 + 1.0, y0));
+        let down = self.setup.weights_at(DVec2::new(x0, y0 + 1.0));
+        (
+            [0, 1, 2].map(|k| right[k] - origin[k]),
+            [0, 1, 2].map(|k| down[k] - origin[k]),
+        )
+    }
 }
 
 /// Which faces a draw keeps.
@@ -111,8 +165,8 @@ pub(crate) enum Sides {
     Both,
 }
 
-/// [`fill_triangle`] keeping the faces `sides` says; `shade` is told whether the triangle is front-facing (as
-/// WGSL's `front_facing`) and may return `None` to discard the fragment (an alpha mask). With `blend`, the fragment is composited over the stored colour (colour = src·α +
+/// [`fill_triangle`] keeping the faces `sides` says; `shade` gets the [`Fragment`] (weights, side, quad
+/// differences) and may return `None` to discard it (an alpha mask). With `blend`, the fragment is composited over the stored colour (colour = src·α +
 /// dst·(1 − α), alpha = α + dst·(1 − α)) and the depth is tested but not written, as in the translucent passes.
 pub(crate) fn fill_triangle_faces(
     image: &mut ReferenceImage,
@@ -121,7 +175,7 @@ pub(crate) fn fill_triangle_faces(
     sides: Sides,
     blend: bool,
     id: TriangleId,
-    mut shade: impl FnMut([f64; 3], bool) -> Option<DVec4>,
+    mut shade: impl FnMut(&Fragment) -> Option<DVec4>,
 ) -> usize {
     let [p0, p1, p2] = vertices.map(|v| v.position);
     let signed_area = edge(p0, p1, p2);
@@ -150,6 +204,12 @@ pub(crate) fn fill_triangle_faces(
     let edges = [(b, c), (c, a), (a, b)];
     let top_left = edges.map(|(from, to)| is_top_left(from, to));
     let oriented = order.map(|i| vertices[i]);
+    let setup = WeightSetup {
+        edges,
+        area,
+        inv_w: oriented.map(|v| v.inv_w),
+        order,
+    };
 
     let xs = pixel_span(a.x.min(b.x).min(c.x), a.x.max(b.x).max(c.x), image.width);
     let ys = pixel_span(a.y.min(b.y).min(c.y), a.y.max(b.y).max(c.y), image.height);
@@ -169,13 +229,15 @@ pub(crate) fn fill_triangle_faces(
             if depth.is_nan() || depth >= image.depth[i] {
                 continue;
             }
-            let q = [0, 1, 2].map(|k| l[k] * oriented[k].inv_w);
-            let sum = q[0] + q[1] + q[2];
-            let mut weights = [0.0; 3];
-            for k in 0..3 {
-                weights[order[k]] = q[k] / sum;
-            }
-            let Some(src) = shade(weights, front_facing) else {
+            let weights = setup.weights_at(p);
+            let fragment = Fragment {
+                weights,
+                front_facing,
+                x,
+                y,
+                setup: &setup,
+            };
+            let Some(src) = shade(&fragment) else {
                 continue;
             };
             let src = clamp_colour(src);

@@ -212,8 +212,8 @@ fn draw_object(
         };
         for fan in polygon.fan() {
             let screen = fan.map(|v| ScreenVertex::from_clip(v.clip, width, height));
-            fill_triangle_faces(image, &screen, front, sides, blend, id, |weights, front_facing| {
-                shading.fragment_colour(&fan, weights, front_facing, &mut flat)
+            fill_triangle_faces(image, &screen, front, sides, blend, id, |fragment| {
+                shading.fragment_colour(&fan, fragment, &mut flat)
             });
         }
     }

@@ -19,6 +19,7 @@ use glint_scene::{
 };
 
 use crate::clip::ClipVertex;
+use crate::raster::Fragment;
 
 #[cfg(test)]
 mod tests;
@@ -122,23 +123,31 @@ impl ObjectShading<'_> {
         self.vertex_lit(centroid, self.sided(face_normal, front_facing), tint)
     }
 
-    /// The texture's sample at `uv`, or 1 without a texture.
-    fn texel(&self, uv: DVec2) -> DVec4 {
-        self.texture
-            .map_or(DVec4::ONE, |(texture, sampler)| sampler.sample(texture, uv))
+    /// The texture's sample at the fragment's interpolated texture coordinates, its level of detail from their
+    /// differences across the fragment's quad; 1 without a texture.
+    fn texel(&self, vertices: &[ClipVertex; 3], fragment: &Fragment) -> DVec4 {
+        let Some((texture, sampler)) = self.texture else {
+            return DVec4::ONE;
+        };
+        let uvs = vertices.map(|v| v.uv);
+        let uv = interpolate(uvs, fragment.weights);
+        let (dx, dy) = fragment.quad_differences();
+        let size = DVec2::new(f64::from(texture.width()), f64::from(texture.height()));
+        let lambda = Sampler::level_of_detail(size, interpolate(uvs, dx), interpolate(uvs, dy));
+        sampler.sample(texture, uv, lambda)
     }
 
-    /// A fragment's colour from the three (clipped) vertices of its screen triangle, its perspective-correct
-    /// weights and the side it shows; `flat` gives the triangle's colour parts for a side. `None`: discarded by
-    /// the material's alpha mask.
+    /// A fragment's colour from the three (clipped) vertices of its screen triangle and the fragment (weights,
+    /// side, quad differences); `flat` gives the triangle's colour parts for a side. `None`: discarded by the
+    /// material's alpha mask.
     pub fn fragment_colour(
         &self,
         vertices: &[ClipVertex; 3],
-        weights: [f64; 3],
-        front_facing: bool,
+        fragment: &Fragment,
         flat: &mut impl FnMut(bool) -> VertexLit,
     ) -> Option<DVec4> {
-        let tex = self.texel(interpolate(vertices.map(|v| v.uv), weights));
+        let (weights, front_facing) = (fragment.weights, fragment.front_facing);
+        let tex = self.texel(vertices, fragment);
         let textured = |lit: VertexLit| {
             clamp_colour((tex.truncate() * lit.colour.truncate() + lit.secondary).extend(tex.w * lit.colour.w))
         };

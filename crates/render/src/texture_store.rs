@@ -1,6 +1,8 @@
-//! Textures on the GPU: each `Texture` uploaded once as `Rgba8UnormSrgb` (decoded to linear when sampled, before
-//! filtering, as `glint_scene::texture` specifies), one `wgpu::Sampler` per `Sampler`, and one bind group (group 2)
-//! per texture and sampler pair; untextured draws bind a 1×1 white placeholder.
+//! Textures on the GPU: each `Texture` uploaded once with its mipmap levels as `Rgba8UnormSrgb` (decoded to linear
+//! when sampled, before filtering, as `glint_scene::texture` specifies), one `wgpu::Sampler` per `Sampler`, and one
+//! bind group (group 2) per texture and sampler pair — through a view of level 0 alone for a sampler without
+//! mipmaps, so that its minification filter still applies where λ > 0; untextured draws bind a 1×1 white
+//! placeholder.
 
 use std::collections::HashMap;
 
@@ -9,7 +11,7 @@ use glint_scene::{BaseColourTexture, Filter, Sampler, Texture, TextureHandle, Wr
 
 /// Every texture uploaded so far, from one world (a `TextureHandle` indexes that world's `Textures`).
 pub struct TextureStore {
-    views: HashMap<TextureHandle, wgpu::TextureView>,
+    views: HashMap<TextureHandle, Views>,
     samplers: HashMap<Sampler, wgpu::Sampler>,
     groups: HashMap<BaseColourTexture, wgpu::BindGroup>,
     placeholder: wgpu::BindGroup,
@@ -24,48 +26,79 @@ fn address_mode(wrap: Wrap) -> wgpu::AddressMode {
     }
 }
 
-fn create_sampler(device: &wgpu::Device, sampler: Sampler) -> wgpu::Sampler {
-    let filter = match sampler.filter {
+fn filter_mode(filter: Filter) -> wgpu::FilterMode {
+    match filter {
         Filter::Nearest => wgpu::FilterMode::Nearest,
         Filter::Linear => wgpu::FilterMode::Linear,
+    }
+}
+
+fn create_sampler(device: &wgpu::Device, sampler: Sampler) -> wgpu::Sampler {
+    let mipmap_filter = match sampler.mipmap_filter {
+        Some(Filter::Linear) => wgpu::MipmapFilterMode::Linear,
+        Some(Filter::Nearest) | None => wgpu::MipmapFilterMode::Nearest,
     };
     device.create_sampler(&wgpu::SamplerDescriptor {
         label: Some("glint base colour"),
         address_mode_u: address_mode(sampler.wrap_u),
         address_mode_v: address_mode(sampler.wrap_v),
-        mag_filter: filter,
-        min_filter: filter,
+        mag_filter: filter_mode(sampler.mag_filter),
+        min_filter: filter_mode(sampler.min_filter),
+        mipmap_filter,
         ..Default::default()
     })
 }
 
-fn upload(device: &wgpu::Device, queue: &wgpu::Queue, texture: &Texture) -> wgpu::TextureView {
-    let size = wgpu::Extent3d {
-        width: texture.width(),
-        height: texture.height(),
-        depth_or_array_layers: 1,
-    };
+/// An uploaded texture: a view of every level, and one of level 0 alone.
+struct Views {
+    all: wgpu::TextureView,
+    base: wgpu::TextureView,
+}
+
+fn upload(device: &wgpu::Device, queue: &wgpu::Queue, texture: &Texture) -> Views {
+    let levels = texture.levels();
     let gpu = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("glint base colour"),
-        size,
-        mip_level_count: 1,
+        size: wgpu::Extent3d {
+            width: texture.width(),
+            height: texture.height(),
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: levels.len() as u32,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format: wgpu::TextureFormat::Rgba8UnormSrgb,
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
         view_formats: &[],
     });
-    queue.write_texture(
-        gpu.as_image_copy(),
-        texture.rgba8(),
-        wgpu::TexelCopyBufferLayout {
-            offset: 0,
-            bytes_per_row: Some(4 * texture.width()),
-            rows_per_image: Some(texture.height()),
-        },
-        size,
-    );
-    gpu.create_view(&Default::default())
+    for (k, level) in levels.iter().enumerate() {
+        queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &gpu,
+                mip_level: k as u32,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            level.rgba8(),
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(4 * level.width()),
+                rows_per_image: Some(level.height()),
+            },
+            wgpu::Extent3d {
+                width: level.width(),
+                height: level.height(),
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+    Views {
+        all: gpu.create_view(&Default::default()),
+        base: gpu.create_view(&wgpu::TextureViewDescriptor {
+            mip_level_count: Some(1),
+            ..Default::default()
+        }),
+    }
 }
 
 fn bind_group(
@@ -94,10 +127,10 @@ impl TextureStore {
     /// An empty store with the white placeholder uploaded.
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, layout: &wgpu::BindGroupLayout) -> Self {
         let white = Texture::new(1, 1, vec![255; 4]).expect("a 1×1 texture is valid");
-        let view = upload(device, queue, &white);
+        let views = upload(device, queue, &white);
         let sampler = create_sampler(device, Sampler::default());
         Self {
-            placeholder: bind_group(device, layout, &view, &sampler),
+            placeholder: bind_group(device, layout, &views.all, &sampler),
             views: HashMap::new(),
             samplers: HashMap::new(),
             groups: HashMap::new(),
@@ -126,10 +159,15 @@ impl TextureStore {
         if self.groups.contains_key(&binding) {
             return;
         }
-        let view = self
+        let views = self
             .views
             .entry(binding.texture)
             .or_insert_with(|| upload(device, queue, texture));
+        let view = if binding.sampler.mipmap_filter.is_some() {
+            &views.all
+        } else {
+            &views.base
+        };
         let sampler = self
             .samplers
             .entry(binding.sampler)

@@ -1,20 +1,29 @@
-//! Base-colour textures: sRGB images that tint a material's ambient and diffuse terms, and the exact (f64)
-//! sampling rule both renderers follow.
+//! Base-colour textures: sRGB images with their mipmaps that tint a material's ambient and diffuse terms, and the
+//! exact (f64) sampling rule both renderers follow — Vulkan's, for an isotropic sampler without LOD bias.
 //!
 //! A sample at texture coordinates (u, v) — glTF's convention, (0, 0) the top-left corner of the image, v down —
 //! reads texel rows top first, decodes each texel's RGB from sRGB to linear (alpha is linear), then filters, as
 //! a GPU's `Rgba8UnormSrgb` texture does:
 //!
 //! ```text
-//! Nearest: texel (⌊u·W⌋, ⌊v·H⌋), each index wrapped
-//! Linear:  x = u·W − ½, y = v·H − ½; the four texels around (x, y), each index wrapped, weighted bilinearly
-//!          by the fractions of x and y
+//! level of detail  λ = log2 max(|∂(u·W, v·H)/∂x|, |∂(u·W, v·H)/∂y|), W×H the size of level 0, x and y pixels
+//! λ ≤ 0            magnified: the magnification filter on level 0
+//! λ > 0            minified: the minification filter on level 0 (no mipmaps), on level ⌈λ + ½⌉ − 1 (nearest
+//!                  mipmap), or on levels ⌊λ⌋ and ⌊λ⌋ + 1 blended by λ − ⌊λ⌋ (linear mipmap); λ clamped to the
+//!                  last level
+//! Nearest          texel (⌊u·w⌋, ⌊v·h⌋) of a w×h level, each index wrapped
+//! Linear           x = u·w − ½, y = v·h − ½; the four texels around (x, y), each index wrapped, weighted
+//!                  bilinearly by the fractions of x and y
 //! Repeat: i mod n; MirroredRepeat: i mod 2n, reflected into [0, n); ClampToEdge: i clamped to [0, n − 1]
 //! ```
 //!
-//! Level 0 only: glint builds no mipmaps, so a texture minified on screen aliases (the renderers agree on it).
+//! Each mipmap level halves the one above (sides rounded down, at least 1): a texel is the mean, in linear light,
+//! of the 2×2 texels above it (edge texels repeated where a side is odd or 1), re-encoded to sRGB. GPUs take the
+//! derivatives in 2×2 pixel quads; the reference renderer does the same.
 
 use bevy_ecs::{component::Component, resource::Resource};
+use std::sync::OnceLock;
+
 use glam::{DVec2, DVec4};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -48,12 +57,73 @@ pub enum TextureError {
     },
 }
 
-/// An RGBA8 image, RGB sRGB-encoded and alpha linear, rows top first.
+/// One level of a texture: RGBA8, RGB sRGB-encoded and alpha linear, rows top first.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Texture {
+pub struct Level {
     width: u32,
     height: u32,
     rgba: Vec<u8>,
+}
+
+impl Level {
+    /// Width, texels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height, texels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// The texels: RGBA8, RGB sRGB-encoded, rows top first.
+    pub fn rgba8(&self) -> &[u8] {
+        &self.rgba
+    }
+
+    /// Texel (x, y) (column, row from the top; both in range), linear RGBA.
+    pub fn texel(&self, x: u32, y: u32) -> DVec4 {
+        let i = (y as usize * self.width as usize + x as usize) * 4;
+        let t = &self.rgba[i..i + 4];
+        let lut = srgb_table();
+        DVec4::new(
+            lut[t[0] as usize],
+            lut[t[1] as usize],
+            lut[t[2] as usize],
+            f64::from(t[3]) / 255.0,
+        )
+    }
+
+    /// The next mipmap level: half the size (rounded down, at least 1), each texel the linear mean of the 2×2
+    /// texels above it (edge texels repeated where a side is odd or 1), re-encoded.
+    fn half(&self) -> Self {
+        let (w, h) = ((self.width / 2).max(1), (self.height / 2).max(1));
+        let mut rgba = Vec::with_capacity(w as usize * h as usize * 4);
+        for y in 0..h {
+            for x in 0..w {
+                let (x0, y0) = (2 * x, 2 * y);
+                let (x1, y1) = ((x0 + 1).min(self.width - 1), (y0 + 1).min(self.height - 1));
+                let mean = (self.texel(x0, y0) + self.texel(x1, y0) + self.texel(x0, y1) + self.texel(x1, y1)) / 4.0;
+                rgba.extend([
+                    linear_to_srgb8(mean.x),
+                    linear_to_srgb8(mean.y),
+                    linear_to_srgb8(mean.z),
+                    (mean.w * 255.0).round() as u8,
+                ]);
+            }
+        }
+        Self {
+            width: w,
+            height: h,
+            rgba,
+        }
+    }
+}
+
+/// An sRGB image and its mipmap chain down to 1×1.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Texture {
+    levels: Vec<Level>,
 }
 
 /// sRGB-encoded value (0–255) → linear, by the exact piecewise formula.
@@ -64,6 +134,23 @@ fn srgb_to_linear(value: u8) -> f64 {
     } else {
         ((c + 0.055) / 1.055).powf(2.4)
     }
+}
+
+/// [`srgb_to_linear`] of every byte.
+fn srgb_table() -> &'static [f64; 256] {
+    static TABLE: OnceLock<[f64; 256]> = OnceLock::new();
+    TABLE.get_or_init(|| std::array::from_fn(|i| srgb_to_linear(i as u8)))
+}
+
+/// Linear [0, 1] → the nearest sRGB-encoded byte.
+fn linear_to_srgb8(value: f64) -> u8 {
+    let c = value.clamp(0.0, 1.0);
+    let encoded = if c <= 0.0031308 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    };
+    (encoded * 255.0).round() as u8
 }
 
 impl Texture {
@@ -82,7 +169,12 @@ impl Texture {
                 expected,
             });
         }
-        Ok(Self { width, height, rgba })
+        let mut levels = vec![Level { width, height, rgba }];
+        while let Some(last) = levels.last().filter(|l| l.width > 1 || l.height > 1) {
+            let next = last.half();
+            levels.push(next);
+        }
+        Ok(Self { levels })
     }
 
     /// A `size`×`size` checkerboard of `squares`×`squares` squares, `a` in the top-left one (sRGB RGBA8 colours).
@@ -99,31 +191,29 @@ impl Texture {
         Self::new(size, size, rgba)
     }
 
-    /// Width, texels.
+    /// Width of level 0, texels.
     pub fn width(&self) -> u32 {
-        self.width
+        self.levels[0].width
     }
 
-    /// Height, texels.
+    /// Height of level 0, texels.
     pub fn height(&self) -> u32 {
-        self.height
+        self.levels[0].height
     }
 
-    /// The texels as stored: RGBA8, RGB sRGB-encoded, rows top first.
+    /// Level 0's texels as given: RGBA8, RGB sRGB-encoded, rows top first.
     pub fn rgba8(&self) -> &[u8] {
-        &self.rgba
+        &self.levels[0].rgba
     }
 
-    /// Texel (x, y) (column, row from the top; both in range), linear RGBA.
+    /// Every level, level 0 first, down to 1×1.
+    pub fn levels(&self) -> &[Level] {
+        &self.levels
+    }
+
+    /// Texel (x, y) of level 0 (column, row from the top; both in range), linear RGBA.
     pub fn texel(&self, x: u32, y: u32) -> DVec4 {
-        let i = (y as usize * self.width as usize + x as usize) * 4;
-        let t = &self.rgba[i..i + 4];
-        DVec4::new(
-            srgb_to_linear(t[0]),
-            srgb_to_linear(t[1]),
-            srgb_to_linear(t[2]),
-            f64::from(t[3]) / 255.0,
-        )
+        self.levels[0].texel(x, y)
     }
 }
 
@@ -165,33 +255,95 @@ pub enum Filter {
     Linear,
 }
 
-/// How a texture is read: wrapping per axis and one filter (glint samples level 0 only, so magnification and
-/// minification filter alike).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default, Serialize, Deserialize)]
+/// How a texture is read: wrapping per axis, the filters within a level when magnified and when minified, and
+/// how mipmap levels are chosen when minified (Vulkan's and glTF's sampler model; isotropic, no LOD bias).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub struct Sampler {
     /// Wrapping along u.
     pub wrap_u: Wrap,
     /// Wrapping along v.
     pub wrap_v: Wrap,
-    /// The filter.
-    pub filter: Filter,
+    /// The filter where the texture is magnified (λ ≤ 0).
+    pub mag_filter: Filter,
+    /// The filter within a level where it is minified (λ > 0).
+    pub min_filter: Filter,
+    /// Between mipmap levels where minified: `None` reads level 0 only, `Nearest` the nearest level, `Linear`
+    /// blends the two nearest (trilinear with linear filters).
+    pub mipmap_filter: Option<Filter>,
+}
+
+impl Default for Sampler {
+    /// Repeat on both axes, linear filters, linear between mipmaps (trilinear).
+    fn default() -> Self {
+        Self {
+            wrap_u: Wrap::Repeat,
+            wrap_v: Wrap::Repeat,
+            mag_filter: Filter::Linear,
+            min_filter: Filter::Linear,
+            mipmap_filter: Some(Filter::Linear),
+        }
+    }
 }
 
 impl Sampler {
-    /// The linear RGBA sample of `texture` at `uv`, by the rule in the module documentation. A non-finite
-    /// coordinate reads texel (0, 0).
-    pub fn sample(&self, texture: &Texture, uv: DVec2) -> DVec4 {
+    /// A sampler that reads level 0 only with one `filter`, magnified or minified.
+    pub fn single_level(wrap_u: Wrap, wrap_v: Wrap, filter: Filter) -> Self {
+        Self {
+            wrap_u,
+            wrap_v,
+            mag_filter: filter,
+            min_filter: filter,
+            mipmap_filter: None,
+        }
+    }
+
+    /// The level of detail λ of a texture of level-0 size `size` where the texture coordinates change by `dx`
+    /// per pixel to the right and `dy` per pixel down: log2 of the larger of |dx·size| and |dy·size|
+    /// (−∞ where both are zero).
+    pub fn level_of_detail(size: DVec2, dx: DVec2, dy: DVec2) -> f64 {
+        let rho = (dx * size).length().max((dy * size).length());
+        rho.log2()
+    }
+
+    /// The linear RGBA sample of `texture` at `uv` with level of detail `lambda`
+    /// ([`Self::level_of_detail`]), by the rule in the module documentation. A non-finite coordinate reads
+    /// (0, 0); a NaN λ is taken as magnification.
+    pub fn sample(&self, texture: &Texture, uv: DVec2, lambda: f64) -> DVec4 {
         let uv = if uv.is_finite() { uv } else { DVec2::ZERO };
-        let (w, h) = (texture.width, texture.height);
+        if lambda.is_nan() || lambda <= 0.0 {
+            return self.filter_level(&texture.levels[0], self.mag_filter, uv);
+        }
+        let last = (texture.levels.len() - 1) as f64;
+        let lambda = lambda.min(last);
+        match self.mipmap_filter {
+            None => self.filter_level(&texture.levels[0], self.min_filter, uv),
+            Some(Filter::Nearest) => {
+                let d = ((lambda + 0.5).ceil() - 1.0).clamp(0.0, last) as usize;
+                self.filter_level(&texture.levels[d], self.min_filter, uv)
+            }
+            Some(Filter::Linear) => {
+                let d = lambda.floor();
+                let (upper, lower) = (d as usize, (d + 1.0).min(last) as usize);
+                let delta = lambda - d;
+                let a = self.filter_level(&texture.levels[upper], self.min_filter, uv);
+                let b = self.filter_level(&texture.levels[lower], self.min_filter, uv);
+                a * (1.0 - delta) + b * delta
+            }
+        }
+    }
+
+    /// One level read with one filter.
+    fn filter_level(&self, level: &Level, filter: Filter, uv: DVec2) -> DVec4 {
+        let (w, h) = (level.width, level.height);
         let scaled = uv * DVec2::new(f64::from(w), f64::from(h));
         // Beyond ±10¹⁵ texels (far past what an f32 coordinate resolves) indices are clamped, so that the
         // conversion to an integer is always defined.
         let to_index = |x: f64| x.floor().clamp(-1.0e15, 1.0e15) as i64;
-        match self.filter {
+        match filter {
             Filter::Nearest => {
                 let x = self.wrap_u.index(to_index(scaled.x), w);
                 let y = self.wrap_v.index(to_index(scaled.y), h);
-                texture.texel(x, y)
+                level.texel(x, y)
             }
             Filter::Linear => {
                 let p = scaled - DVec2::splat(0.5);
@@ -199,7 +351,7 @@ impl Sampler {
                 let f = p - p.floor();
                 let xs = [self.wrap_u.index(x0, w), self.wrap_u.index(x0 + 1, w)];
                 let ys = [self.wrap_v.index(y0, h), self.wrap_v.index(y0 + 1, h)];
-                let row = |y: u32| texture.texel(xs[0], y) * (1.0 - f.x) + texture.texel(xs[1], y) * f.x;
+                let row = |y: u32| level.texel(xs[0], y) * (1.0 - f.x) + level.texel(xs[1], y) * f.x;
                 row(ys[0]) * (1.0 - f.y) + row(ys[1]) * f.y
             }
         }
@@ -297,30 +449,81 @@ mod tests {
     #[test]
     fn linear_filtering_blends_between_texel_centres_and_nearest_picks_one() {
         let t = two_by_one();
-        let clamp = Sampler {
-            wrap_u: Wrap::ClampToEdge,
-            wrap_v: Wrap::ClampToEdge,
-            filter: Filter::Linear,
-        };
+        let clamp = Sampler::single_level(Wrap::ClampToEdge, Wrap::ClampToEdge, Filter::Linear);
+        let magnified = -1.0;
         // Texel centres at u = 0.25 and 0.75; halfway between them, half of each.
-        assert_eq!(clamp.sample(&t, DVec2::new(0.25, 0.5)), DVec4::ZERO);
-        assert_eq!(clamp.sample(&t, DVec2::new(0.5, 0.5)), DVec4::splat(0.5));
-        assert_eq!(clamp.sample(&t, DVec2::new(0.75, 0.5)), DVec4::ONE);
-        assert_eq!(
-            clamp.sample(&t, DVec2::new(1.5, 0.5)),
-            DVec4::ONE,
-            "clamped past the edge"
-        );
+        assert_eq!(clamp.sample(&t, DVec2::new(0.25, 0.5), magnified), DVec4::ZERO);
+        assert_eq!(clamp.sample(&t, DVec2::new(0.5, 0.5), magnified), DVec4::splat(0.5));
+        assert_eq!(clamp.sample(&t, DVec2::new(0.75, 0.5), magnified), DVec4::ONE);
+        let past = clamp.sample(&t, DVec2::new(1.5, 0.5), magnified);
+        assert_eq!(past, DVec4::ONE, "clamped past the edge");
         // Repeat: at u = 0 the left texel's neighbour is the right one, wrapped round.
         let repeat = Sampler::default();
-        assert_eq!(repeat.sample(&t, DVec2::new(0.0, 0.5)), DVec4::splat(0.5));
-        let nearest = Sampler {
-            filter: Filter::Nearest,
-            ..repeat
+        assert_eq!(repeat.sample(&t, DVec2::new(0.0, 0.5), magnified), DVec4::splat(0.5));
+        let nearest = Sampler::single_level(Wrap::Repeat, Wrap::Repeat, Filter::Nearest);
+        assert_eq!(nearest.sample(&t, DVec2::new(0.49, 0.5), magnified), DVec4::ZERO);
+        assert_eq!(nearest.sample(&t, DVec2::new(0.51, 0.5), magnified), DVec4::ONE);
+        assert_eq!(nearest.sample(&t, DVec2::new(f64::NAN, 0.5), magnified), DVec4::ZERO);
+    }
+
+    #[test]
+    fn mipmaps_halve_down_to_one_texel_averaging_in_linear_light() {
+        let t = Texture::checkerboard(8, 8, [255, 255, 255, 255], [0, 0, 0, 255]).unwrap();
+        let sizes: Vec<(u32, u32)> = t.levels().iter().map(|l| (l.width(), l.height())).collect();
+        assert_eq!(sizes, [(8, 8), (4, 4), (2, 2), (1, 1)]);
+        // Half white, half black in linear light is linear 0.5: sRGB 188, not 128.
+        assert_eq!(t.levels()[1].rgba8()[..4], [188, 188, 188, 255]);
+        assert_eq!(t.levels()[3].rgba8(), [188, 188, 188, 255]);
+        let odd = Texture::new(3, 1, vec![255; 12]).unwrap();
+        let sizes: Vec<(u32, u32)> = odd.levels().iter().map(|l| (l.width(), l.height())).collect();
+        assert_eq!(sizes, [(3, 1), (1, 1)]);
+    }
+
+    #[test]
+    fn the_level_of_detail_picks_filters_and_levels() {
+        let t = Texture::checkerboard(8, 8, [255, 255, 255, 255], [0, 0, 0, 255]).unwrap();
+        let size = DVec2::splat(8.0);
+        // One texel per pixel: λ = 0, magnified; four texels per pixel: λ = 2.
+        assert_eq!(Sampler::level_of_detail(size, DVec2::new(0.125, 0.0), DVec2::ZERO), 0.0);
+        assert_eq!(
+            Sampler::level_of_detail(size, DVec2::new(0.0, 0.5), DVec2::new(0.1, 0.0)),
+            2.0
+        );
+        let grey = srgb_to_linear(188);
+        let trilinear = Sampler::default();
+        let uv = DVec2::new(0.0625, 0.0625);
+        assert_eq!(
+            trilinear.sample(&t, uv, 0.0),
+            DVec4::ONE,
+            "magnified: level 0's white texel centre"
+        );
+        assert!((trilinear.sample(&t, uv, 1.0).x - grey).abs() < 1e-12);
+        assert!(
+            (trilinear.sample(&t, uv, 0.5).x - (1.0 + grey) / 2.0).abs() < 1e-12,
+            "halfway to level 1"
+        );
+        assert!(
+            (trilinear.sample(&t, uv, 9.0).x - grey).abs() < 1e-12,
+            "clamped to the last level"
+        );
+        let nearest_level = Sampler {
+            mipmap_filter: Some(Filter::Nearest),
+            ..trilinear
         };
-        assert_eq!(nearest.sample(&t, DVec2::new(0.49, 0.5)), DVec4::ZERO);
-        assert_eq!(nearest.sample(&t, DVec2::new(0.51, 0.5)), DVec4::ONE);
-        assert_eq!(nearest.sample(&t, DVec2::new(f64::NAN, 0.5)), DVec4::ZERO);
+        assert_eq!(
+            nearest_level.sample(&t, uv, 0.5),
+            DVec4::ONE,
+            "λ = ½ rounds down to level 0"
+        );
+        let level_zero = Sampler {
+            mipmap_filter: None,
+            ..trilinear
+        };
+        assert_eq!(
+            level_zero.sample(&t, uv, 3.0),
+            DVec4::ONE,
+            "no mipmaps: level 0 even far away"
+        );
     }
 
     #[test]

@@ -271,9 +271,19 @@ pub struct TextureDesc {
     /// Wrapping along v.
     #[serde(default)]
     pub wrap_v: Wrap,
-    /// The filter.
+    /// The filter where the texture is magnified.
     #[serde(default)]
-    pub filter: Filter,
+    pub mag_filter: Filter,
+    /// The filter within a mipmap level where it is minified.
+    #[serde(default)]
+    pub min_filter: Filter,
+    /// Between mipmap levels (`None`: level 0 only).
+    #[serde(default = "linear_mipmaps")]
+    pub mipmap_filter: Option<Filter>,
+}
+
+fn linear_mipmaps() -> Option<Filter> {
+    Some(Filter::Linear)
 }
 
 impl TextureDesc {
@@ -282,7 +292,9 @@ impl TextureDesc {
         Sampler {
             wrap_u: self.wrap_u,
             wrap_v: self.wrap_v,
-            filter: self.filter,
+            mag_filter: self.mag_filter,
+            min_filter: self.min_filter,
+            mipmap_filter: self.mipmap_filter,
         }
     }
 }

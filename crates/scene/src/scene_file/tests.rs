@@ -121,8 +121,8 @@ fn textures_alpha_modes_and_light_ranges_are_read() {
         (camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0)),
         (mesh: Plane(size: 1.0, subdivisions: 1),
          material: (ambient: (1.0, 1.0, 1.0, 1.0), diffuse: (1.0, 1.0, 1.0, 1.0), alpha_mode: Mask(cutoff: 0.25)),
-         texture: (image: Checkerboard(size: 8, squares: 2, a: (255, 0, 0, 255), b: (0, 0, 0, 0)), filter: Nearest,
-                   wrap_v: ClampToEdge)),
+         texture: (image: Checkerboard(size: 8, squares: 2, a: (255, 0, 0, 255), b: (0, 0, 0, 0)), mag_filter: Nearest,
+                   wrap_v: ClampToEdge, mipmap_filter: None)),
         (mesh: Cube, texture: (image: Checkerboard(size: 8, squares: 2, a: (255, 0, 0, 255), b: (0, 0, 0, 0)))),
         (light: (position: (0.0, 1.0, 0.0, 1.0), range: 5.0)),
     ])"#;
@@ -131,7 +131,9 @@ fn textures_alpha_modes_and_light_ranges_are_read() {
     let spawned = scene.spawn(&mut world).unwrap();
     let plane = spawned.entities[1];
     let binding = *world.get::<crate::BaseColourTexture>(plane).unwrap();
-    assert_eq!(binding.sampler.filter, crate::Filter::Nearest);
+    assert_eq!(binding.sampler.mag_filter, crate::Filter::Nearest);
+    assert_eq!(binding.sampler.min_filter, crate::Filter::Linear);
+    assert_eq!(binding.sampler.mipmap_filter, None);
     assert_eq!(binding.sampler.wrap_v, crate::Wrap::ClampToEdge);
     assert_eq!(binding.sampler.wrap_u, crate::Wrap::Repeat);
     let cube = world.get::<crate::BaseColourTexture>(spawned.entities[2]).unwrap();
