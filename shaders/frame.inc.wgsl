@@ -68,14 +68,16 @@ fn texel(m: Material, uv: vec2<f32>) -> vec4<f32> {
     return select(vec4<f32>(1.0), sample, has_flag(m, FLAG_TEXTURED));
 }
 
-// The alpha mask: false where the fragment is discarded (alpha below the material's cut-off).
-fn passes_mask(m: Material, c: vec4<f32>) -> bool {
-    return m.emission.w < 0.0 || c.a >= m.emission.w;
-}
-
-// A fragment's final colour after the mask: alpha 1 for a masked material.
+// A fragment's final colour under the material's alpha mask: discarded where its alpha is below the cut-off,
+// alpha 1 elsewhere; unchanged without a mask (cut-off < 0).
 fn masked(m: Material, c: vec4<f32>) -> vec4<f32> {
-    return select(c, vec4<f32>(c.rgb, 1.0), m.emission.w >= 0.0);
+    if m.emission.w < 0.0 {
+        return c;
+    }
+    if c.a < m.emission.w {
+        discard;
+    }
+    return vec4<f32>(c.rgb, 1.0);
 }
 
 fn to_eye(object: Object, p: vec3<f32>) -> vec3<f32> {
@@ -117,9 +119,16 @@ fn vertex_lit(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>) -> 
     return VertexLit(clamp_colour(tinted(lit, tint)), vec3<f32>(0.0));
 }
 
-// A vertex-lit fragment: the texture modulates the colour, then the secondary part is added.
-fn textured_colour(lit: VertexLit, tex: vec4<f32>) -> vec4<f32> {
-    return clamp_colour(vec4<f32>(tex.rgb * lit.colour.rgb + lit.secondary, tex.a * lit.colour.a));
+// A vertex-lit fragment (flat, Gouraud): the side's colour parts, modulated by the texture at uv, the secondary part
+// added after it, then the alpha mask.
+fn vertex_lit_fragment(m: Material, uv: vec2<f32>, front: bool, front_lit: VertexLit, back_lit: VertexLit) -> vec4<f32> {
+    let tex = texel(m, uv);
+    var lit = front_lit;
+    if !front {
+        lit = back_lit;
+    }
+    let colour = clamp_colour(vec4<f32>(tex.rgb * lit.colour.rgb + lit.secondary, tex.a * lit.colour.a));
+    return masked(m, colour);
 }
 
 // A surface's colour parts on each side: the front lit with `normal`, the back with `-normal` when the material is

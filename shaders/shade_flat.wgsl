@@ -49,15 +49,7 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
 
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    let material = objects[in.instance].material;
-    let tex = texel(material, in.uv);
-    var lit = VertexLit(in.colour, in.secondary);
-    if !front {
-        lit = VertexLit(in.back_colour, in.back_secondary);
-    }
-    let colour = textured_colour(lit, tex);
-    if !passes_mask(material, colour) {
-        discard;
-    }
-    return masked(material, colour);
+    let front_lit = VertexLit(in.colour, in.secondary);
+    let back_lit = VertexLit(in.back_colour, in.back_secondary);
+    return vertex_lit_fragment(objects[in.instance].material, in.uv, front, front_lit, back_lit);
 }

@@ -36,9 +36,5 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
         normal = -normal;
     }
     let lit = shade_parts(in.eye, normal, view_direction(in.eye), material);
-    let colour = clamp_colour(tinted(lit, in.tint * tex));
-    if !passes_mask(material, colour) {
-        discard;
-    }
-    return masked(material, colour);
+    return masked(material, clamp_colour(tinted(lit, in.tint * tex)));
 }

@@ -122,3 +122,61 @@ fn without_a_gpu_adapter_the_cli_explains_and_falls_back_to_the_cpu() {
     assert_eq!(stderr.matches("no GPU adapter found").count(), 1, "said once: {stderr}");
     assert_eq!(image::open(&out).unwrap().width(), 64);
 }
+
+/// A scene file whose plane shows a PNG beside it: both backends draw the image's colours where the file puts them
+/// (left half red, right half blue, seen from above), and a missing image is an error naming the node and file.
+#[test]
+fn a_scene_file_texture_from_a_png_renders_on_both_backends_and_a_missing_one_fails_cleanly() {
+    let dir = temp_dir("texture");
+    image::RgbaImage::from_fn(2, 1, |x, _| {
+        image::Rgba(if x == 0 { [255, 0, 0, 255] } else { [0, 0, 255, 255] })
+    })
+    .save(dir.join("halves.png"))
+    .unwrap();
+    let scene = |image: &str| {
+        format!(
+            r#"Scene(image: (width: 64, height: 64), global_ambient: (1.0, 1.0, 1.0, 1.0), nodes: [
+                (transform: (translation: (0.0, 3.0, 0.0), look_at: (target: (0.0, 0.0, 0.0), up: (0.0, 0.0, -1.0))),
+                 camera: (fov_y_degrees: 30.0, near: 0.1, far: 10.0)),
+                (mesh: Plane(size: 2.0, subdivisions: 1), shading: Flat,
+                 material: (ambient: (1.0, 1.0, 1.0, 1.0), diffuse: (0.0, 0.0, 0.0, 1.0)),
+                 texture: (image: File(path: "{image}"), mag_filter: Nearest, wrap_u: ClampToEdge)),
+            ])"#
+        )
+    };
+    std::fs::write(dir.join("textured.ron"), scene("halves.png")).unwrap();
+    for backend in ["gpu", "cpu"] {
+        let out = dir.join(format!("textured-{backend}.png"));
+        let result = glint()
+            .arg("render")
+            .arg(dir.join("textured.ron"))
+            .args(["--backend", backend, "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            result.status.success(),
+            "{backend}: {}",
+            String::from_utf8_lossy(&result.stderr)
+        );
+        let image = image::open(&out).unwrap().to_rgba8();
+        assert_eq!(image.get_pixel(24, 32).0, [255, 0, 0, 255], "{backend}: left of centre");
+        assert_eq!(
+            image.get_pixel(40, 32).0,
+            [0, 0, 255, 255],
+            "{backend}: right of centre"
+        );
+    }
+    std::fs::write(dir.join("missing.ron"), scene("absent.png")).unwrap();
+    let result = glint()
+        .arg("render")
+        .arg(dir.join("missing.ron"))
+        .args(["--out"])
+        .arg(dir.join("missing.png"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(!result.status.success());
+    assert!(stderr.contains("nodes[1]") && stderr.contains("absent.png"), "{stderr}");
+    assert!(!dir.join("missing.png").exists());
+}

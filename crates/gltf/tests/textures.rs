@@ -188,15 +188,7 @@ fn an_image_shared_by_two_textures_is_decoded_and_stored_once() {
 fn a_glb_embedded_image_is_read_from_its_buffer_view() {
     let mut json = textured_triangle(true, "");
     let bytes = png(2, 1, &[10, 20, 30, 255, 40, 50, 60, 70]);
-    while !json.data.len().is_multiple_of(4) {
-        json.data.push(0);
-    }
-    json.views.push(format!(
-        r#"{{"buffer":0,"byteOffset":{},"byteLength":{}}}"#,
-        json.data.len(),
-        bytes.len()
-    ));
-    json.data.extend(&bytes);
+    assert_eq!(json.add_view(&bytes), 2);
     json.extra = one_texture("", r#"{"bufferView":2,"mimeType":"image/png"}"#);
     let scene = GltfScene::load(write(&temp_dir("glb-image"), "t.glb", &json.glb())).unwrap();
     assert!(scene.warnings().is_empty(), "{:?}", scene.warnings());

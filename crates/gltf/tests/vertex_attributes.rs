@@ -9,26 +9,12 @@ use glint_gltf::{GltfScene, WarningKind};
 use support::build::{Json, f32_bytes};
 use support::{temp_dir, write};
 
-/// Appends `bytes` to the buffer (4-byte aligned) as a new view; returns the view's index.
-fn add_view(json: &mut Json, bytes: &[u8]) -> usize {
-    while !json.data.len().is_multiple_of(4) {
-        json.data.push(0);
-    }
-    json.views.push(format!(
-        r#"{{"buffer":0,"byteOffset":{},"byteLength":{}}}"#,
-        json.data.len(),
-        bytes.len()
-    ));
-    json.data.extend_from_slice(bytes);
-    json.views.len() - 1
-}
-
 /// The triangle with `attributes` (name, accessor JSON without `bufferView`, bytes) added.
 fn triangle_with(attributes: &[(&str, &str, Vec<u8>)]) -> Json {
     let mut json = Json::triangle();
     let mut names = vec![r#""POSITION":0"#.to_string()];
     for (name, accessor, bytes) in attributes {
-        let view = add_view(&mut json, bytes);
+        let view = json.add_view(bytes);
         json.accessors.push(format!(r#"{{"bufferView":{view},{accessor}}}"#));
         names.push(format!(r#""{name}":{}"#, json.accessors.len() - 1));
     }

@@ -44,6 +44,20 @@ impl Json {
         }
     }
 
+    /// Appends `bytes` to the buffer (4-byte aligned) as a new view; returns the view's index.
+    pub fn add_view(&mut self, bytes: &[u8]) -> usize {
+        while !self.data.len().is_multiple_of(4) {
+            self.data.push(0);
+        }
+        self.views.push(format!(
+            r#"{{"buffer":0,"byteOffset":{},"byteLength":{}}}"#,
+            self.data.len(),
+            bytes.len()
+        ));
+        self.data.extend_from_slice(bytes);
+        self.views.len() - 1
+    }
+
     /// The JSON text.
     pub fn text(&self) -> String {
         let uri = self.uri.clone().unwrap_or_else(|| {
