@@ -154,6 +154,8 @@ fn nearest_hit(targets: &[Target], projection: &DMat4, direction: DVec3) -> Opti
 /// `glint_scene::shade` with the camera's `EyeLights` and the `GlobalAmbient` resource (default if absent); the
 /// drawable's `ShadingMode` is ignored (this is what every mode approximates). Covered pixels store the object
 /// index and triangle 0 (the surface is one patch), so [`crate::Mask`] and [`crate::compare`] work unchanged.
+/// The analytic surfaces have no texture coordinates or vertex colours: a drawable's `BaseColourTexture` and its
+/// mesh's colours are not applied here (the same-mesh reference, [`crate::render`], applies both).
 pub fn render_exact(world: &World, camera: Entity) -> Result<ReferenceImage, ReferenceError> {
     let hits = exact_hits(world, camera)?;
     let settings = component::<Camera>(world, camera)?;
