@@ -281,7 +281,19 @@ fn read_and_decode(
     texture
 }
 
-/// Decodes PNG or JPEG bytes into an RGBA8 texture, charging the texels (and the decoder's own output buffer
+/// The bytes of a `width`×`height` RGBA8 texture with its mipmap chain down to 1×1 (what `Texture::new` keeps).
+fn mipmapped_bytes(width: u32, height: u32) -> u64 {
+    let (mut w, mut h, mut total) = (u64::from(width), u64::from(height), 0u64);
+    loop {
+        total += w * h * 4;
+        if w == 1 && h == 1 {
+            return total;
+        }
+        (w, h) = ((w / 2).max(1), (h / 2).max(1));
+    }
+}
+
+/// Decodes PNG or JPEG bytes into an RGBA8 texture, charging the texels with their mipmaps (and the decoder's own output buffer
 /// while it lives) to the budget before they are allocated.
 fn decode(bytes: &[u8], format: Format, budget: &mut MemoryBudget) -> Result<Texture, Failure> {
     let limits = |max_alloc: u64| {
@@ -311,7 +323,7 @@ fn decode(bytes: &[u8], format: Format, budget: &mut MemoryBudget) -> Result<Tex
             "{width}×{height} texels: each side must be 1 to {MAX_TEXTURE_SIDE}"
         )));
     }
-    let texels = u64::from(width) * u64::from(height) * 4;
+    let texels = mipmapped_bytes(width, height);
     let output = decoder.total_bytes();
     let charge = texels.saturating_add(output);
     budget
@@ -398,7 +410,7 @@ mod tests {
             .unwrap();
         assert_eq!((texture.width(), texture.height()), (2, 2));
         assert_eq!(texture.rgba8(), texels);
-        assert_eq!(budget.remaining(), (1 << 20) - 16);
+        assert_eq!(budget.remaining(), (1 << 20) - 20, "2×2 texels and the 1×1 mipmap");
     }
 
     #[test]
