@@ -293,8 +293,8 @@ fn mipmapped_bytes(width: u32, height: u32) -> u64 {
     }
 }
 
-/// Decodes PNG or JPEG bytes into an RGBA8 texture, charging the texels with their mipmaps (and the decoder's own output buffer
-/// while it lives) to the budget before they are allocated.
+/// Decodes PNG or JPEG bytes into an RGBA8 texture, charging the texels with their mipmaps (and the decoder's own
+/// output buffer while it lives) to the budget before they are allocated.
 fn decode(bytes: &[u8], format: Format, budget: &mut MemoryBudget) -> Result<Texture, Failure> {
     let limits = |max_alloc: u64| {
         let mut limits = Limits::default();
