@@ -180,3 +180,34 @@ fn a_scene_file_texture_from_a_png_renders_on_both_backends_and_a_missing_one_fa
     assert!(stderr.contains("nodes[1]") && stderr.contains("absent.png"), "{stderr}");
     assert!(!dir.join("missing.png").exists());
 }
+
+/// Every scene shipped in assets/scenes renders (on the GPU, small).
+#[test]
+fn every_shipped_scene_renders() {
+    let dir = temp_dir("assets");
+    let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes");
+    let mut rendered = 0;
+    for entry in std::fs::read_dir(&scenes).unwrap().flatten() {
+        let scene = entry.path();
+        if scene.extension().is_none_or(|e| e != "ron") {
+            continue;
+        }
+        let out = dir.join(scene.with_extension("png").file_name().unwrap());
+        let result = glint()
+            .arg("render")
+            .arg(&scene)
+            .args(["--size", "96x64", "--backend", "gpu", "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            result.status.success(),
+            "{}: {}",
+            scene.display(),
+            String::from_utf8_lossy(&result.stderr)
+        );
+        assert_eq!(image::open(&out).unwrap().width(), 96);
+        rendered += 1;
+    }
+    assert!(rendered >= 2, "{rendered} scenes");
+}
