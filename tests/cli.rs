@@ -8,6 +8,27 @@ fn glint() -> Command {
     Command::new(env!("CARGO_BIN_EXE_glint"))
 }
 
+/// `glint render SCENE ARGS… --out OUT`, run to completion.
+fn render(scene: &Path, args: &[&str], out: &Path) -> std::process::Output {
+    glint()
+        .arg("render")
+        .arg(scene)
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+/// Panics with the command's stderr unless it succeeded.
+fn assert_success(result: &std::process::Output, what: &str) {
+    assert!(
+        result.status.success(),
+        "{what}: {}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+}
+
 fn temp_dir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("glint-cli-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -25,11 +46,7 @@ fn render_writes_the_default_scene_at_the_asked_size_on_both_backends() {
             .arg(&out)
             .output()
             .unwrap();
-        assert!(
-            result.status.success(),
-            "{backend}: {}",
-            String::from_utf8_lossy(&result.stderr)
-        );
+        assert_success(&result, backend);
         assert_eq!(
             String::from_utf8_lossy(&result.stdout).trim(),
             out.display().to_string()
@@ -54,13 +71,7 @@ fn assert_fails_cleanly(scene_text: &str, expect: &[&str]) {
     std::fs::write(&scene, scene_text).unwrap();
     let out = dir.join("bad.png");
     std::fs::write(&out, b"an earlier file").unwrap();
-    let result = glint()
-        .arg("render")
-        .arg(&scene)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let result = render(&scene, &[], &out);
     let stderr = String::from_utf8_lossy(&result.stderr);
     assert!(!result.status.success(), "a bad scene fails");
     for e in expect {
@@ -147,18 +158,8 @@ fn a_scene_file_texture_from_a_png_renders_on_both_backends_and_a_missing_one_fa
     std::fs::write(dir.join("textured.ron"), scene("halves.png")).unwrap();
     for backend in ["gpu", "cpu"] {
         let out = dir.join(format!("textured-{backend}.png"));
-        let result = glint()
-            .arg("render")
-            .arg(dir.join("textured.ron"))
-            .args(["--backend", backend, "--out"])
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(
-            result.status.success(),
-            "{backend}: {}",
-            String::from_utf8_lossy(&result.stderr)
-        );
+        let result = render(&dir.join("textured.ron"), &["--backend", backend], &out);
+        assert_success(&result, backend);
         let image = image::open(&out).unwrap().to_rgba8();
         assert_eq!(image.get_pixel(24, 32).0, [255, 0, 0, 255], "{backend}: left of centre");
         assert_eq!(
@@ -168,13 +169,7 @@ fn a_scene_file_texture_from_a_png_renders_on_both_backends_and_a_missing_one_fa
         );
     }
     std::fs::write(dir.join("missing.ron"), scene("absent.png")).unwrap();
-    let result = glint()
-        .arg("render")
-        .arg(dir.join("missing.ron"))
-        .args(["--out"])
-        .arg(dir.join("missing.png"))
-        .output()
-        .unwrap();
+    let result = render(&dir.join("missing.ron"), &[], &dir.join("missing.png"));
     let stderr = String::from_utf8_lossy(&result.stderr);
     assert!(!result.status.success());
     assert!(stderr.contains("nodes[1]") && stderr.contains("absent.png"), "{stderr}");
@@ -193,19 +188,8 @@ fn every_shipped_scene_renders() {
             continue;
         }
         let out = dir.join(scene.with_extension("png").file_name().unwrap());
-        let result = glint()
-            .arg("render")
-            .arg(&scene)
-            .args(["--size", "96x64", "--backend", "gpu", "--out"])
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(
-            result.status.success(),
-            "{}: {}",
-            scene.display(),
-            String::from_utf8_lossy(&result.stderr)
-        );
+        let result = render(&scene, &["--size", "96x64", "--backend", "gpu"], &out);
+        assert_success(&result, &scene.display().to_string());
         assert_eq!(image::open(&out).unwrap().width(), 96);
         rendered += 1;
     }

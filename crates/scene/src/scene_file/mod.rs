@@ -162,10 +162,10 @@ impl SceneFile {
     pub fn spawn(&self, world: &mut World) -> Result<SpawnedScene, SceneError> {
         let mut meshes: HashMap<String, Mesh> = HashMap::new();
         let reader = world.get_resource::<MeshFileReader>().copied();
-        self.build_meshes(&self.desc.nodes, "nodes", reader, &mut meshes)?;
+        self.build_meshes(reader, &mut meshes)?;
         let mut textures: HashMap<String, Texture> = HashMap::new();
         let texture_reader = world.get_resource::<TextureFileReader>().copied();
-        self.build_textures(&self.desc.nodes, "nodes", texture_reader, &mut textures)?;
+        self.build_textures(texture_reader, &mut textures)?;
         world.init_resource::<Meshes>();
         world.init_resource::<Textures>();
         let handles = Handles {
@@ -194,31 +194,40 @@ impl SceneFile {
         }
     }
 
-    fn build_textures(
-        &self,
+    /// Calls `visit` with every node of the tree and where it is (`nodes[1].children[0]` and its name), parents
+    /// first; stops at the first error.
+    fn walk(
         nodes: &[NodeDesc],
         at: &str,
-        reader: Option<TextureFileReader>,
-        out: &mut HashMap<String, Texture>,
+        visit: &mut impl FnMut(&NodeDesc, &str) -> Result<(), SceneError>,
     ) -> Result<(), SceneError> {
         for (i, node) in nodes.iter().enumerate() {
             let here = format!("{at}[{i}]");
-            if let Some(desc) = &node.texture {
-                let key = format!("{:?}", desc.image);
-                if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(key) {
-                    let texture = self
-                        .make_texture(&desc.image, reader)
-                        .map_err(|reason| SceneError::Texture {
-                            path: self.path.clone(),
-                            node: Self::node_name(node, &here),
-                            reason,
-                        })?;
-                    slot.insert(texture);
-                }
-            }
-            self.build_textures(&node.children, &format!("{here}.children"), reader, out)?;
+            visit(node, &Self::node_name(node, &here))?;
+            Self::walk(&node.children, &format!("{here}.children"), visit)?;
         }
         Ok(())
+    }
+
+    fn build_textures(
+        &self,
+        reader: Option<TextureFileReader>,
+        out: &mut HashMap<String, Texture>,
+    ) -> Result<(), SceneError> {
+        Self::walk(&self.desc.nodes, "nodes", &mut |node, name| {
+            let Some(desc) = &node.texture else { return Ok(()) };
+            if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(format!("{:?}", desc.image)) {
+                let texture = self
+                    .make_texture(&desc.image, reader)
+                    .map_err(|reason| SceneError::Texture {
+                        path: self.path.clone(),
+                        node: name.to_string(),
+                        reason,
+                    })?;
+                slot.insert(texture);
+            }
+            Ok(())
+        })
     }
 
     fn make_texture(&self, desc: &ImageDesc, reader: Option<TextureFileReader>) -> Result<Texture, String> {
@@ -240,29 +249,19 @@ impl SceneFile {
         }
     }
 
-    fn build_meshes(
-        &self,
-        nodes: &[NodeDesc],
-        at: &str,
-        reader: Option<MeshFileReader>,
-        out: &mut HashMap<String, Mesh>,
-    ) -> Result<(), SceneError> {
-        for (i, node) in nodes.iter().enumerate() {
-            let here = format!("{at}[{i}]");
-            if let Some(desc) = &node.mesh {
-                let key = format!("{desc:?}");
-                if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(key) {
-                    let mesh = self.make_mesh(desc, reader).map_err(|source| SceneError::Mesh {
-                        path: self.path.clone(),
-                        node: Self::node_name(node, &here),
-                        source,
-                    })?;
-                    slot.insert(mesh);
-                }
+    fn build_meshes(&self, reader: Option<MeshFileReader>, out: &mut HashMap<String, Mesh>) -> Result<(), SceneError> {
+        Self::walk(&self.desc.nodes, "nodes", &mut |node, name| {
+            let Some(desc) = &node.mesh else { return Ok(()) };
+            if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(format!("{desc:?}")) {
+                let mesh = self.make_mesh(desc, reader).map_err(|source| SceneError::Mesh {
+                    path: self.path.clone(),
+                    node: name.to_string(),
+                    source,
+                })?;
+                slot.insert(mesh);
             }
-            self.build_meshes(&node.children, &format!("{here}.children"), reader, out)?;
-        }
-        Ok(())
+            Ok(())
+        })
     }
 
     fn make_mesh(&self, desc: &MeshDesc, reader: Option<MeshFileReader>) -> Result<Mesh, MeshError> {
