@@ -115,7 +115,12 @@ struct WeightSetup {
 impl WeightSetup {
     /// The perspective-correct barycentric weights at screen point `p`, in the caller's vertex order.
     fn weights_at(&self, p: DVec2) -> [f64; 3] {
-        let l = self.edges.map(|(from, to)| edge(from, to, p) / self.area);
+        self.weights(self.edges.map(|(from, to)| edge(from, to, p) / self.area))
+    }
+
+    /// The perspective-correct weights from the screen-space ones `l` (edge functions over twice the area, in
+    /// oriented order).
+    fn weights(&self, l: [f64; 3]) -> [f64; 3] {
         let q = [0, 1, 2].map(|k| l[k] * self.inv_w[k]);
         let sum = q[0] + q[1] + q[2];
         let mut weights = [0.0; 3];
@@ -229,7 +234,7 @@ pub(crate) fn fill_triangle_faces(
             if depth.is_nan() || depth >= image.depth[i] {
                 continue;
             }
-            let weights = setup.weights_at(p);
+            let weights = setup.weights(l);
             let fragment = Fragment {
                 weights,
                 front_facing,
