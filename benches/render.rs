@@ -5,6 +5,8 @@
 //! all in one run.
 //!
 //! `cargo bench --bench render` (add `-- --quick` style filters as criterion allows, e.g. `-- 1000/`).
+//! `GLINT_BENCH_TABLE=static` prints only the static rows of the table and skips criterion's cases: the quick
+//! before-and-after comparison of a shader change.
 
 use std::time::{Duration, Instant};
 
@@ -117,14 +119,19 @@ fn frames(c: &mut Criterion) {
         "| objects | lights | mode | scene | frame ms | update ms | extract ms | upload ms | encode ms | GPU+read-back ms | records |"
     );
     eprintln!("|---|---|---|---|---|---|---|---|---|---|---|");
+    let static_only = std::env::var("GLINT_BENCH_TABLE").is_ok_and(|v| v == "static");
+    let scenes: &[bool] = if static_only { &[false] } else { &[false, true] };
     for objects in [1_000, 10_000] {
         for lights in [1, 8, 64] {
             for mode in ShadingMode::ALL {
-                for animated in [false, true] {
+                for &animated in scenes {
                     table_row(&mut renderer, objects, lights, mode, animated, 3);
                 }
             }
         }
+    }
+    if static_only {
+        return;
     }
     // Then criterion's statistics on the one-light cases.
     let mut group = c.benchmark_group("frame");

@@ -1,19 +1,26 @@
-// Flat shading: one colour per triangle, lit once at its centroid with its face normal and the mean of its corners'
-// vertex colours. Drawn unindexed, three vertices per triangle; the first (the one flat interpolation takes its
-// outputs from) fetches its whole triangle and lights it, the other two only place their corner. The texture
-// coordinates are interpolated: a texture varies across the triangle, modulating its one lit colour.
+// Flat shading: one colour per triangle, lit at its centroid with its face normal and the mean of its corners'
+// vertex colours. Drawn unindexed, three vertices per triangle.
+//
+// Which vertex flat interpolation takes its outputs from (the provoking vertex) depends on the backend — the first
+// on Vulkan, Metal and D3D12, the last on OpenGL — so nothing here depends on it: every vertex fetches its whole
+// triangle and outputs the same centroid, face normal and tint (the same inputs through the same instructions), and
+// `@interpolate(flat, either)` may take any of them. The lighting is done in the fragment stage from those flat
+// inputs, so every fragment of a triangle computes the same colour; only the side it shows is lit. Lighting each
+// triangle in its first vertex alone is wrong on OpenGL, and lighting it in all three vertices costs 1.2–1.5× that
+// on lavapipe; lighting the fragments costs what Phong shading costs, less than either wherever triangles are small
+// and lights many (report/render_benchmark.md). The texture coordinates are interpolated: a texture varies across
+// the triangle, modulating its one lit colour.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
-    @location(0) @interpolate(flat) colour: vec4<f32>,
-    @location(1) @interpolate(flat) secondary: vec3<f32>,
-    // The colour parts of the back face: lit with the flipped normal when the material is two-sided.
-    @location(2) @interpolate(flat) back_colour: vec4<f32>,
-    @location(3) @interpolate(flat) back_secondary: vec3<f32>,
-    @location(4) uv: vec2<f32>,
-    @location(5) @interpolate(flat) instance: u32,
+    // The triangle's eye-space centroid, face normal (not normalised) and mean vertex colour.
+    @location(0) @interpolate(flat, either) centroid: vec3<f32>,
+    @location(1) @interpolate(flat, either) face_normal: vec3<f32>,
+    @location(2) @interpolate(flat, either) tint: vec4<f32>,
+    @location(3) uv: vec2<f32>,
+    @location(4) @interpolate(flat, either) instance: u32,
 }
 
 @vertex
@@ -25,31 +32,27 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     out.clip = frame.projection * vec4<f32>(corner, 1.0);
     out.uv = vertex_uv(object, indices[vertex]);
     out.instance = instance;
-    // `@interpolate(flat)` takes the first vertex's outputs: only it lights the triangle.
-    if vertex != first {
-        return out;
-    }
     let ia = indices[first];
     let ib = indices[first + 1u];
     let ic = indices[first + 2u];
     let a = vertex_position(ia);
     let b = vertex_position(ib);
     let c = vertex_position(ic);
-    let centroid = to_eye(object, (a + b + c) / 3.0);
-    let tint = (vertex_tint(object, ia) + vertex_tint(object, ib) + vertex_tint(object, ic)) / 3.0;
+    out.centroid = to_eye(object, (a + b + c) / 3.0);
+    out.tint = (vertex_tint(object, ia) + vertex_tint(object, ib) + vertex_tint(object, ic)) / 3.0;
     // Right-hand rule on the counter-clockwise front face; the normal matrix maps it to the eye-space face normal.
-    let face_normal = object.normal_matrix * cross(b - a, c - a);
-    let sides = shade_sides(centroid, face_normal, object.material, tint);
-    out.colour = sides.front.colour;
-    out.secondary = sides.front.secondary;
-    out.back_colour = sides.back.colour;
-    out.back_secondary = sides.back.secondary;
+    out.face_normal = object.normal_matrix * cross(b - a, c - a);
     return out;
 }
 
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    let front_lit = VertexLit(in.colour, in.secondary);
-    let back_lit = VertexLit(in.back_colour, in.back_secondary);
-    return vertex_lit_fragment(objects[in.instance].material, in.uv, front, front_lit, back_lit);
+    let material = objects[in.instance].material;
+    // Back faces of a two-sided material are lit with the flipped normal (shade_sides' rule, for the side shown).
+    var normal = in.face_normal;
+    if is_two_sided(material) && !front {
+        normal = -normal;
+    }
+    let lit = vertex_lit(in.centroid, normal, material, in.tint);
+    return vertex_lit_fragment(material, in.uv, true, lit, lit);
 }
