@@ -28,6 +28,9 @@ enum Command {
     /// speed_vs_error.md, .csv and .png; then what unused features cost and the precision far from the origin,
     /// into scene_costs_and_precision.md.
     Report(ReportArgs),
+    /// List every GPU adapter (Vulkan and OpenGL) with its driver, the limits and features glint relies on, and
+    /// which one `--backend auto` picks and why.
+    Info,
 }
 
 #[derive(Debug, clap::Args)]
@@ -75,7 +78,8 @@ struct RenderArgs {
     /// Shade every object in this mode, overriding the scene's.
     #[arg(long, value_enum)]
     shading: Option<Shading>,
-    /// Which renderer to use.
+    /// Which renderer: the GPU on the best backend present, else the CPU (auto); the GPU on any backend (gpu), on
+    /// Vulkan or on OpenGL only; or the CPU reference renderer. `glint info` lists the adapters.
     #[arg(long, value_enum, default_value_t = Backend::Auto)]
     backend: Backend,
 }
@@ -120,6 +124,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Render(args)) => render(args),
         Some(Command::Inspect(args)) => crate::gltf_commands::inspect(&args.model),
         Some(Command::Report(args)) => report(args),
+        Some(Command::Info) => crate::info::run(),
         None => render(RenderArgs::default()),
     }
 }

@@ -3,15 +3,17 @@
 
 mod cli;
 mod gltf_commands;
+mod info;
 mod report;
 
 use clap::Parser;
 
 fn main() -> std::process::ExitCode {
+    keep_vulkan_from_probing_displays();
     tracing_subscriber::fmt()
         .with_writer(std::io::stderr)
         .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "warn,wgpu_hal=error".into()),
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "warn,wgpu_hal=off".into()),
         )
         .init();
     let args = cli::Cli::parse();
@@ -21,5 +23,19 @@ fn main() -> std::process::ExitCode {
             eprintln!("error: {e:#}");
             std::process::ExitCode::FAILURE
         }
+    }
+}
+
+/// Headless work should not probe windowing systems: Mesa's Vulkan device-selection layer (an implicit layer that
+/// mesa-vulkan-drivers installs) connects to Wayland and X11 on every adapter enumeration, to find the display's GPU,
+/// and on a headless machine libwayland prints "error: XDG_RUNTIME_DIR is invalid or not set" for each try — read
+/// by a user as an error. glint ranks adapters itself (`glint info` says how), so the layer has nothing to do here:
+/// it is switched off by its documented variable `NODEVICE_SELECT=1`, unless the user set that variable.
+/// (wgpu-hal's own messages — EGL's probing of drivers it then does without — are off by default for the same
+/// reason; `RUST_LOG=wgpu_hal=warn` shows them.)
+fn keep_vulkan_from_probing_displays() {
+    if std::env::var_os("NODEVICE_SELECT").is_none() {
+        // SAFETY: first thing in `main`, before any thread exists that could read the environment concurrently.
+        unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
     }
 }

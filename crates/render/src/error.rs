@@ -13,6 +13,27 @@ pub enum RenderError {
     /// No Vulkan or GL adapter exists on this machine.
     #[error("no GPU adapter found: {INSTALL_HINT}")]
     NoAdapter,
+    /// The backend asked for has no adapter on this machine.
+    #[error("no {backend} adapter found (`glint info` lists the adapters this machine has)")]
+    NoAdapterOn {
+        /// The backend's name ("vulkan", "gl").
+        backend: &'static str,
+    },
+    /// Something the frame needs is larger than the adapter allows (or than glint's documented budget), and
+    /// cannot be split.
+    #[error("{what} is {size} {unit}, over {limit_name} of {limit} {unit}")]
+    OverLimit {
+        /// What is too large, named so the user finds it ("texture 3 (20000×20000 texels)").
+        what: String,
+        /// Its size.
+        size: u64,
+        /// The limit's name ("this adapter's largest texture side").
+        limit_name: &'static str,
+        /// The limit.
+        limit: u64,
+        /// The unit of size and limit ("texels", "bytes").
+        unit: &'static str,
+    },
     /// The adapter refused to create a device.
     #[error("the GPU adapter {adapter} could not create a device: {reason}")]
     Device {

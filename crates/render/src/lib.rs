@@ -8,6 +8,8 @@ mod frame_stats;
 mod gpu_buffers;
 mod gpu_timer;
 pub mod gpu_types;
+pub mod limits;
+mod mesh_chunks;
 mod mesh_store;
 mod pipelines;
 mod plugin;
@@ -17,14 +19,20 @@ mod target;
 mod texture_store;
 mod window_target;
 
-pub use context::{AdapterPreference, GpuContext};
+pub use context::{
+    AdapterPreference, AdapterSummary, BackendChoice, ContextOptions, GpuContext, adapters, choice_rule, chosen_adapter,
+};
 pub use error::RenderError;
 pub use frame_stats::FrameStats;
 pub use plugin::{GpuFrame, GpuRenderer, RenderPlugin, RenderUnavailable, render_gpu_frames};
 pub use renderer::Renderer;
+/// The wgpu version glint renders with: its types appear in [`GpuContext`] and [`ContextOptions`].
+pub use wgpu;
 pub use window_target::{Presented, WindowTarget, surface_format};
 
 /// The types most programs need.
 pub mod prelude {
-    pub use crate::{AdapterPreference, GpuContext, GpuFrame, RenderError, RenderPlugin, Renderer};
+    pub use crate::{
+        AdapterPreference, BackendChoice, ContextOptions, GpuContext, GpuFrame, RenderError, RenderPlugin, Renderer,
+    };
 }

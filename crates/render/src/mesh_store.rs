@@ -1,4 +1,6 @@
-//! Meshes on the GPU: uploaded once per `MeshHandle` and shared by every object that draws them.
+//! Meshes on the GPU: uploaded once per `MeshHandle` and shared by every object that draws them; a mesh whose
+//! vertex arrays exceed the device's largest storage-buffer binding is uploaded as chunks that fit
+//! (`mesh_chunks`), drawn one after the other.
 
 use std::collections::HashMap;
 
@@ -6,8 +8,14 @@ use bevy_ecs::world::WorldId;
 use glint_scene::{Mesh, MeshHandle};
 use wgpu::util::DeviceExt;
 
-/// One uploaded mesh.
+/// One uploaded mesh: one chunk, or several where it exceeds the storage-binding limit.
 pub struct GpuMesh {
+    /// The chunks, drawn in order with the same instances.
+    pub chunks: Vec<GpuMeshChunk>,
+}
+
+/// A part of a mesh that fits every binding: its own vertex arrays and indices.
+pub struct GpuMeshChunk {
     /// Positions, normals, indices, texture coordinates and colours, bound as group 1 (the last two a 16-byte
     /// placeholder where the mesh has none: the object's flags say whether to read them).
     pub bind_group: wgpu::BindGroup,
@@ -39,70 +47,94 @@ impl MeshStore {
         }
     }
 
-    /// Uploads `mesh` under `handle` unless it is there already.
-    pub fn ensure(&mut self, device: &wgpu::Device, layout: &wgpu::BindGroupLayout, handle: MeshHandle, mesh: &Mesh) {
+    /// Uploads `mesh` under `handle` unless it is there already, split into chunks where one of its arrays is
+    /// larger than `max_binding` bytes.
+    pub fn ensure(
+        &mut self,
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        handle: MeshHandle,
+        mesh: &Mesh,
+        max_binding: u64,
+    ) {
         self.meshes.entry(handle).or_insert_with(|| {
-            let buffer = |label: &str, contents: &[u8], usage: wgpu::BufferUsages| {
-                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some(label),
-                    contents: non_empty(contents),
-                    usage,
-                })
+            let chunks = match crate::mesh_chunks::split(mesh, max_binding) {
+                None => vec![upload(device, layout, mesh)],
+                Some(parts) => {
+                    tracing::debug!(
+                        chunks = parts.len(),
+                        max_binding,
+                        "mesh split over the storage-binding limit"
+                    );
+                    parts.iter().map(|part| upload(device, layout, part)).collect()
+                }
             };
-            let storage = wgpu::BufferUsages::STORAGE;
-            let positions = buffer("positions", bytemuck::cast_slice(mesh.positions()), storage);
-            let normals = buffer("normals", bytemuck::cast_slice(mesh.normals()), storage);
-            let indices = buffer(
-                "indices",
-                bytemuck::cast_slice(mesh.indices()),
-                storage | wgpu::BufferUsages::INDEX,
-            );
-            let uvs = buffer(
-                "texture coordinates",
-                bytemuck::cast_slice(mesh.texture_coordinates().unwrap_or_default()),
-                storage,
-            );
-            let colours = buffer(
-                "colours",
-                bytemuck::cast_slice(mesh.colours().unwrap_or_default()),
-                storage,
-            );
-            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("glint mesh"),
-                layout,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: positions.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: normals.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: indices.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 3,
-                        resource: uvs.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 4,
-                        resource: colours.as_entire_binding(),
-                    },
-                ],
-            });
-            GpuMesh {
-                bind_group,
-                indices,
-                index_count: mesh.indices().len() as u32,
-            }
+            GpuMesh { chunks }
         });
     }
 
     /// The uploaded mesh for `handle`.
     pub fn get(&self, handle: MeshHandle) -> Option<&GpuMesh> {
         self.meshes.get(&handle)
+    }
+}
+
+/// Uploads one mesh (or chunk) that fits every binding.
+fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh) -> GpuMeshChunk {
+    let buffer = |label: &str, contents: &[u8], usage: wgpu::BufferUsages| {
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents: non_empty(contents),
+            usage,
+        })
+    };
+    let storage = wgpu::BufferUsages::STORAGE;
+    let positions = buffer("positions", bytemuck::cast_slice(mesh.positions()), storage);
+    let normals = buffer("normals", bytemuck::cast_slice(mesh.normals()), storage);
+    let indices = buffer(
+        "indices",
+        bytemuck::cast_slice(mesh.indices()),
+        storage | wgpu::BufferUsages::INDEX,
+    );
+    let uvs = buffer(
+        "texture coordinates",
+        bytemuck::cast_slice(mesh.texture_coordinates().unwrap_or_default()),
+        storage,
+    );
+    let colours = buffer(
+        "colours",
+        bytemuck::cast_slice(mesh.colours().unwrap_or_default()),
+        storage,
+    );
+    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("glint mesh"),
+        layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: positions.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: normals.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 2,
+                resource: indices.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 3,
+                resource: uvs.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 4,
+                resource: colours.as_entire_binding(),
+            },
+        ],
+    });
+    GpuMeshChunk {
+        bind_group,
+        indices,
+        index_count: mesh.indices().len() as u32,
     }
 }

@@ -19,7 +19,7 @@ use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::texture_store::TextureStore;
-use crate::{AdapterPreference, GpuContext, RenderError};
+use crate::{AdapterPreference, ContextOptions, GpuContext, RenderError, limits};
 
 /// Which object records a frame uploads.
 enum Upload {
@@ -30,6 +30,10 @@ enum Upload {
 
 /// Renders cameras of a world to images. Owns the GPU context, pipelines, uploaded meshes, the frame's buffers and
 /// the target, all kept from frame to frame.
+///
+/// Everything it holds on the GPU is derived from the world, so a lost device costs nothing but time: the next frame
+/// finds the loss, opens a new device on the same adapter, and rebuilds every resource from the world (saying so
+/// once through `tracing`'s warning).
 pub struct Renderer {
     context: GpuContext,
     pipelines: Pipelines,
@@ -41,6 +45,10 @@ pub struct Renderer {
     timer: Option<PassTimer>,
     /// The plan whose records the object buffer holds, and whose `ModelViews` state it reflects.
     cached: Option<CachedPlan>,
+    /// How many times a lost device was replaced.
+    device_losses: u32,
+    /// The most bytes an image target may take.
+    image_budget: u64,
 }
 
 /// A draw plan kept between frames, valid for one camera of one world.
@@ -59,9 +67,14 @@ impl std::fmt::Debug for Renderer {
 }
 
 impl Renderer {
-    /// A renderer on a new device of the preferred adapter.
+    /// A renderer on a new device of the preferred adapter of the best backend present.
     pub fn new(preference: AdapterPreference) -> Result<Self, RenderError> {
         Self::with_context(GpuContext::new(preference)?)
+    }
+
+    /// A renderer on a new device opened as `options` say (a backend by name, lower limits).
+    pub fn open(options: ContextOptions) -> Result<Self, RenderError> {
+        Self::with_context(GpuContext::open(&options)?)
     }
 
     /// A renderer on an existing device.
@@ -80,7 +93,38 @@ impl Renderer {
             stats: FrameStats::default(),
             cached: None,
             timer,
+            device_losses: 0,
+            image_budget: limits::IMAGE_MEMORY_BUDGET,
         })
+    }
+
+    /// How many times this renderer found its device lost and replaced it.
+    pub fn device_losses(&self) -> u32 {
+        self.device_losses
+    }
+
+    /// Sets the most bytes an image target may take ([`limits::IMAGE_MEMORY_BUDGET`] by default); a larger image
+    /// is refused with an error naming both numbers.
+    pub fn set_image_memory_budget(&mut self, bytes: u64) {
+        self.image_budget = bytes;
+    }
+
+    /// Replaces a lost device: a new one on the same adapter, and every GPU resource dropped so that the frame
+    /// rebuilds it from the world. Does nothing while the device is well.
+    pub(crate) fn recover_lost_device(&mut self) -> Result<(), RenderError> {
+        if !self.context.is_lost() {
+            return Ok(());
+        }
+        let context = self.context.reopen()?;
+        tracing::warn!(
+            "the GPU device was lost; opened a new one on {} and rebuilt every GPU resource from the world",
+            context.describe()
+        );
+        let (losses, budget) = (self.device_losses + 1, self.image_budget);
+        *self = Self::with_context(context)?;
+        self.device_losses = losses;
+        self.image_budget = budget;
+        Ok(())
     }
 
     /// The GPU context.
@@ -95,13 +139,27 @@ impl Renderer {
 
     /// Renders what `camera` sees, from the state the motion systems derived (run the app's systems first),
     /// and reads the image back: opaque objects first, then translucent ones back to front, blended.
+    ///
+    /// A device lost before or during the frame is replaced and the frame drawn again on the new one.
     pub fn render(&mut self, world: &World, camera: Entity) -> Result<RgbaImage, RenderError> {
+        match self.render_once(world, camera) {
+            Err(_) if self.context.is_lost() => {
+                self.recover_lost_device()?;
+                self.render_once(world, camera)
+            }
+            result => result,
+        }
+    }
+
+    fn render_once(&mut self, world: &World, camera: Entity) -> Result<RgbaImage, RenderError> {
+        self.recover_lost_device()?;
         let cam = *world.get::<Camera>(camera).ok_or(RenderError::NotACamera {
             entity: camera,
             missing: "Camera",
         })?;
         let format = colour_format(cam.encoding());
         let (width, height, samples) = (cam.width(), cam.height(), cam.msaa());
+        limits::check_image(&self.context.device.limits(), self.image_budget, width, height, samples)?;
         let target = match self.target.take() {
             Some(t) if t.attachments.fit(width, height, format, samples) => t,
             _ => ImageTarget::new(&self.context.device, width, height, format, samples),
@@ -180,6 +238,17 @@ impl Renderer {
         };
         let light_data: Vec<LightData> = lights.0.iter().map(LightData::from).collect();
         let frame = FrameUniform::new(matrices.projection, ambient.0, light_data.len() as u32, cam.viewer());
+        let device_limits = self.context.device.limits();
+        limits::check_buffer(
+            &device_limits,
+            "the frame's object records",
+            size_of_val(plan.objects.as_slice()) as u64,
+        )?;
+        limits::check_buffer(
+            &device_limits,
+            "the frame's lights",
+            size_of_val(light_data.as_slice()) as u64,
+        )?;
         let extracted = Instant::now();
 
         let device = &self.context.device;
@@ -187,13 +256,17 @@ impl Renderer {
         if let Some(store) = world.get_resource::<Meshes>() {
             for &handle in &plan.meshes {
                 let mesh = store.get(handle).expect("the plan checked every mesh");
-                self.meshes.ensure(device, &self.pipelines.mesh_layout, handle, mesh);
+                let max_binding = limits::max_binding(&device_limits);
+                self.meshes
+                    .ensure(device, &self.pipelines.mesh_layout, handle, mesh, max_binding);
             }
         }
         self.textures.use_world(world.id());
         if let Some(store) = world.get_resource::<Textures>() {
             for &binding in &plan.textures {
                 let texture = store.get(binding.texture).expect("the plan checked every texture");
+                let name = format!("texture {}", binding.texture.index());
+                limits::check_texture(&device_limits, &name, texture.width(), texture.height())?;
                 self.textures.ensure(
                     device,
                     &self.context.queue,
@@ -277,13 +350,15 @@ impl Renderer {
                     .expect("every mesh of the plan was uploaded above");
                 let instances = draw.first..draw.first + draw.count;
                 pass.set_pipeline(pipeline);
-                pass.set_bind_group(1, &mesh.bind_group, &[]);
                 pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
-                if draw.key.mode == ShadingMode::Flat {
-                    pass.draw(0..mesh.index_count, instances);
-                } else {
-                    pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-                    pass.draw_indexed(0..mesh.index_count, 0, instances);
+                for chunk in &mesh.chunks {
+                    pass.set_bind_group(1, &chunk.bind_group, &[]);
+                    if draw.key.mode == ShadingMode::Flat {
+                        pass.draw(0..chunk.index_count, instances.clone());
+                    } else {
+                        pass.set_index_buffer(chunk.indices.slice(..), wgpu::IndexFormat::Uint32);
+                        pass.draw_indexed(0..chunk.index_count, 0, instances.clone());
+                    }
                 }
             }
         }

@@ -23,6 +23,8 @@ pub struct WindowTarget {
     config: wgpu::SurfaceConfiguration,
     /// Depth (and MSAA colour) attachments of the surface's size.
     attachments: Option<Attachments>,
+    /// The renderer's device-loss count the surface was configured under: a new device needs a new configuration.
+    device_losses: u32,
 }
 
 impl std::fmt::Debug for WindowTarget {
@@ -64,6 +66,7 @@ impl WindowTarget {
             surface,
             config,
             attachments: None,
+            device_losses: 0,
         };
         target.surface.configure(&context.device, &target.config);
         Ok(target)
@@ -83,13 +86,20 @@ impl WindowTarget {
 
     /// Draws what `camera` sees into the next surface image and presents it. The camera's encoding chooses the
     /// surface format; its image size should follow the window's (for the aspect ratio). An outdated, lost or
-    /// suboptimal surface is reconfigured and the frame tried once more.
+    /// suboptimal surface is reconfigured and the frame tried once more. After the renderer replaced a lost
+    /// device, the surface is configured anew for the new one.
     pub fn present(
         &mut self,
         renderer: &mut Renderer,
         world: &World,
         camera: Entity,
     ) -> Result<Presented, RenderError> {
+        renderer.recover_lost_device()?;
+        if self.device_losses != renderer.device_losses() {
+            self.device_losses = renderer.device_losses();
+            self.attachments = None;
+            self.surface.configure(&renderer.context().device, &self.config);
+        }
         let context = renderer.context();
         let cam = *world.get::<Camera>(camera).ok_or(RenderError::NotACamera {
             entity: camera,

@@ -2,6 +2,7 @@
 
 pub mod normals;
 pub mod primitives;
+mod split;
 
 use std::path::{Path, PathBuf};
 
