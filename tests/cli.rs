@@ -195,3 +195,66 @@ fn every_shipped_scene_renders() {
     }
     assert!(rendered >= 2, "{rendered} scenes");
 }
+
+/// Whether `GLINT_REQUIRE_BACKENDS` (set by scripts/test) requires `backend`.
+fn required(backend: &str) -> bool {
+    std::env::var("GLINT_REQUIRE_BACKENDS").is_ok_and(|list| list.split(',').any(|b| b.trim() == backend))
+}
+
+#[test]
+fn vulkan_and_gl_render_the_default_scene_alike_printing_only_the_path() {
+    let dir = temp_dir("backends");
+    let mut images = Vec::new();
+    for backend in ["vulkan", "gl"] {
+        let out = dir.join(format!("default-{backend}.png"));
+        let result = glint()
+            .args(["render", "--size", "192x128", "--backend", backend, "--out"])
+            .arg(&out)
+            .env_remove("NODEVICE_SELECT")
+            .env_remove("RUST_LOG")
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&result.stderr).into_owned();
+        if stderr.contains(&format!("no {backend} adapter found")) && !required(backend) {
+            eprintln!("skipped: the default scene on {backend}: no {backend} adapter");
+            continue;
+        }
+        assert_success(&result, backend);
+        assert_eq!(
+            String::from_utf8_lossy(&result.stdout).trim(),
+            out.display().to_string()
+        );
+        assert_eq!(stderr, "", "{backend}: a successful render prints nothing on stderr");
+        images.push(image::open(&out).unwrap().to_rgba8());
+    }
+    if let [vulkan, gl] = images.as_slice() {
+        let everywhere = glint_reference::Mask::all(vulkan.width(), vulkan.height());
+        let stats = glint_reference::compare(gl, vulkan, &everywhere).unwrap();
+        println!("gl against vulkan: {stats}");
+        assert!(
+            stats.max <= 1.0,
+            "the default scene differs between the backends: {stats}"
+        );
+    }
+}
+
+#[test]
+fn info_lists_the_adapters_of_each_backend_and_which_one_auto_picks() {
+    let result = glint().arg("info").env_remove("NODEVICE_SELECT").output().unwrap();
+    assert_success(&result, "info");
+    let stdout = String::from_utf8_lossy(&result.stdout);
+    println!("{stdout}");
+    for backend in ["vulkan", "gl"] {
+        let listed = stdout
+            .lines()
+            .any(|l| l.starts_with(&format!("  {backend}: ")) && !l.ends_with(": none"));
+        assert!(listed || !required(backend), "no {backend} adapter listed:\n{stdout}");
+    }
+    assert!(stdout.contains("largest storage binding") && stdout.contains("timestamp queries"));
+    assert!(stdout.lines().any(|l| l.starts_with("auto picks: ")), "{stdout}");
+    assert_eq!(
+        String::from_utf8_lossy(&result.stderr),
+        "",
+        "info prints nothing on stderr"
+    );
+}

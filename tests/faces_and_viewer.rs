@@ -37,7 +37,6 @@ fn plane_from_below(material: Material, mode: ShadingMode) -> (App, Entity) {
     (app, camera)
 }
 
-#[test]
 fn culling_removes_back_faces_only_where_the_material_asks() {
     let culled = plane_from_below(shiny(SpecularModel::Phong, 10.0), ShadingMode::Phong);
     let reference = glint_reference::render(culled.0.world(), culled.1).unwrap();
@@ -51,7 +50,6 @@ fn culling_removes_back_faces_only_where_the_material_asks() {
     }
 }
 
-#[test]
 fn two_sided_lighting_lights_an_open_surfaces_back_face() {
     for mode in ShadingMode::ALL {
         let one_sided = plane_from_below(shiny(SpecularModel::Phong, 10.0).with_faces(false, false), mode);
@@ -80,7 +78,6 @@ fn two_sided_lighting_lights_an_open_surfaces_back_face() {
     }
 }
 
-#[test]
 fn viewer_at_infinity_matches_the_reference_and_moves_the_highlight() {
     let mut images = Vec::new();
     for viewer in [Viewer::Local, Viewer::Infinite] {
@@ -108,3 +105,9 @@ fn viewer_at_infinity_matches_the_reference_and_moves_the_highlight() {
         "the viewer's position changes the specular term: {change}"
     );
 }
+
+on_each_backend!(
+    culling_removes_back_faces_only_where_the_material_asks,
+    two_sided_lighting_lights_an_open_surfaces_back_face,
+    viewer_at_infinity_matches_the_reference_and_moves_the_highlight,
+);

@@ -10,7 +10,6 @@ use glint_reference::Mask;
 use glint_scene::mesh::primitives;
 use glint_scene::prelude::*;
 
-#[test]
 fn every_pixel_of_a_flat_shaded_triangle_has_one_colour() {
     let mut renderer = gpu();
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.5, 3.5));
@@ -58,3 +57,5 @@ fn every_pixel_of_a_flat_shaded_triangle_has_one_colour() {
         colours.len()
     );
 }
+
+on_each_backend!(every_pixel_of_a_flat_shaded_triangle_has_one_colour,);

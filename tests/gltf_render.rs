@@ -6,6 +6,8 @@
 
 mod common;
 
+use common::on_each_backend;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -47,7 +49,6 @@ fn models() -> Vec<PathBuf> {
     files
 }
 
-#[test]
 fn every_model_renders_on_the_gpu_as_the_f64_reference_does() {
     let mut renderer = common::gpu();
     for file in models() {
@@ -69,7 +70,6 @@ fn every_model_renders_on_the_gpu_as_the_f64_reference_does() {
     }
 }
 
-#[test]
 fn orthographic_cameras_render_on_the_gpu_as_the_f64_reference_does() {
     let Some(dir) = samples() else { return };
     let mut renderer = common::gpu();
@@ -178,7 +178,6 @@ fn a_bad_model_fails_with_its_name_and_writes_nothing() {
 }
 
 /// A KHR_materials_unlit triangle shows its base colour, whatever the headlight, on the GPU and the reference.
-#[test]
 fn unlit_materials_show_their_base_colour_in_every_shading_mode() {
     let positions: Vec<u8> = [-1.0f32, -1.0, 0.0, 1.0, -1.0, 0.0, 0.0, 1.0, 0.0]
         .iter()
@@ -221,7 +220,6 @@ fn unlit_materials_show_their_base_colour_in_every_shading_mode() {
 /// The project's textured quad in every shading mode: each of the 16 checkerboard squares shows red or white as the
 /// texture says (red top left), tinted by the vertex colours (white at the bottom edge, yellowish at the top), and
 /// the vertex-coloured triangle beside it is red, green and blue towards its corners.
-#[test]
 fn the_textured_quad_shows_its_checkerboard_and_vertex_colours_in_every_mode() {
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/gltf/textured_quad.gltf");
     let scene = GltfScene::load(&file).unwrap();
@@ -295,7 +293,6 @@ fn the_textured_quad_shows_its_checkerboard_and_vertex_colours_in_every_mode() {
 }
 
 /// BoxVertexColors: its material is white, so every hue on screen comes from COLOR_0.
-#[test]
 fn box_vertex_colors_shows_its_vertex_colours() {
     let Some(dir) = samples() else { return };
     let scene = GltfScene::load(dir.join("BoxVertexColors/BoxVertexColors.gltf")).unwrap();
@@ -325,3 +322,11 @@ fn box_vertex_colors_shows_its_vertex_colours() {
         );
     }
 }
+
+on_each_backend!(
+    every_model_renders_on_the_gpu_as_the_f64_reference_does,
+    orthographic_cameras_render_on_the_gpu_as_the_f64_reference_does,
+    unlit_materials_show_their_base_colour_in_every_shading_mode,
+    the_textured_quad_shows_its_checkerboard_and_vertex_colours_in_every_mode,
+    box_vertex_colors_shows_its_vertex_colours,
+);

@@ -65,7 +65,6 @@ fn torus_transform() -> Transform {
     Transform::IDENTITY.with_rotation(DQuat::from_rotation_x(1.0))
 }
 
-#[test]
 fn flat_phong_specular_sphere_matches_reference() {
     check(
         ShadingMode::Flat,
@@ -76,7 +75,6 @@ fn flat_phong_specular_sphere_matches_reference() {
     );
 }
 
-#[test]
 fn flat_blinn_phong_torus_matches_reference() {
     let torus = primitives::torus(1.0, 0.4, 32, 16).unwrap();
     check(
@@ -88,7 +86,6 @@ fn flat_blinn_phong_torus_matches_reference() {
     );
 }
 
-#[test]
 fn gouraud_phong_specular_sphere_matches_reference() {
     check(
         ShadingMode::Gouraud,
@@ -99,7 +96,6 @@ fn gouraud_phong_specular_sphere_matches_reference() {
     );
 }
 
-#[test]
 fn gouraud_blinn_phong_torus_matches_reference() {
     let torus = primitives::torus(1.0, 0.4, 32, 16).unwrap();
     check(
@@ -111,7 +107,6 @@ fn gouraud_blinn_phong_torus_matches_reference() {
     );
 }
 
-#[test]
 fn phong_phong_specular_sphere_matches_reference() {
     check(
         ShadingMode::Phong,
@@ -122,7 +117,6 @@ fn phong_phong_specular_sphere_matches_reference() {
     );
 }
 
-#[test]
 fn phong_blinn_phong_torus_matches_reference() {
     let torus = primitives::torus(1.0, 0.4, 32, 16).unwrap();
     check(
@@ -134,7 +128,6 @@ fn phong_blinn_phong_torus_matches_reference() {
     );
 }
 
-#[test]
 fn non_uniformly_scaled_and_mirrored_cube_matches_reference_in_every_mode() {
     for mode in ShadingMode::ALL {
         let t = Transform::IDENTITY
@@ -144,7 +137,6 @@ fn non_uniformly_scaled_and_mirrored_cube_matches_reference_in_every_mode() {
     }
 }
 
-#[test]
 fn srgb_encoded_phong_sphere_matches_reference() {
     let mut renderer = gpu();
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.8, 4.5));
@@ -174,7 +166,6 @@ fn srgb_encoded_phong_sphere_matches_reference() {
     assert!(stats.share_within(1.0) >= 0.995 && stats.max <= 3.0, "{stats}");
 }
 
-#[test]
 fn phong_matched_blinn_phong_sphere_matches_reference() {
     check(
         ShadingMode::Phong,
@@ -185,7 +176,6 @@ fn phong_matched_blinn_phong_sphere_matches_reference() {
     );
 }
 
-#[test]
 fn gouraud_matched_blinn_phong_torus_matches_reference() {
     let torus = primitives::torus(1.0, 0.4, 32, 16).unwrap();
     check(
@@ -199,7 +189,6 @@ fn gouraud_matched_blinn_phong_torus_matches_reference() {
 
 /// A point light with a range over a large plane: the lit disc ends where the range says, and the GPU matches the
 /// reference inside it, across the smooth window and outside it.
-#[test]
 fn a_light_with_a_range_matches_the_reference_and_lights_nothing_beyond_it() {
     let mut renderer = gpu();
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 4.0, 3.0));
@@ -245,3 +234,17 @@ fn a_light_with_a_range_matches_the_reference_and_lights_nothing_beyond_it() {
         );
     }
 }
+
+on_each_backend!(
+    flat_phong_specular_sphere_matches_reference,
+    flat_blinn_phong_torus_matches_reference,
+    gouraud_phong_specular_sphere_matches_reference,
+    gouraud_blinn_phong_torus_matches_reference,
+    phong_phong_specular_sphere_matches_reference,
+    phong_blinn_phong_torus_matches_reference,
+    non_uniformly_scaled_and_mirrored_cube_matches_reference_in_every_mode,
+    srgb_encoded_phong_sphere_matches_reference,
+    phong_matched_blinn_phong_sphere_matches_reference,
+    gouraud_matched_blinn_phong_torus_matches_reference,
+    a_light_with_a_range_matches_the_reference_and_lights_nothing_beyond_it,
+);

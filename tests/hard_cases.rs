@@ -116,7 +116,6 @@ fn pixel(image: &RgbaImage, (x, y): (u32, u32)) -> [u8; 4] {
     image.get_pixel(x, y).0
 }
 
-#[test]
 fn grazing_light_on_the_terminator_and_at_n_dot_l_one_millionth_matches_the_reference() {
     let mut renderer = gpu();
     // A sphere lit from the side: n·l runs through 0⁺ along the terminator down the middle of the disc.
@@ -164,7 +163,6 @@ fn grazing_light_on_the_terminator_and_at_n_dot_l_one_millionth_matches_the_refe
     }
 }
 
-#[test]
 fn viewer_exactly_along_the_reflection_vector_gets_the_whole_highlight_for_shininess_0_1_and_10000() {
     let mut renderer = gpu();
     let (mesh, pose) = facing_square();
@@ -196,7 +194,6 @@ fn viewer_exactly_along_the_reflection_vector_gets_the_whole_highlight_for_shini
     }
 }
 
-#[test]
 fn light_exactly_opposite_the_viewer_leaves_the_visible_side_with_ambient_only() {
     // l = −v at the probe: the light is straight behind the square on the probe's ray. n·l < 0 on the side the
     // viewer sees, so every shininess and both models give the ambient terms alone, with no NaN from h = 0.
@@ -224,7 +221,6 @@ fn light_exactly_opposite_the_viewer_leaves_the_visible_side_with_ambient_only()
     }
 }
 
-#[test]
 fn halfway_vector_of_a_light_straight_behind_the_point_is_defined_as_zero() {
     // A square whose vertex normals point away from the viewer (as a mesh with flipped normals has), lit by a point
     // light exactly on the probe pixel's ray behind it: there n·l ≈ 1 while l + v is zero up to rounding, so the
@@ -274,7 +270,6 @@ fn halfway_vector_of_a_light_straight_behind_the_point_is_defined_as_zero() {
     }
 }
 
-#[test]
 fn shininess_0_1_and_10000_on_a_sphere_match_the_reference_in_every_mode() {
     let mut renderer = gpu();
     for mode in ShadingMode::ALL {
@@ -303,7 +298,6 @@ fn shininess_0_1_and_10000_on_a_sphere_match_the_reference_in_every_mode() {
     }
 }
 
-#[test]
 fn light_inside_a_closed_sphere_lights_only_its_ambient_term() {
     let mut renderer = gpu();
     let light = Light::point()
@@ -328,7 +322,6 @@ fn light_inside_a_closed_sphere_lights_only_its_ambient_term() {
     }
 }
 
-#[test]
 fn quadratic_attenuation_as_the_light_approaches_the_surface_saturates_without_nan() {
     let mut renderer = gpu();
     let (mesh, pose) = facing_square();
@@ -359,7 +352,6 @@ fn quadratic_attenuation_as_the_light_approaches_the_surface_saturates_without_n
     }
 }
 
-#[test]
 fn triangles_of_aspect_one_million_render_like_the_square_they_tile() {
     // The square's diagonal carries a sliver: a triangle 2√2 long and 2√2·10⁻⁶ high.
     let corners = [
@@ -419,7 +411,6 @@ fn triangles_of_aspect_one_million_render_like_the_square_they_tile() {
     }
 }
 
-#[test]
 fn vertices_shared_by_faces_of_opposite_orientation_get_zero_normals_and_stay_finite() {
     // A square and its reverse on the same four vertices: every averaged vertex normal cancels to zero.
     let p = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
@@ -463,7 +454,6 @@ fn vertices_shared_by_faces_of_opposite_orientation_get_zero_normals_and_stay_fi
     }
 }
 
-#[test]
 fn degenerate_cameras_are_rejected_with_an_error() {
     assert!(matches!(
         Camera::perspective(0.7, 2.0, 2.0, WIDTH, HEIGHT),
@@ -501,7 +491,6 @@ fn degenerate_cameras_are_rejected_with_an_error() {
     assert!(reference_error.contains("not finite"), "{reference_error}");
 }
 
-#[test]
 fn denormal_and_huge_colour_values_render_finite_and_match_the_reference() {
     // Above 10¹⁸ a product of two colours would overflow f32 and 0 · ∞ would make NaN: such colours are refused.
     assert!(Material::new(DVec4::splat(1e19), DVec4::ONE, DVec4::ONE, 1.0, SpecularModel::Phong).is_err());
@@ -542,7 +531,6 @@ fn denormal_and_huge_colour_values_render_finite_and_match_the_reference() {
     }
 }
 
-#[test]
 fn nan_in_a_transform_is_rejected_at_the_boundary() {
     let parse = SceneFile::parse(
         "Scene(nodes: [(camera: (fov_y_degrees: 40.0, near: 0.1, far: 9.0)), (mesh: Cube, transform: (scale: (1.0, NaN, 1.0)))])",
@@ -603,3 +591,18 @@ fn nan_in_a_transform_is_rejected_at_the_boundary() {
     );
     assert!(glint_reference::render(app.world(), camera).is_err());
 }
+
+on_each_backend!(
+    grazing_light_on_the_terminator_and_at_n_dot_l_one_millionth_matches_the_reference,
+    viewer_exactly_along_the_reflection_vector_gets_the_whole_highlight_for_shininess_0_1_and_10000,
+    light_exactly_opposite_the_viewer_leaves_the_visible_side_with_ambient_only,
+    halfway_vector_of_a_light_straight_behind_the_point_is_defined_as_zero,
+    shininess_0_1_and_10000_on_a_sphere_match_the_reference_in_every_mode,
+    light_inside_a_closed_sphere_lights_only_its_ambient_term,
+    quadratic_attenuation_as_the_light_approaches_the_surface_saturates_without_nan,
+    triangles_of_aspect_one_million_render_like_the_square_they_tile,
+    vertices_shared_by_faces_of_opposite_orientation_get_zero_normals_and_stay_finite,
+    degenerate_cameras_are_rejected_with_an_error,
+    denormal_and_huge_colour_values_render_finite_and_match_the_reference,
+    nan_in_a_transform_is_rejected_at_the_boundary,
+);

@@ -42,7 +42,6 @@ fn brightest(image: &RgbaImage) -> ((f64, f64), u8) {
     (at, best)
 }
 
-#[test]
 fn phong_shows_the_highlight_at_the_exact_position_where_gouraud_misses_it() {
     let eye = DVec3::new(0.0, 0.0, 4.0);
     let (p, towards_light) = exact_highlight(eye);
@@ -93,3 +92,5 @@ fn phong_shows_the_highlight_at_the_exact_position_where_gouraud_misses_it() {
         "at the exact highlight Phong is bright ({phong_there}) and Gouraud shows none ({gouraud_there})"
     );
 }
+
+on_each_backend!(phong_shows_the_highlight_at_the_exact_position_where_gouraud_misses_it,);

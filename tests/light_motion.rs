@@ -60,7 +60,6 @@ fn vertex_colours(app: &App, camera: Entity, object: Entity, mesh: &Mesh) -> Vec
 
 /// Mode 1: the light is a child of the object, so it turns with it. (Specular is off: it depends on where the
 /// viewer is relative to the object, which changes as the object turns.)
-#[test]
 fn light_child_of_a_spinning_object_keeps_every_gouraud_vertex_colour() {
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 1.0, 5.0));
     manual_time(&mut app);
@@ -125,7 +124,6 @@ fn brightest(image: &image::RgbaImage) -> (f64, f64) {
 }
 
 /// Mode 2: objects fixed, the light moves.
-#[test]
 fn orbiting_light_moves_the_highlight_along_the_exact_reflection_point() {
     let eye = DVec3::new(0.0, 0.0, 5.0);
     let (mut app, camera) = app_with_camera(eye);
@@ -175,7 +173,6 @@ fn interior_difference(
 
 /// Mode 3: the light fixed, the object moves: a sphere with analytic normals turning about its centre looks the
 /// same at every angle.
-#[test]
 fn static_light_on_a_sphere_spinning_about_its_centre_gives_an_unchanging_image() {
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.5, 5.0));
     manual_time(&mut app);
@@ -225,7 +222,6 @@ fn clip() -> Arc<AnimationClip> {
 
 /// Mode 4: both animated independently. Stepping the schedule frame by frame to time t gives the same image as a
 /// scene built directly in the state at t.
-#[test]
 fn stepping_to_time_t_gives_the_image_of_the_scene_built_at_t() {
     let eye = DVec3::new(0.0, 1.0, 6.0);
     let orbit = Orbit::new(DVec3::ZERO, DVec3::new(3.0, 1.0, 2.0), DVec3::Y, 1.7).unwrap();
@@ -276,7 +272,6 @@ fn stepping_to_time_t_gives_the_image_of_the_scene_built_at_t() {
 
 /// The headlight: a light that is a child of the camera is fixed in eye space, so a camera orbiting a sphere sees
 /// the same image from every angle.
-#[test]
 fn headlight_image_is_independent_of_camera_orbit() {
     let mut app = App::new();
     app.add_plugins(glint::DefaultPlugins);
@@ -310,3 +305,11 @@ fn headlight_image_is_independent_of_camera_orbit() {
         assert!(stats.max <= 1.0, "t = {t}: {stats}");
     }
 }
+
+on_each_backend!(
+    light_child_of_a_spinning_object_keeps_every_gouraud_vertex_colour,
+    orbiting_light_moves_the_highlight_along_the_exact_reflection_point,
+    static_light_on_a_sphere_spinning_about_its_centre_gives_an_unchanging_image,
+    stepping_to_time_t_gives_the_image_of_the_scene_built_at_t,
+    headlight_image_is_independent_of_camera_orbit,
+);

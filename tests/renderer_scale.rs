@@ -9,7 +9,6 @@ use glint_reference::Mask;
 use glint_scene::mesh::primitives;
 use glint_scene::prelude::*;
 
-#[test]
 fn two_hundred_and_fifty_six_lights_render_like_the_reference() {
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 1.0, 4.5));
     spawn_object(
@@ -40,7 +39,6 @@ fn two_hundred_and_fifty_six_lights_render_like_the_reference() {
     assert!(stats.max <= 3.0 && stats.share_within(1.0) >= 0.995, "{stats}");
 }
 
-#[test]
 fn spot_light_cut_off_edge_falls_where_the_angle_says() {
     // A spot 2 units above a floor, pointing straight down, cut-off 30°: the lit disc has radius 2·tan 30°.
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 6.0, 0.01));
@@ -86,7 +84,6 @@ fn spot_light_cut_off_edge_falls_where_the_angle_says() {
     }
 }
 
-#[test]
 fn a_million_triangles_render_like_the_reference() {
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.5, 3.5));
     let mesh = primitives::uv_sphere(1024, 512).unwrap();
@@ -128,7 +125,6 @@ fn square_with_degenerate_triangles() -> Mesh {
     Mesh::with_generated_normals(positions, indices, glint_scene::VertexNormalWeighting::Angle).unwrap()
 }
 
-#[test]
 fn zero_area_triangles_and_a_light_exactly_on_the_surface_render_like_the_reference() {
     let mut renderer = gpu();
     for attenuation in [
@@ -164,3 +160,10 @@ fn zero_area_triangles_and_a_light_exactly_on_the_surface_render_like_the_refere
         }
     }
 }
+
+on_each_backend!(
+    two_hundred_and_fifty_six_lights_render_like_the_reference,
+    spot_light_cut_off_edge_falls_where_the_angle_says,
+    a_million_triangles_render_like_the_reference,
+    zero_area_triangles_and_a_light_exactly_on_the_surface_render_like_the_reference,
+);

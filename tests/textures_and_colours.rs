@@ -124,7 +124,6 @@ fn modes() -> [ShadingMode; 3] {
     [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong]
 }
 
-#[test]
 fn textured_and_vertex_coloured_objects_match_the_reference_in_every_mode() {
     for mode in modes() {
         for (textured, coloured) in [(true, false), (false, true), (true, true)] {
@@ -143,7 +142,6 @@ fn textured_and_vertex_coloured_objects_match_the_reference_in_every_mode() {
     }
 }
 
-#[test]
 fn alpha_masks_and_blended_textures_match_the_reference() {
     for mode in modes() {
         for alpha in [AlphaMode::Mask { cutoff: 0.5 }, AlphaMode::Blend] {
@@ -167,7 +165,6 @@ fn alpha_masks_and_blended_textures_match_the_reference() {
 
 /// A plane seen from straight above (orthographic, −Z up on screen) showing a 2×2 texture of four colours with the
 /// nearest filter: each quarter of the image shows the texel glTF's convention puts there ((0, 0) top left).
-#[test]
 fn the_texture_appears_upright_with_its_first_texel_top_left() {
     let mut renderer = gpu();
     let mut app = App::new();
@@ -248,7 +245,6 @@ fn weights(x: u32, y: u32) -> [f64; 3] {
     [wa, wb, 1.0 - wa - wb]
 }
 
-#[test]
 fn vertex_colours_interpolate_exactly_and_flat_shading_takes_their_mean() {
     let mut renderer = gpu();
     for mode in modes() {
@@ -277,7 +273,6 @@ fn vertex_colours_interpolate_exactly_and_flat_shading_takes_their_mean() {
     }
 }
 
-#[test]
 fn a_texture_without_texture_coordinates_or_missing_from_the_store_is_an_error_not_a_panic() {
     let mut renderer = gpu();
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.0, 4.0));
@@ -317,7 +312,6 @@ fn a_texture_without_texture_coordinates_or_missing_from_the_store_is_an_error_n
 /// floor): near the camera the texture is magnified, far away minified by up to hundreds of texels per pixel,
 /// through every mipmap level. The GPU's level of detail (from 2×2-quad differences) and filtering match the
 /// reference's for each mipmap mode, the linear blend between levels up to the GPU's precision.
-#[test]
 fn minified_textures_match_the_reference_for_every_mipmap_mode() {
     let mut renderer = gpu();
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.6, 4.0));
@@ -363,3 +357,12 @@ fn minified_textures_match_the_reference_for_every_mipmap_mode() {
         }
     }
 }
+
+on_each_backend!(
+    textured_and_vertex_coloured_objects_match_the_reference_in_every_mode,
+    alpha_masks_and_blended_textures_match_the_reference,
+    the_texture_appears_upright_with_its_first_texel_top_left,
+    vertex_colours_interpolate_exactly_and_flat_shading_takes_their_mean,
+    a_texture_without_texture_coordinates_or_missing_from_the_store_is_an_error_not_a_panic,
+    minified_textures_match_the_reference_for_every_mipmap_mode,
+);

@@ -42,7 +42,6 @@ fn non_uniformly_scaled_sphere_has_the_analytic_ellipsoid_normals() {
     assert!(worst < 1e-6, "{worst}");
 }
 
-#[test]
 fn mirrored_sphere_stays_front_facing_with_outward_normals() {
     let mirror = Transform::IDENTITY.with_scale(DVec3::new(-1.0, 1.0, 1.0));
     let mut renderer = gpu();
@@ -84,7 +83,6 @@ fn mirrored_sphere_stays_front_facing_with_outward_normals() {
     assert!(stats.max <= 1.0, "{stats}");
 }
 
-#[test]
 fn zero_scale_on_one_axis_gives_finite_matrices_and_a_clean_image() {
     let (mut app, camera) = app_with_camera(DVec3::new(0.0, 4.0, 3.0));
     let pose = Transform::IDENTITY.with_scale(DVec3::new(1.0, 0.0, 1.0));
@@ -150,7 +148,6 @@ fn naive_f32_scene(app: &App, camera: Entity) -> (App, Entity) {
     glint::naive_f32::naive_f32_scene(app, camera).unwrap()
 }
 
-#[test]
 fn scene_far_from_the_origin_renders_like_at_the_origin_where_naive_f32_fails() {
     let mut renderer = gpu();
     let (near_app, near_cam) = scene_at(DVec3::ZERO);
@@ -180,3 +177,9 @@ fn scene_far_from_the_origin_renders_like_at_the_origin_where_naive_f32_fails() 
     .unwrap();
     assert!(same.max <= 1.0, "{same}");
 }
+
+on_each_backend!(
+    mirrored_sphere_stays_front_facing_with_outward_normals,
+    zero_scale_on_one_axis_gives_finite_matrices_and_a_clean_image,
+    scene_far_from_the_origin_renders_like_at_the_origin_where_naive_f32_fails,
+);

@@ -83,7 +83,6 @@ fn over(src: DVec4, dst: DVec3) -> DVec3 {
     src.truncate() * src.w + dst * (1.0 - src.w)
 }
 
-#[test]
 fn translucent_sphere_over_a_checkerboard_blends_to_the_expected_colours() {
     let eye = DVec3::new(0.0, 2.0, 4.5);
     let sphere_material = translucent(DVec3::new(0.9, 0.3, 0.2), 0.45);
@@ -148,7 +147,6 @@ fn translucent_sphere_over_a_checkerboard_blends_to_the_expected_colours() {
     assert!(checked >= 5 && worst <= 3.0, "{worst}");
 }
 
-#[test]
 fn three_nested_translucent_spheres_sort_correctly_from_every_viewpoint() {
     let spheres = [
         (DVec3::ZERO, 1.0, translucent(DVec3::new(0.2, 0.4, 0.9), 0.35)),
@@ -232,3 +230,8 @@ fn three_nested_translucent_spheres_sort_correctly_from_every_viewpoint() {
         assert!(judged > 20 && worst <= 4.0, "from {eye}: {worst}");
     }
 }
+
+on_each_backend!(
+    translucent_sphere_over_a_checkerboard_blends_to_the_expected_colours,
+    three_nested_translucent_spheres_sort_correctly_from_every_viewpoint,
+);

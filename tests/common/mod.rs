@@ -1,6 +1,11 @@
 //! The one harness every GPU test shares: a renderer on the CPU adapter (lavapipe, for reproducible results),
 //! small scenes built in code, and a GPU-against-reference comparison. Waits are bounded by the renderer's
 //! documented frame timeout.
+//!
+//! GPU tests run once per backend: a test file lists its GPU tests in [`on_each_backend!`], which makes
+//! `vulkan::NAME` and `gl::NAME` of each, so a failure names its backend. A backend the machine lacks is reported
+//! as skipped on stderr, by test and backend — unless `GLINT_REQUIRE_BACKENDS` (a comma-separated list such as
+//! `vulkan,gl`, which `scripts/test` sets) names it, and then the test fails.
 
 #![allow(dead_code)] // each test file uses part of it
 
@@ -9,7 +14,7 @@ use bevy_ecs::entity::Entity;
 use glam::{DVec3, DVec4};
 use glint::DefaultPlugins;
 use glint_reference::{DiffStats, Mask, ReferenceImage};
-use glint_render::{AdapterPreference, Renderer};
+use glint_render::{AdapterPreference, BackendChoice, ContextOptions, Renderer};
 use glint_scene::prelude::*;
 use image::RgbaImage;
 
@@ -18,12 +23,91 @@ pub const WIDTH: u32 = 192;
 /// Test image height.
 pub const HEIGHT: u32 = 192;
 
-/// A renderer on the CPU adapter. Where no adapter exists, fails with the sentence that says how to get one.
+thread_local! {
+    /// The backend [`gpu`] opens on this test's thread: set by [`run_on`], `Auto` outside the matrix.
+    static BACKEND: std::cell::Cell<BackendChoice> = const { std::cell::Cell::new(BackendChoice::Auto) };
+}
+
+/// A renderer on the CPU adapter of this test's backend. Where no adapter exists, fails with the sentence that says
+/// how to get one.
 pub fn gpu() -> Renderer {
-    Renderer::new(AdapterPreference::Cpu).unwrap_or_else(|e| {
+    let options = ContextOptions {
+        backend: BACKEND.get(),
+        preference: AdapterPreference::Cpu,
+        ..ContextOptions::default()
+    };
+    Renderer::open(options).unwrap_or_else(|e| {
         panic!("GPU tests need a Vulkan driver: {e}. scripts/test installs lavapipe (mesa-vulkan-drivers) itself.")
     })
 }
+
+/// A renderer like [`gpu`]'s on a device whose limits `adjust` lowers from what the adapter offers: a smaller
+/// GPU, for the tests of what glint does at a limit.
+pub fn gpu_with_limits(adjust: impl FnOnce(&mut glint_render::wgpu::Limits)) -> Renderer {
+    let mut limits = gpu().context().adapter.limits();
+    adjust(&mut limits);
+    let options = ContextOptions {
+        backend: BACKEND.get(),
+        preference: AdapterPreference::Cpu,
+        limits: Some(limits),
+    };
+    Renderer::open(options).unwrap_or_else(|e| panic!("a device with lowered limits: {e}"))
+}
+
+/// Whether this machine has an adapter on `backend`, asked once per test binary.
+fn available(backend: BackendChoice) -> bool {
+    static VULKAN: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    static GL: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let cell = if backend == BackendChoice::Gl { &GL } else { &VULKAN };
+    *cell.get_or_init(|| !glint_render::adapters(backend).is_empty())
+}
+
+/// Runs the GPU test `test` (named `name`) with [`gpu`] opening renderers on `backend`. Where the machine has no
+/// adapter for it, the test is skipped and says so on stderr, or fails where `GLINT_REQUIRE_BACKENDS` names it.
+pub fn run_on(backend: BackendChoice, name: &str, test: fn()) {
+    if !available(backend) {
+        let required = std::env::var("GLINT_REQUIRE_BACKENDS").unwrap_or_default();
+        assert!(
+            !required.split(',').any(|b| b.trim() == backend.name()),
+            "{name}: no {} adapter on this machine, and GLINT_REQUIRE_BACKENDS={required} requires one",
+            backend.name()
+        );
+        // Written to stderr directly, past the test harness's capture, so the skip shows in every run.
+        use std::io::Write;
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped: {}::{name}: no {} adapter",
+            backend.name(),
+            backend.name()
+        );
+        return;
+    }
+    BACKEND.set(backend);
+    test();
+}
+
+/// Makes a `#[test]` of each named GPU test per backend: `vulkan::NAME` and `gl::NAME`.
+macro_rules! on_each_backend {
+    ($($test:ident),+ $(,)?) => {
+        mod vulkan {
+            $(
+                #[test]
+                fn $test() {
+                    crate::common::run_on(glint_render::BackendChoice::Vulkan, stringify!($test), super::$test)
+                }
+            )+
+        }
+        mod gl {
+            $(
+                #[test]
+                fn $test() {
+                    crate::common::run_on(glint_render::BackendChoice::Gl, stringify!($test), super::$test)
+                }
+            )+
+        }
+    };
+}
+pub(crate) use on_each_backend;
 
 /// An app with glint's plugins and a camera at `eye` looking at the origin.
 pub fn app_with_camera(eye: DVec3) -> (App, Entity) {
