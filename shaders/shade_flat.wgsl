@@ -6,7 +6,7 @@
 // triangle and outputs the same centroid, face normal and tint (the same inputs through the same instructions), and
 // `@interpolate(flat, either)` may take any of them. The lighting is done in the fragment stage from those flat
 // inputs, so every fragment of a triangle computes the same colour; only the side it shows is lit. Lighting each
-// triangle in its first vertex alone is wrong on OpenGL, and lighting it in all three vertices costs 1.2–1.5× that
+// triangle in its first vertex alone is wrong on OpenGL, and lighting it in all three vertices costs 1.1–1.5× that
 // on lavapipe; lighting the fragments costs what Phong shading costs, less than either wherever triangles are small
 // and lights many (report/render_benchmark.md). The texture coordinates are interpolated: a texture varies across
 // the triangle, modulating its one lit colour.

@@ -21,7 +21,7 @@ pub enum RenderError {
     },
     /// Something the frame needs is larger than the adapter allows (or than glint's documented budget), and
     /// cannot be split.
-    #[error("{what} is {size} {unit}, over {limit_name} of {limit} {unit}")]
+    #[error("{what} is {}, over {limit_name} of {}", quantity(*size, unit), quantity(*limit, unit))]
     OverLimit {
         /// What is too large, named so the user finds it ("texture 3 (20000×20000 texels)").
         what: String,
@@ -89,4 +89,14 @@ pub enum RenderError {
         /// What is wrong.
         reason: String,
     },
+}
+
+/// `size` in `unit`, with its size in GiB or MiB beside a byte count that large: "4294967296 bytes (4.0 GiB)".
+fn quantity(size: u64, unit: &str) -> String {
+    const MIB: u64 = 1 << 20;
+    match unit {
+        "bytes" if size >= 1 << 30 => format!("{size} bytes ({:.1} GiB)", size as f64 / (1u64 << 30) as f64),
+        "bytes" if size >= MIB => format!("{size} bytes ({:.1} MiB)", size as f64 / MIB as f64),
+        _ => format!("{size} {unit}"),
+    }
 }
