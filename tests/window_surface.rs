@@ -1,5 +1,5 @@
 //! The window target on a real X11 window: it presents frames through the same draw path as the headless target,
-//! follows a resize, and reconfigures an outdated surface. Needs an X display (run under `xvfb-run`); without one
+//! follows a resize, reconfigures an outdated surface, and goes on presenting after its device is lost. Needs an X display (run under `xvfb-run`); without one
 //! it is skipped with a printed reason.
 
 use std::sync::Arc;
@@ -97,7 +97,12 @@ impl ApplicationHandler for Run {
                     let _ = window.request_inner_size(PhysicalSize::new(320, 200));
                 }
                 let resized = self.sizes_shown.last() == Some(&(320, 200));
-                if (self.shown >= 4 && resized) || self.started.elapsed() > LIMIT {
+                // Once resized, the device is lost: the next frames must come from a new device on the same surface.
+                if self.shown == 4 && resized && self.renderer.device_losses() == 0 {
+                    self.renderer.context().device.destroy();
+                }
+                let recovered = self.renderer.device_losses() == 1;
+                if (self.shown >= 6 && resized && recovered) || self.started.elapsed() > LIMIT {
                     event_loop.exit();
                 } else {
                     window.request_redraw();
@@ -110,7 +115,7 @@ impl ApplicationHandler for Run {
 }
 
 #[test]
-fn window_target_presents_frames_and_follows_a_resize() {
+fn window_target_presents_frames_follows_a_resize_and_survives_a_lost_device() {
     if std::env::var_os("DISPLAY").is_none() {
         println!("skipped: no X display; run under xvfb-run to exercise the window surface");
         return;
@@ -144,7 +149,12 @@ fn window_target_presents_frames_and_follows_a_resize() {
     event_loop.run_app(&mut run).unwrap();
     assert_eq!(run.error, None);
     println!("presented {} frames at sizes {:?}", run.shown, run.sizes_shown);
-    assert!(run.shown >= 4, "frames were presented within {LIMIT:?}");
+    assert!(run.shown >= 6, "frames were presented within {LIMIT:?}");
+    assert_eq!(
+        run.renderer.device_losses(),
+        1,
+        "the lost device was replaced and frames presented after it"
+    );
     assert_eq!(run.sizes_shown.first(), Some(&(256, 192)));
     assert_eq!(
         run.sizes_shown.last(),
