@@ -1,6 +1,6 @@
 //! The window target on a real X11 window: it presents frames through the same draw path as the headless target,
-//! follows a resize, reconfigures an outdated surface, and goes on presenting after its device is lost. Needs an X display (run under `xvfb-run`); without one
-//! it is skipped with a printed reason.
+//! follows a resize, reconfigures an outdated surface, and goes on presenting after its device is lost. Needs an X
+//! display (run under `xvfb-run`); without one it is skipped with a printed reason.
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
