@@ -4,7 +4,7 @@ use bevy_app::{App, Last, Plugin};
 use bevy_ecs::prelude::*;
 use image::RgbaImage;
 
-use crate::{AdapterPreference, Renderer};
+use crate::{AdapterPreference, BackendChoice, ContextOptions, Renderer};
 
 /// Put on a camera to have it rendered on the GPU at the end of every `App::update`; the result lands here.
 #[derive(Component, Debug, Default)]
@@ -29,11 +29,18 @@ pub struct RenderUnavailable(pub String);
 pub struct RenderPlugin {
     /// Which adapter to prefer.
     pub adapter: AdapterPreference,
+    /// Which backend to open.
+    pub backend: BackendChoice,
 }
 
 impl Plugin for RenderPlugin {
     fn build(&self, app: &mut App) {
-        match Renderer::new(self.adapter) {
+        let options = ContextOptions {
+            backend: self.backend,
+            preference: self.adapter,
+            ..ContextOptions::default()
+        };
+        match Renderer::open(options) {
             Ok(renderer) => app.insert_resource(GpuRenderer(renderer)),
             Err(e) => {
                 tracing::warn!("{e}");
