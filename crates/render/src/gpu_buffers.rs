@@ -1,6 +1,8 @@
-//! Buffers kept from frame to frame: rewritten in place, reallocated only when they must grow.
+//! Buffers kept from frame to frame: rewritten in place, reallocated only when they must grow, or shrink to what
+//! the frame needs once that falls to a quarter of their size (so a scene that lost most of its objects gives the
+//! memory back, and one that hovers near a size does not reallocate every frame).
 
-/// A storage or uniform buffer that grows by doubling.
+/// A storage or uniform buffer that grows by doubling and shrinks when a quarter would do.
 pub struct GrowBuffer {
     label: &'static str,
     usage: wgpu::BufferUsages,
@@ -27,18 +29,19 @@ impl GrowBuffer {
         })
     }
 
-    /// Writes `bytes` at the start, reallocating (and returning true) when they do not fit.
+    /// Writes `bytes` at the start, reallocating (and returning true) when they do not fit or fill less than a
+    /// quarter of the buffer.
     pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) -> bool {
         let needed = (bytes.len() as u64).max(16).next_multiple_of(16);
-        let grown = needed > self.buffer.size();
-        if grown {
-            let size = needed.next_power_of_two().max(256);
+        let size = needed.next_power_of_two().max(256);
+        let reallocated = needed > self.buffer.size() || size * 4 <= self.buffer.size();
+        if reallocated {
             self.buffer = Self::allocate(device, self.label, self.usage, size);
         }
         if !bytes.is_empty() {
             queue.write_buffer(&self.buffer, 0, bytes);
         }
-        grown
+        reallocated
     }
 
     /// Writes `bytes` at byte `offset` of the existing buffer (the caller keeps it within what was written).
@@ -76,6 +79,14 @@ pub struct FrameBindings {
 }
 
 impl FrameBindings {
+    /// Bytes of the three buffers.
+    pub fn bytes(&self) -> u64 {
+        [&self.frame, &self.lights, &self.objects]
+            .iter()
+            .map(|b| b.buffer.size())
+            .sum()
+    }
+
     /// Empty buffers; the bind group is made on the first upload.
     pub fn new(device: &wgpu::Device) -> Self {
         Self {

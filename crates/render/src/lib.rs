@@ -6,6 +6,7 @@ mod draw_plan;
 mod error;
 mod frame_stats;
 mod gpu_buffers;
+mod gpu_memory;
 mod gpu_timer;
 pub mod gpu_types;
 pub mod limits;
@@ -24,6 +25,7 @@ pub use context::{
 };
 pub use error::RenderError;
 pub use frame_stats::FrameStats;
+pub use gpu_memory::GpuMemory;
 pub use plugin::{GpuFrame, GpuRenderer, RenderPlugin, RenderUnavailable, render_gpu_frames};
 pub use renderer::Renderer;
 /// The wgpu version glint renders with: its types appear in [`GpuContext`] and [`ContextOptions`].

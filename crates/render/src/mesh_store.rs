@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 
 use bevy_ecs::world::WorldId;
-use glint_scene::{Mesh, MeshHandle};
+use glint_scene::{Mesh, MeshHandle, Meshes};
 use wgpu::util::DeviceExt;
 
 /// One uploaded mesh: one chunk, or several where it exceeds the storage-binding limit.
@@ -23,6 +23,8 @@ pub struct GpuMeshChunk {
     pub indices: wgpu::Buffer,
     /// Number of indices (three per triangle).
     pub index_count: u32,
+    /// Bytes of its buffers.
+    pub bytes: u64,
 }
 
 /// Every mesh uploaded so far, from one world: a `MeshHandle` is an index into that world's `Meshes`, so another
@@ -31,6 +33,8 @@ pub struct GpuMeshChunk {
 pub struct MeshStore {
     meshes: HashMap<MeshHandle, GpuMesh>,
     world: Option<WorldId>,
+    /// `Meshes::released` when the store last swept itself.
+    released_seen: u64,
 }
 
 /// A storage buffer may not be empty: pad an empty slice to one element.
@@ -44,7 +48,23 @@ impl MeshStore {
         if self.world != Some(world) {
             self.meshes.clear();
             self.world = Some(world);
+            self.released_seen = 0;
         }
+    }
+
+    /// Drops the GPU copies of meshes the world's store has freed. Costs nothing when the store freed nothing since
+    /// the last sweep.
+    pub fn sweep(&mut self, meshes: &Meshes) {
+        if meshes.released() == self.released_seen {
+            return;
+        }
+        self.released_seen = meshes.released();
+        self.meshes.retain(|&handle, _| meshes.get(handle).is_some());
+    }
+
+    /// Bytes of the meshes uploaded.
+    pub fn bytes(&self) -> u64 {
+        self.meshes.values().flat_map(|m| &m.chunks).map(|c| c.bytes).sum()
     }
 
     /// Uploads `mesh` under `handle` unless it is there already, split into chunks where one of its arrays is
@@ -133,6 +153,10 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh) ->
         ],
     });
     GpuMeshChunk {
+        bytes: [&positions, &normals, &indices, &uvs, &colours]
+            .iter()
+            .map(|b| b.size())
+            .sum(),
         bind_group,
         indices,
         index_count: mesh.indices().len() as u32,

@@ -19,7 +19,7 @@ use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::texture_store::TextureStore;
-use crate::{AdapterPreference, ContextOptions, GpuContext, RenderError, limits};
+use crate::{AdapterPreference, ContextOptions, GpuContext, GpuMemory, RenderError, limits};
 
 /// Which object records a frame uploads.
 enum Upload {
@@ -96,6 +96,17 @@ impl Renderer {
             device_losses: 0,
             image_budget: limits::IMAGE_MEMORY_BUDGET,
         })
+    }
+
+    /// What this renderer holds on the GPU: meshes, textures, the frame's buffers and the image target. Meshes
+    /// and textures the world's stores freed are let go at the next frame drawn from that world.
+    pub fn gpu_memory(&self) -> GpuMemory {
+        GpuMemory {
+            meshes: self.meshes.bytes(),
+            textures: self.textures.bytes(),
+            frame_buffers: self.bindings.bytes(),
+            target: self.target.as_ref().map_or(0, ImageTarget::gpu_bytes),
+        }
     }
 
     /// How many times this renderer found its device lost and replaced it.
@@ -254,6 +265,7 @@ impl Renderer {
         let device = &self.context.device;
         self.meshes.use_world(world.id());
         if let Some(store) = world.get_resource::<Meshes>() {
+            self.meshes.sweep(store);
             for &handle in &plan.meshes {
                 let mesh = store.get(handle).expect("the plan checked every mesh");
                 let max_binding = limits::max_binding(&device_limits);
@@ -263,6 +275,7 @@ impl Renderer {
         }
         self.textures.use_world(world.id());
         if let Some(store) = world.get_resource::<Textures>() {
+            self.textures.sweep(store);
             for &binding in &plan.textures {
                 let texture = store.get(binding.texture).expect("the plan checked every texture");
                 let name = format!("texture {}", binding.texture.index());

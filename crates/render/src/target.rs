@@ -140,6 +140,14 @@ impl ImageTarget {
         }
     }
 
+    /// Bytes it holds on the GPU: the image, the read-back buffer, depth and MSAA attachments.
+    pub fn gpu_bytes(&self) -> u64 {
+        let a = &self.attachments;
+        let (pixels, samples) = (u64::from(a.width) * u64::from(a.height), u64::from(a.samples));
+        let multisampled = if samples > 1 { 4 * samples } else { 0 };
+        self.readback.size() + pixels * (4 + 4 * samples + multisampled)
+    }
+
     /// The views a frame is drawn into.
     pub fn views(&self) -> FrameViews<'_> {
         self.attachments.views(&self.image)

@@ -7,7 +7,7 @@
 use std::collections::HashMap;
 
 use bevy_ecs::world::WorldId;
-use glint_scene::{BaseColourTexture, Filter, Sampler, Texture, TextureHandle, Wrap};
+use glint_scene::{BaseColourTexture, Filter, Sampler, Texture, TextureHandle, Textures, Wrap};
 
 /// Every texture uploaded so far, from one world (a `TextureHandle` indexes that world's `Textures`).
 pub struct TextureStore {
@@ -16,6 +16,8 @@ pub struct TextureStore {
     groups: HashMap<BaseColourTexture, wgpu::BindGroup>,
     placeholder: wgpu::BindGroup,
     world: Option<WorldId>,
+    /// `Textures::released` when the store last swept itself.
+    released_seen: u64,
 }
 
 fn address_mode(wrap: Wrap) -> wgpu::AddressMode {
@@ -49,10 +51,12 @@ fn create_sampler(device: &wgpu::Device, sampler: Sampler) -> wgpu::Sampler {
     })
 }
 
-/// An uploaded texture: a view of every level, and one of level 0 alone.
+/// An uploaded texture: a view of every level, and one of level 0 alone (they keep the texture alive).
 struct Views {
     all: wgpu::TextureView,
     base: wgpu::TextureView,
+    /// Bytes of every level.
+    bytes: u64,
 }
 
 fn upload(device: &wgpu::Device, queue: &wgpu::Queue, texture: &Texture) -> Views {
@@ -93,6 +97,10 @@ fn upload(device: &wgpu::Device, queue: &wgpu::Queue, texture: &Texture) -> View
         );
     }
     Views {
+        bytes: levels
+            .iter()
+            .map(|l| 4 * u64::from(l.width()) * u64::from(l.height()))
+            .sum(),
         all: gpu.create_view(&Default::default()),
         base: gpu.create_view(&wgpu::TextureViewDescriptor {
             mip_level_count: Some(1),
@@ -135,7 +143,24 @@ impl TextureStore {
             samplers: HashMap::new(),
             groups: HashMap::new(),
             world: None,
+            released_seen: 0,
         }
+    }
+
+    /// Drops the GPU copies of textures the world's store has freed (and their bind groups). Costs nothing when the
+    /// store freed nothing since the last sweep.
+    pub fn sweep(&mut self, textures: &Textures) {
+        if textures.released() == self.released_seen {
+            return;
+        }
+        self.released_seen = textures.released();
+        self.views.retain(|&handle, _| textures.get(handle).is_some());
+        self.groups.retain(|binding, _| textures.get(binding.texture).is_some());
+    }
+
+    /// Bytes of the textures uploaded.
+    pub fn bytes(&self) -> u64 {
+        self.views.values().map(|v| v.bytes).sum()
     }
 
     /// Makes the store hold textures of `world`: switching worlds drops every texture of the previous one.
@@ -144,6 +169,7 @@ impl TextureStore {
             self.views.clear();
             self.groups.clear();
             self.world = Some(world);
+            self.released_seen = 0;
         }
     }
 

@@ -12,6 +12,7 @@ pub mod mesh;
 mod plugin;
 pub mod scene_file;
 pub mod shading;
+mod shared_store;
 pub mod texture;
 pub mod transform;
 
@@ -21,7 +22,7 @@ pub use light::{Attenuation, GlobalAmbient, Light, LightError, Spot};
 pub use light_model::{EyeLight, LitColour, SurfacePoint, shade, shade_parts};
 pub use material::{AlphaMode, Material, MaterialError, SpecularModel};
 pub use mesh::{Mesh, MeshError, MeshFileReader, MeshHandle, Meshes, VertexNormalWeighting};
-pub use plugin::ScenePlugin;
+pub use plugin::{ScenePlugin, release_unused_assets};
 pub use scene_file::{SceneError, SceneFile, SpawnedScene, TextureFileReader};
 pub use shading::ShadingMode;
 pub use texture::{BaseColourTexture, Filter, Sampler, Texture, TextureError, TextureHandle, Textures, Wrap};

@@ -21,12 +21,14 @@
 //! of the 2×2 texels above it (edge texels repeated where a side is odd or 1), re-encoded to sRGB. GPUs take the
 //! derivatives in 2×2 pixel quads; the reference renderer does the same.
 
-use bevy_ecs::{component::Component, resource::Resource};
+use bevy_ecs::{component::Component, lifecycle::HookContext, resource::Resource, world::DeferredWorld};
 use std::sync::OnceLock;
 
 use glam::{DVec2, DVec4};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
+
+use crate::shared_store::{RawHandle, SharedStore};
 
 /// The largest texture side glint accepts: every GPU wgpu supports it (`max_texture_dimension_2d` is at least
 /// 8192 in the default limits).
@@ -360,49 +362,92 @@ impl Sampler {
 
 /// A reference to a texture in the [`Textures`] store.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct TextureHandle(u32);
+pub struct TextureHandle(RawHandle);
 
 impl TextureHandle {
-    /// The handle's index in its store.
+    /// The handle's slot in its store (a freed texture's slot is reused by a later one, under a new handle).
     pub fn index(self) -> usize {
-        self.0 as usize
+        self.0.index as usize
     }
 }
 
 /// Every texture of the world, uploaded once and shared by the drawables that use it.
+///
+/// The lifetime rule of [`crate::Meshes`]: a texture lives until the last entity whose [`BaseColourTexture`] names
+/// it lets go, and is freed at the next frame's start; one no entity has used yet stays until one does, or until
+/// [`Textures::remove`].
 #[derive(Resource, Debug, Default)]
 pub struct Textures {
-    textures: Vec<Texture>,
+    store: SharedStore<Texture>,
 }
 
 impl Textures {
     /// Stores a texture and returns its handle.
     pub fn add(&mut self, texture: Texture) -> TextureHandle {
-        let handle = TextureHandle(u32::try_from(self.textures.len()).expect("fewer than 2³² textures"));
-        self.textures.push(texture);
-        handle
+        TextureHandle(self.store.add(texture))
     }
 
-    /// The texture behind a handle, if it belongs to this store.
+    /// The texture behind a handle, if it belongs to this store and was not freed.
     pub fn get(&self, handle: TextureHandle) -> Option<&Texture> {
-        self.textures.get(handle.index())
+        self.store.get(handle.0)
     }
 
-    /// Number of stored textures.
+    /// Number of live textures.
     pub fn len(&self) -> usize {
-        self.textures.len()
+        self.store.len()
     }
 
     /// True when no texture is stored.
     pub fn is_empty(&self) -> bool {
-        self.textures.is_empty()
+        self.store.len() == 0
+    }
+
+    /// How many entities use the texture behind `handle` now.
+    pub fn users(&self, handle: TextureHandle) -> u32 {
+        self.store.users(handle.0)
+    }
+
+    /// Frees a texture now, whoever still uses it (they then fail to render with an error naming the entity).
+    pub fn remove(&mut self, handle: TextureHandle) -> Option<Texture> {
+        self.store.remove(handle.0)
+    }
+
+    /// Frees every texture whose last user let go of it since the last call; returns how many.
+    pub fn release_unused(&mut self) -> usize {
+        self.store.release_unused()
+    }
+
+    /// How many textures were ever freed: the renderer's GPU textures sweep themselves when this changes.
+    pub fn released(&self) -> u64 {
+        self.store.released()
+    }
+}
+
+fn count_texture_user(mut world: DeferredWorld, context: HookContext) {
+    let Some(&binding) = world.get::<BaseColourTexture>(context.entity) else {
+        return;
+    };
+    if let Some(mut textures) = world.get_resource_mut::<Textures>() {
+        textures.store.acquire(binding.texture.0);
+    }
+}
+
+fn uncount_texture_user(mut world: DeferredWorld, context: HookContext) {
+    let Some(&binding) = world.get::<BaseColourTexture>(context.entity) else {
+        return;
+    };
+    if let Some(mut textures) = world.get_resource_mut::<Textures>() {
+        textures.store.release(binding.texture.0);
     }
 }
 
 /// A drawable's base-colour texture: sampled at the mesh's texture coordinates, it multiplies the material's
 /// ambient and diffuse terms (and its alpha) in every shading mode; the specular term is added after it, as
 /// OpenGL's `GL_SEPARATE_SPECULAR_COLOR` adds it. The mesh must have texture coordinates.
+///
+/// Immutable (replace it with `insert`), so that the texture store counts its users through the hooks.
 #[derive(Component, Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[component(immutable, on_insert = count_texture_user, on_discard = uncount_texture_user)]
 pub struct BaseColourTexture {
     /// The texture.
     pub texture: TextureHandle,

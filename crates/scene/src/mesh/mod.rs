@@ -6,11 +6,13 @@ mod split;
 
 use std::path::{Path, PathBuf};
 
-use bevy_ecs::{component::Component, resource::Resource};
+use bevy_ecs::{component::Component, lifecycle::HookContext, resource::Resource, world::DeferredWorld};
 use glam::{Vec2, Vec3, Vec4};
 use thiserror::Error;
 
 pub use normals::VertexNormalWeighting;
+
+use crate::shared_store::{RawHandle, SharedStore};
 
 /// What is wrong with mesh data or a mesh file.
 #[derive(Debug, Error)]
@@ -224,14 +226,37 @@ impl Mesh {
 }
 
 /// A reference to a mesh in the [`Meshes`] store; the component that makes an entity drawable.
+///
+/// Immutable (replace it with `insert` to draw another mesh), so that the store's count of the entities using each
+/// mesh is kept by the component's hooks: a mesh is freed once the last entity using it lets go (see
+/// [`Meshes`]).
 #[derive(Component, Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[component(immutable, on_insert = count_mesh_user, on_discard = uncount_mesh_user)]
 #[require(crate::Transform, crate::Material, crate::ShadingMode)]
-pub struct MeshHandle(u32);
+pub struct MeshHandle(RawHandle);
 
 impl MeshHandle {
-    /// The handle's index in its store.
+    /// The handle's slot in its store (a freed mesh's slot is reused by a later one, under a new handle).
     pub fn index(self) -> usize {
-        self.0 as usize
+        self.0.index as usize
+    }
+}
+
+fn count_mesh_user(mut world: DeferredWorld, context: HookContext) {
+    let Some(&handle) = world.get::<MeshHandle>(context.entity) else {
+        return;
+    };
+    if let Some(mut meshes) = world.get_resource_mut::<Meshes>() {
+        meshes.store.acquire(handle.0);
+    }
+}
+
+fn uncount_mesh_user(mut world: DeferredWorld, context: HookContext) {
+    let Some(&handle) = world.get::<MeshHandle>(context.entity) else {
+        return;
+    };
+    if let Some(mut meshes) = world.get_resource_mut::<Meshes>() {
+        meshes.store.release(handle.0);
     }
 }
 
@@ -241,37 +266,61 @@ impl MeshHandle {
 pub struct MeshFileReader(pub fn(&Path) -> Result<Mesh, MeshError>);
 
 /// Every mesh of the world, uploaded once and shared by all entities that reference it.
+///
+/// A mesh lives until the last entity using it (through its [`MeshHandle`]) is despawned or lets go of it, and is
+/// freed at the next frame's start (`release_unused_assets`) — on the CPU here, and on the GPU by the renderer, which
+/// follows [`Meshes::released`]. A mesh that no entity has used yet stays until one does, or until [`Meshes::remove`].
 #[derive(Resource, Debug, Default)]
 pub struct Meshes {
-    meshes: Vec<Mesh>,
+    store: SharedStore<Mesh>,
 }
 
 impl Meshes {
     /// Stores a mesh and returns its handle.
     pub fn add(&mut self, mesh: Mesh) -> MeshHandle {
-        let handle = MeshHandle(u32::try_from(self.meshes.len()).expect("fewer than 2³² meshes"));
-        self.meshes.push(mesh);
-        handle
+        MeshHandle(self.store.add(mesh))
     }
 
-    /// The mesh behind a handle, if it belongs to this store.
+    /// The mesh behind a handle, if it belongs to this store and was not freed.
     pub fn get(&self, handle: MeshHandle) -> Option<&Mesh> {
-        self.meshes.get(handle.index())
+        self.store.get(handle.0)
     }
 
-    /// All meshes with their handles.
+    /// All live meshes with their handles.
     pub fn iter(&self) -> impl Iterator<Item = (MeshHandle, &Mesh)> {
-        self.meshes.iter().enumerate().map(|(i, m)| (MeshHandle(i as u32), m))
+        self.store.iter().map(|(h, m)| (MeshHandle(h), m))
     }
 
-    /// Number of stored meshes.
+    /// Number of live meshes.
     pub fn len(&self) -> usize {
-        self.meshes.len()
+        self.store.len()
     }
 
     /// True when no mesh is stored.
     pub fn is_empty(&self) -> bool {
-        self.meshes.is_empty()
+        self.store.len() == 0
+    }
+
+    /// How many entities draw the mesh behind `handle` now.
+    pub fn users(&self, handle: MeshHandle) -> u32 {
+        self.store.users(handle.0)
+    }
+
+    /// Frees a mesh now, whoever still draws it (they then fail to render with an error naming the entity).
+    pub fn remove(&mut self, handle: MeshHandle) -> Option<Mesh> {
+        self.store.remove(handle.0)
+    }
+
+    /// Frees every mesh whose last user let go of it since the last call; returns how many. Costs nothing when no
+    /// mesh lost its last user.
+    pub fn release_unused(&mut self) -> usize {
+        self.store.release_unused()
+    }
+
+    /// How many meshes were ever freed: a cache of meshes by handle (the renderer's GPU buffers) sweeps itself when
+    /// this changes.
+    pub fn released(&self) -> u64 {
+        self.store.released()
     }
 }
 
@@ -320,5 +369,48 @@ mod tests {
             let n = flat.normals()[tri[0] as usize];
             assert_eq!(n, cube.normals()[orig[0] as usize]);
         }
+    }
+
+    #[test]
+    fn a_mesh_is_freed_once_its_last_user_lets_go_and_not_while_one_holds_it() {
+        use bevy_ecs::world::World;
+        let mut world = World::new();
+        world.init_resource::<Meshes>();
+        let handle = world.resource_mut::<Meshes>().add(primitives::cube());
+        let unused = world.resource_mut::<Meshes>().add(primitives::cube());
+        let a = world.spawn(handle).id();
+        let b = world.spawn(handle).id();
+        assert_eq!(world.resource::<Meshes>().users(handle), 2);
+        world.despawn(a);
+        // Removed and inserted again within a frame: still used at the release.
+        world.entity_mut(b).remove::<MeshHandle>();
+        world.entity_mut(b).insert(handle);
+        assert_eq!(world.resource_mut::<Meshes>().release_unused(), 0);
+        assert_eq!(world.resource::<Meshes>().users(handle), 1);
+        world.despawn(b);
+        assert!(
+            world.resource::<Meshes>().get(handle).is_some(),
+            "freed at the release, not before"
+        );
+        assert_eq!(world.resource_mut::<Meshes>().release_unused(), 1);
+        let meshes = world.resource::<Meshes>();
+        assert!(meshes.get(handle).is_none());
+        assert!(meshes.get(unused).is_some(), "a mesh no entity used yet stays");
+        assert_eq!((meshes.len(), meshes.released()), (1, 1));
+    }
+
+    #[test]
+    fn replacing_an_entitys_mesh_moves_its_count() {
+        use bevy_ecs::world::World;
+        let mut world = World::new();
+        world.init_resource::<Meshes>();
+        let first = world.resource_mut::<Meshes>().add(primitives::cube());
+        let second = world.resource_mut::<Meshes>().add(primitives::cube());
+        let entity = world.spawn(first).id();
+        world.entity_mut(entity).insert(second);
+        let meshes = world.resource::<Meshes>();
+        assert_eq!((meshes.users(first), meshes.users(second)), (0, 1));
+        assert_eq!(world.resource_mut::<Meshes>().release_unused(), 1);
+        assert!(world.resource::<Meshes>().get(second).is_some());
     }
 }
