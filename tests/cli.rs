@@ -1,7 +1,7 @@
 //! The command line: renders the default scene at the asked size; a malformed scene gives a clear error, a
 //! non-zero exit, and writes nothing.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 fn glint() -> Command {
@@ -29,11 +29,32 @@ fn assert_success(result: &std::process::Output, what: &str) {
     );
 }
 
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("glint-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A temporary folder that is removed, with everything in it, when dropped (when the test ends, passed or
+/// failed); it derefs to its path.
+struct TempDir(tempfile::TempDir);
+
+impl std::ops::Deref for TempDir {
+    type Target = Path;
+
+    fn deref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+impl AsRef<Path> for TempDir {
+    fn as_ref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+/// A fresh, empty temporary folder `glint-cli-{name}-…` for one test, removed when the returned value drops.
+fn temp_dir(name: &str) -> TempDir {
+    TempDir(
+        tempfile::Builder::new()
+            .prefix(&format!("glint-cli-{name}-"))
+            .tempdir()
+            .unwrap(),
+    )
 }
 
 #[test]

@@ -99,12 +99,21 @@ fn glint() -> Command {
     Command::new(env!("CARGO_BIN_EXE_glint"))
 }
 
+/// A fresh, empty temporary folder `glint-gltf-{name}-…`, removed with everything in it when dropped (when the
+/// test ends, passed or failed).
+fn temp_dir(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("glint-gltf-{name}-"))
+        .tempdir()
+        .unwrap()
+}
+
 #[test]
 fn the_cli_renders_a_frame_range_of_an_animated_model_and_inspects_it() {
     let Some(dir) = samples() else { return };
     let model = dir.join("BoxAnimated/BoxAnimated.gltf");
-    let out = std::env::temp_dir().join(format!("glint-gltf-frames-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
+    let tmp = temp_dir("frames");
+    let out = tmp.path().join("frames"); // not there yet: the CLI makes it
     let result = glint()
         .args([
             "render",
@@ -158,8 +167,8 @@ fn the_cli_renders_a_frame_range_of_an_animated_model_and_inspects_it() {
 
 #[test]
 fn a_bad_model_fails_with_its_name_and_writes_nothing() {
-    let dir = std::env::temp_dir().join(format!("glint-gltf-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = temp_dir("bad");
+    let dir = tmp.path();
     let model = dir.join("broken.glb");
     std::fs::write(&model, b"glTF\x02\0\0\0\xff\xff\xff\xff").unwrap();
     let out = dir.join("broken.png");
@@ -190,8 +199,8 @@ fn unlit_materials_show_their_base_colour_in_every_shading_mode() {
         "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]}],
         "bufferViews":[{"buffer":0,"byteLength":36}],
         "buffers":[{"byteLength":36,"uri":"unlit.bin"}]}"#;
-    let dir = std::env::temp_dir().join(format!("glint-gltf-unlit-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = temp_dir("unlit");
+    let dir = tmp.path();
     std::fs::write(dir.join("unlit.bin"), &positions).unwrap();
     let file = dir.join("unlit.gltf");
     std::fs::write(&file, json).unwrap();

@@ -7,9 +7,12 @@ use std::process::Command;
 /// One CSV row, by column name.
 type Row = BTreeMap<String, String>;
 
-fn run_quick_report() -> (std::path::PathBuf, Vec<Row>) {
-    let dir = std::env::temp_dir().join(format!("glint-report-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+/// Runs `glint report --quick` into a folder it makes inside a fresh temporary folder `glint-report-…`; returns
+/// that temporary folder (removed, with the report, when dropped: keep it while the report is read), the report's
+/// folder and the rows of its CSV.
+fn run_quick_report() -> (tempfile::TempDir, std::path::PathBuf, Vec<Row>) {
+    let tmp = tempfile::Builder::new().prefix("glint-report-").tempdir().unwrap();
+    let dir = tmp.path().join("report"); // not there yet: the CLI makes it
     let output = Command::new(env!("CARGO_BIN_EXE_glint"))
         .args(["report", "--quick", "--out"])
         .arg(&dir)
@@ -30,7 +33,7 @@ fn run_quick_report() -> (std::path::PathBuf, Vec<Row>) {
                 .collect()
         })
         .collect();
-    (dir, rows)
+    (tmp, dir, rows)
 }
 
 fn number(row: &Row, column: &str) -> f64 {
@@ -39,7 +42,7 @@ fn number(row: &Row, column: &str) -> f64 {
 
 #[test]
 fn quick_report_writes_finite_rows_a_pareto_front_and_error_that_falls_with_tessellation() {
-    let (dir, rows) = run_quick_report();
+    let (_tmp, dir, rows) = run_quick_report();
     for file in ["speed_vs_error.md", "speed_vs_error.csv", "speed_vs_error.png"] {
         let bytes = std::fs::metadata(dir.join(file)).map(|m| m.len()).unwrap_or(0);
         assert!(bytes > 100, "{file} written ({bytes} bytes)");

@@ -63,12 +63,31 @@ fn every_sample_loads_or_gives_an_error_naming_the_file() {
     assert!(tally.0 >= 8);
 }
 
-fn write(name: &str, bytes: &[u8]) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("glint-gltf-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
+/// A file made by [`write`], in a temporary folder of its own that is removed, with the file, when this drops; it
+/// derefs to the file's path.
+struct Written {
+    _dir: tempfile::TempDir,
+    path: PathBuf,
+}
+
+impl std::ops::Deref for Written {
+    type Target = Path;
+
+    fn deref(&self) -> &Path {
+        &self.path
+    }
+}
+
+/// Writes `bytes` to `name` in a fresh temporary folder `glint-gltf-first-mesh-…`, removed when the returned
+/// file drops.
+fn write(name: &str, bytes: &[u8]) -> Written {
+    let dir = tempfile::Builder::new()
+        .prefix("glint-gltf-first-mesh-")
+        .tempdir()
+        .unwrap();
+    let path = dir.path().join(name);
     std::fs::write(&path, bytes).unwrap();
-    path
+    Written { _dir: dir, path }
 }
 
 fn reason(path: &Path) -> String {

@@ -271,7 +271,8 @@ fn a_png_header_claiming_100000_by_100000_texels_is_a_warning_without_allocating
     );
     let start = Instant::now();
     // A budget of 64 MiB: the decoded image would need 40 GB.
-    let path = write(&temp_dir("huge"), "t.gltf", json.text().as_bytes());
+    let dir = temp_dir("huge");
+    let path = write(&dir, "t.gltf", json.text().as_bytes());
     let scene = GltfScene::load_with(
         &path,
         LoadOptions {
@@ -304,7 +305,8 @@ fn crc32(bytes: &[u8]) -> u32 {
 fn an_image_over_the_memory_budget_is_a_warning_not_an_error() {
     let image = data_uri("image/png", &png(64, 64, &[200; 64 * 64 * 4]));
     let json = textured_triangle(true, &one_texture("", &format!(r#"{{"uri":"{image}"}}"#)));
-    let path = write(&temp_dir("budget"), "t.gltf", json.text().as_bytes());
+    let dir = temp_dir("budget");
+    let path = write(&dir, "t.gltf", json.text().as_bytes());
     // Enough for the file and its triangle, not for 64×64×4 decoded bytes.
     let budget = 3 * json.text().len() as u64 + 8192;
     let scene = GltfScene::load_with(&path, LoadOptions { memory_budget: budget }).unwrap();

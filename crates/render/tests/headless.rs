@@ -55,7 +55,8 @@ fn a_lit_sphere_covers_the_centre_in_every_mode() {
         let centre = image.get_pixel(64, 48).0;
         assert_ne!(centre, [0, 51, 102, 255], "{mode:?}: the sphere covers the centre");
         assert!(centre[0] > 100, "{mode:?}: lit from the front: {centre:?}");
-        image.save(format!("/tmp/glint-smoke-{}.png", mode.name())).ok();
+        let smoke = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("glint-smoke-{}.png", mode.name()));
+        image.save(smoke).ok();
     }
 }
 

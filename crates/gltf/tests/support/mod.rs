@@ -23,12 +23,32 @@ pub fn sample(name: &str) -> Option<PathBuf> {
     samples().map(|d| d.join(name).join(format!("{name}.gltf")))
 }
 
-/// A fresh temporary folder for one test.
-pub fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("glint-gltf-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A temporary folder that is removed, with everything in it, when dropped (when the test ends, passed or
+/// failed); it derefs to its path. Keep it in a local for as long as its files are used.
+pub struct TempDir(tempfile::TempDir);
+
+impl std::ops::Deref for TempDir {
+    type Target = Path;
+
+    fn deref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+impl AsRef<Path> for TempDir {
+    fn as_ref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+/// A fresh, empty temporary folder `glint-gltf-{name}-…` for one test, removed when the returned value drops.
+pub fn temp_dir(name: &str) -> TempDir {
+    TempDir(
+        tempfile::Builder::new()
+            .prefix(&format!("glint-gltf-{name}-"))
+            .tempdir()
+            .unwrap(),
+    )
 }
 
 pub mod build;
