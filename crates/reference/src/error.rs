@@ -6,6 +6,22 @@ use thiserror::Error;
 /// A reference render or comparison that cannot be done.
 #[derive(Debug, Error, PartialEq)]
 pub enum ReferenceError {
+    /// The image would take more memory than the reference renderer's budget
+    /// ([`crate::image::MAX_REFERENCE_IMAGE_BYTES`]).
+    #[error(
+        "a {width}×{height} reference image takes {bytes} bytes ({} bytes a pixel in f64), over the reference renderer's budget of {budget} bytes",
+        crate::image::BYTES_PER_PIXEL
+    )]
+    ImageTooLarge {
+        /// Width, pixels.
+        width: u32,
+        /// Height, pixels.
+        height: u32,
+        /// What it would take.
+        bytes: u64,
+        /// The budget.
+        budget: u64,
+    },
     /// The entity does not exist in the world.
     #[error("entity {0} does not exist")]
     NoSuchEntity(Entity),

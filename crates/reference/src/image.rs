@@ -28,6 +28,28 @@ pub struct ReferenceImage {
     pub background: DVec4,
 }
 
+/// Bytes a reference image takes per pixel: its f64 colour, depth, object and triangle, and the 8-bit image made
+/// from it.
+pub const BYTES_PER_PIXEL: u64 = (size_of::<DVec4>() + size_of::<f64>() + size_of::<Option<u32>>() + 4 + 4) as u64;
+
+/// The most memory a reference image may take, bytes (2 GiB: about 6,200×6,200 pixels); `render` refuses larger
+/// images with [`crate::ReferenceError::ImageTooLarge`] before allocating anything.
+pub const MAX_REFERENCE_IMAGE_BYTES: u64 = 2 << 30;
+
+/// Checks a `width`×`height` image against [`MAX_REFERENCE_IMAGE_BYTES`].
+pub fn check_image_size(width: u32, height: u32) -> Result<(), crate::ReferenceError> {
+    let bytes = u64::from(width) * u64::from(height) * BYTES_PER_PIXEL;
+    if bytes > MAX_REFERENCE_IMAGE_BYTES {
+        return Err(crate::ReferenceError::ImageTooLarge {
+            width,
+            height,
+            bytes,
+            budget: MAX_REFERENCE_IMAGE_BYTES,
+        });
+    }
+    Ok(())
+}
+
 impl ReferenceImage {
     /// An image of `width`×`height` pixels with nothing drawn: background colour, depth 1, no object.
     pub fn cleared(width: u32, height: u32, encoding: OutputEncoding, background: DVec4) -> Self {
@@ -89,6 +111,20 @@ pub fn encode_rgba8(encoding: OutputEncoding, c: DVec4) -> Rgba<u8> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_image_over_the_budget_is_refused_naming_its_size_and_the_budget() {
+        assert!(check_image_size(4096, 4096).is_ok());
+        let error = check_image_size(16384, 16384).unwrap_err().to_string();
+        let bytes = 16384u64 * 16384 * BYTES_PER_PIXEL;
+        for part in [
+            "16384×16384".to_string(),
+            bytes.to_string(),
+            MAX_REFERENCE_IMAGE_BYTES.to_string(),
+        ] {
+            assert!(error.contains(&part), "'{part}' is missing from: {error}");
+        }
+    }
 
     #[test]
     fn uncovered_pixels_encode_the_background_and_covered_ones_their_colour() {

@@ -9,7 +9,7 @@
 mod clip;
 mod error;
 mod exact;
-mod image;
+pub mod image;
 mod mask;
 mod metrics;
 mod plugin;

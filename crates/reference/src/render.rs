@@ -31,6 +31,7 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
     let global_ambient = world.get_resource::<GlobalAmbient>().copied().unwrap_or_default().0;
     let meshes = world.get_resource::<Meshes>().ok_or(ReferenceError::MissingMeshes)?;
     check_finite(world, camera, objects, lights)?;
+    crate::image::check_image_size(settings.width(), settings.height())?;
 
     let mut image = ReferenceImage::cleared(
         settings.width(),

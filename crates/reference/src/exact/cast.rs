@@ -166,6 +166,7 @@ pub fn render_exact(world: &World, camera: Entity) -> Result<ReferenceImage, Ref
         .iter()
         .map(|view| component::<Material>(world, view.entity))
         .collect::<Result<Vec<_>, _>>()?;
+    crate::image::check_image_size(settings.width(), settings.height())?;
     let mut image = ReferenceImage::cleared(
         settings.width(),
         settings.height(),

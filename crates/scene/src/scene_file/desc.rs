@@ -259,6 +259,25 @@ pub enum MeshDesc {
     },
 }
 
+impl MeshDesc {
+    /// The vertices the primitive will have (its (rows + 1) × (cols + 1) grid; 24 for the cube), known before it
+    /// is built; `None` for a glTF mesh, which the importer's budget bounds.
+    pub fn vertex_count(&self) -> Option<u64> {
+        let grid = |rows: u32, cols: u32| (u64::from(rows) + 1) * (u64::from(cols) + 1);
+        match *self {
+            Self::Sphere { sectors, stacks } => Some(grid(stacks, sectors)),
+            Self::Torus {
+                major_segments,
+                minor_segments,
+                ..
+            } => Some(grid(minor_segments, major_segments)),
+            Self::Cube => Some(24),
+            Self::Plane { subdivisions, .. } => Some(grid(subdivisions, subdivisions)),
+            Self::Gltf { .. } => None,
+        }
+    }
+}
+
 /// A base-colour texture: where its texels come from and how they are read.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]

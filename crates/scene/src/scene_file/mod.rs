@@ -1,6 +1,7 @@
 //! Scene files: a RON description of meshes, transforms and hierarchy, materials, lights, cameras, shading modes,
 //! output encoding and image size (the format is documented in `docs/scene-format.md`).
 
+pub mod budget;
 pub mod desc;
 
 use std::collections::HashMap;
@@ -47,6 +48,28 @@ pub enum SceneError {
         column: usize,
         /// What is wrong, naming the field.
         message: String,
+    },
+    /// The file asks for more than a scene file may (see [`budget`]).
+    #[error("{path}: {what} is {value}, over the limit of {limit}")]
+    OverBudget {
+        /// The file.
+        path: PathBuf,
+        /// What is counted.
+        what: String,
+        /// How much the file has or asks for.
+        value: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// The file nests nodes deeper than [`budget::MAX_NODE_DEPTH`].
+    #[error("{path}: {place}: nodes nest more than {limit} levels deep, the limit of a scene file")]
+    TooDeep {
+        /// The file.
+        path: PathBuf,
+        /// Where it was found (a line and column, or a level).
+        place: String,
+        /// The limit, levels.
+        limit: usize,
     },
     /// A mesh the scene refers to could not be made.
     #[error("{path}: node {node}: {source}")]
@@ -96,10 +119,12 @@ impl SceneFile {
     /// Reads and parses a scene file.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, SceneError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+        let io = |source| SceneError::Io {
             path: path.to_path_buf(),
             source,
-        })?;
+        };
+        budget::check_file_size(path, std::fs::metadata(path).map_err(io)?.len())?;
+        let text = std::fs::read_to_string(path).map_err(io)?;
         Self::parse(&text, path)
     }
 
@@ -110,15 +135,23 @@ impl SceneFile {
 
     /// Parses scene text; `path` names it in messages and is the base for relative mesh paths.
     pub fn parse(text: &str, path: &Path) -> Result<Self, SceneError> {
+        budget::check_file_size(path, text.len() as u64)?;
         let desc: SceneDesc = ron::Options::default()
             .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+            .with_recursion_limit(budget::RON_RECURSION_LIMIT)
             .from_str(text)
-            .map_err(|e| SceneError::Parse {
-                path: path.to_path_buf(),
-                line: e.span.start.line,
-                column: e.span.start.col,
-                message: e.code.to_string(),
+            .map_err(|e| match e.code {
+                ron::Error::ExceededRecursionLimit => {
+                    budget::too_deep(path, format!("line {}, column {}", e.span.start.line, e.span.start.col))
+                }
+                code => SceneError::Parse {
+                    path: path.to_path_buf(),
+                    line: e.span.start.line,
+                    column: e.span.start.col,
+                    message: code.to_string(),
+                },
             })?;
+        budget::check_tree(path, &desc.nodes)?;
         let file = Self {
             path: path.to_path_buf(),
             desc,
@@ -250,6 +283,16 @@ impl SceneFile {
     }
 
     fn build_meshes(&self, reader: Option<MeshFileReader>, out: &mut HashMap<String, Mesh>) -> Result<(), SceneError> {
+        let mut distinct: HashMap<String, u64> = HashMap::new();
+        Self::walk(&self.desc.nodes, "nodes", &mut |node, _| {
+            if let Some(desc) = &node.mesh {
+                distinct
+                    .entry(format!("{desc:?}"))
+                    .or_insert(desc.vertex_count().unwrap_or(0));
+            }
+            Ok(())
+        })?;
+        budget::check_vertices(&self.path, distinct.values().sum())?;
         Self::walk(&self.desc.nodes, "nodes", &mut |node, name| {
             let Some(desc) = &node.mesh else { return Ok(()) };
             if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(format!("{desc:?}")) {

@@ -165,3 +165,99 @@ fn a_texture_file_without_a_reader_or_a_bad_range_names_the_node() {
     let error = SceneFile::parse(bad, Path::new("bad.ron")).unwrap_err().to_string();
     assert!(error.contains("bad.ron:3:") && error.contains("range"), "{error}");
 }
+
+/// A scene whose one camera sits under `depth` levels of nested nodes.
+fn nested(depth: usize) -> String {
+    let mut text = "(camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0))".to_string();
+    for _ in 1..depth {
+        text = format!("(children: [{text}])");
+    }
+    format!("Scene(nodes: [{text}])")
+}
+
+#[test]
+fn nodes_nested_to_the_limit_parse_and_deeper_ones_are_refused_in_glints_words() {
+    let at_limit = SceneFile::parse(&nested(budget::MAX_NODE_DEPTH), Path::new("deep.ron"));
+    assert!(at_limit.is_ok(), "{:?}", at_limit.err());
+    let mut world = World::new();
+    assert!(at_limit.unwrap().spawn(&mut world).is_ok());
+    // Just past the limit (the tree check) and far past it (RON's own recursion limit, reached while parsing).
+    for depth in [budget::MAX_NODE_DEPTH + 1, 5_000] {
+        let error = SceneFile::parse(&nested(depth), Path::new("deep.ron"))
+            .unwrap_err()
+            .to_string();
+        println!("{depth}: {error}");
+        assert!(error.starts_with("deep.ron: "), "{error}");
+        assert!(error.contains("nest more than 64 levels deep"), "{error}");
+        assert!(
+            !error.contains("serde_stacker") && !error.contains("recursion_limit"),
+            "{error}"
+        );
+    }
+}
+
+#[test]
+fn more_nodes_than_the_limit_are_refused_with_the_count_and_the_limit() {
+    let light = "(light: (position: (0.0, 1.0, 0.0, 1.0))),";
+    let text = format!(
+        "Scene(nodes: [(camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0)), {}])",
+        light.repeat(budget::MAX_NODES)
+    );
+    let error = SceneFile::parse(&text, Path::new("many.ron")).unwrap_err().to_string();
+    let count = (budget::MAX_NODES + 1).to_string();
+    assert!(
+        error.contains(&count) && error.contains(&budget::MAX_NODES.to_string()),
+        "{error}"
+    );
+}
+
+#[test]
+fn primitives_over_the_vertex_budget_are_refused_before_any_is_built() {
+    // Three distinct 4096×4096 spheres: 50.4 million vertices (one alone, 16.8 million, is within the budget).
+    let spheres = (0..3)
+        .map(|k| format!("(mesh: Sphere(sectors: 4096, stacks: {})),", 4094 + k))
+        .collect::<String>();
+    let text = format!("Scene(nodes: [(camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0)), {spheres}])");
+    let scene = SceneFile::parse(&text, Path::new("big.ron")).unwrap();
+    let mut world = World::new();
+    let started = std::time::Instant::now();
+    let error = scene.spawn(&mut world).unwrap_err().to_string();
+    println!("{error} ({:?})", started.elapsed());
+    assert!(
+        error.contains("vertices") && error.contains(&budget::MAX_SCENE_VERTICES.to_string()),
+        "{error}"
+    );
+    let meshes = world.get_resource::<crate::Meshes>();
+    assert!(meshes.is_none_or(crate::Meshes::is_empty), "nothing was spawned");
+}
+
+#[test]
+fn a_primitives_vertex_count_is_known_before_it_is_built() {
+    let descs = [
+        MeshDesc::Sphere { sectors: 7, stacks: 5 },
+        MeshDesc::Torus {
+            major: 1.0,
+            minor: 0.3,
+            major_segments: 9,
+            minor_segments: 4,
+        },
+        MeshDesc::Cube,
+        MeshDesc::Plane {
+            size: 2.0,
+            subdivisions: 3,
+        },
+    ];
+    let scene = SceneFile::default_scene();
+    for desc in descs {
+        let built = scene.make_mesh(&desc, None).unwrap();
+        assert_eq!(desc.vertex_count(), Some(built.positions().len() as u64), "{desc:?}");
+    }
+}
+
+#[test]
+fn a_file_over_the_size_cap_is_refused_before_it_is_read() {
+    let error = budget::check_file_size(Path::new("huge.ron"), budget::MAX_SCENE_FILE_BYTES + 1)
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains(&budget::MAX_SCENE_FILE_BYTES.to_string()), "{error}");
+}
