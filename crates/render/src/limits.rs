@@ -32,16 +32,13 @@ pub fn check_image(
     height: u32,
     samples: u32,
 ) -> Result<(), RenderError> {
-    let side = width.max(height);
-    if side > limits.max_texture_dimension_2d {
-        return Err(RenderError::OverLimit {
-            what: format!("the {width}×{height} image's longer side"),
-            size: u64::from(side),
-            limit_name: "this adapter's largest texture side",
-            limit: u64::from(limits.max_texture_dimension_2d),
-            unit: "pixels",
-        });
-    }
+    check_side(
+        limits,
+        format!("the {width}×{height} image's longer side"),
+        width,
+        height,
+        "pixels",
+    )?;
     let bytes = image_bytes(width, height, samples);
     if bytes > budget {
         return Err(RenderError::OverLimit {
@@ -57,14 +54,26 @@ pub fn check_image(
 
 /// Checks a texture of `width`×`height` texels, named `what`, against the device's largest texture side.
 pub fn check_texture(limits: &wgpu::Limits, what: &str, width: u32, height: u32) -> Result<(), RenderError> {
+    let what = format!("{what} ({width}×{height} texels): its longer side");
+    check_side(limits, what, width, height, "texels")
+}
+
+/// Checks the longer side of a `width`×`height` texture (an image or a texture, `what`) against the device's.
+fn check_side(
+    limits: &wgpu::Limits,
+    what: String,
+    width: u32,
+    height: u32,
+    unit: &'static str,
+) -> Result<(), RenderError> {
     let side = width.max(height);
     if side > limits.max_texture_dimension_2d {
         return Err(RenderError::OverLimit {
-            what: format!("{what} ({width}×{height} texels): its longer side"),
+            what,
             size: u64::from(side),
             limit_name: "this adapter's largest texture side",
             limit: u64::from(limits.max_texture_dimension_2d),
-            unit: "texels",
+            unit,
         });
     }
     Ok(())
