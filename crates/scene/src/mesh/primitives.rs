@@ -197,6 +197,7 @@ mod tests {
         assert!(uv_sphere(8, 1).is_err());
         assert!(torus(0.5, 1.0, 8, 8).is_err());
         assert!(plane(0.0, 1).is_err());
-        assert!(uv_sphere(MAX_SEGMENTS + 1, 8).is_err());
+        let error = uv_sphere(MAX_SEGMENTS + 1, 8).unwrap_err().to_string();
+        assert!(error.contains("sectors = 4097") && error.contains("4096"), "{error}");
     }
 }
