@@ -1,8 +1,11 @@
 //! The serde types of the RON scene format. Each validated type converts through the engine's checked
-//! constructor (`try_from`), so a bad value is reported by the parser with its line and column.
+//! constructor (`try_from`), so a bad value is reported by the parser with its line and column; it is written
+//! back through the same raw form (the `save` module), leaving out the fields that hold their defaults.
 
-use glam::{DQuat, DVec3, DVec4};
-use serde::Deserialize;
+use glam::{DVec3, DVec4};
+use serde::{Deserialize, Serialize};
+
+use super::rotation::{RawRotation, radians};
 
 use crate::{
     AlphaMode, Attenuation, Filter, Light, Material, OutputEncoding, Sampler, ShadingMode, SpecularModel, Spot,
@@ -22,8 +25,18 @@ fn rgba((r, g, b, a): Rgba) -> DVec4 {
     DVec4::new(r, g, b, a)
 }
 
+/// Whether `a` and `b` hold the same numbers bit for bit (so 0 and −0 differ): the test for leaving a field
+/// out when it is written, since leaving it out must read back as exactly its value.
+pub(super) fn same_bits<const N: usize>(a: [f64; N], b: [f64; N]) -> bool {
+    a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+fn is_default<T: Default + PartialEq>(value: &T) -> bool {
+    *value == T::default()
+}
+
 /// The top level of a scene file.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, rename = "Scene")]
 pub struct SceneDesc {
     /// Image size of every camera, pixels.
@@ -64,8 +77,8 @@ fn default_global_ambient() -> Colour {
 }
 
 /// A finite, non-negative RGBA colour.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
-#[serde(try_from = "Rgba")]
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
+#[serde(try_from = "Rgba", into = "Rgba")]
 pub struct Colour(pub DVec4);
 
 impl TryFrom<Rgba> for Colour {
@@ -80,7 +93,7 @@ impl TryFrom<Rgba> for Colour {
 }
 
 /// Image width and height in pixels.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq)]
 #[serde(deny_unknown_fields, try_from = "RawImageSize")]
 pub struct ImageSize {
     /// Width, pixels.
@@ -117,40 +130,40 @@ impl Default for ImageSize {
 }
 
 /// One entity of the scene graph, with its children.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct NodeDesc {
     /// A name, for messages.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     /// Placement relative to the parent.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "TransformDesc::is_identity")]
     pub transform: TransformDesc,
     /// A mesh makes the node drawable.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mesh: Option<MeshDesc>,
     /// The drawable's material (OpenGL's default material when absent).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub material: Option<MaterialDesc>,
     /// The drawable's shading mode.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub shading: ShadingMode,
     /// The drawable's base-colour texture (its mesh needs texture coordinates; every primitive has them).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub texture: Option<TextureDesc>,
     /// A light attached to the node (it moves with the node).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub light: Option<LightDesc>,
     /// A camera attached to the node.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub camera: Option<CameraDesc>,
     /// Child nodes, placed relative to this one.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub children: Vec<NodeDesc>,
 }
 
-/// A transform: translation, rotation (axis and degrees, or a look-at target) and scale.
-#[derive(Debug, Clone, Copy, Deserialize)]
+/// A transform: translation, rotation (axis and degrees, a quaternion, or a look-at target) and scale.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, try_from = "RawTransform")]
 pub struct TransformDesc(pub Transform);
 
@@ -160,32 +173,36 @@ impl Default for TransformDesc {
     }
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawTransform {
-    #[serde(default)]
-    translation: Option<Xyz>,
-    #[serde(default)]
-    rotation: Option<AxisAngle>,
-    #[serde(default)]
-    look_at: Option<LookAt>,
-    #[serde(default)]
-    scale: Option<Xyz>,
+impl TransformDesc {
+    /// Whether this is exactly (bit for bit) the transform of a node that gives none.
+    pub fn is_identity(&self) -> bool {
+        let (t, identity) = (self.0, Transform::IDENTITY);
+        same_bits(t.translation.to_array(), identity.translation.to_array())
+            && same_bits(t.rotation.to_array(), identity.rotation.to_array())
+            && same_bits(t.scale.to_array(), identity.scale.to_array())
+    }
 }
 
-#[derive(Deserialize)]
+/// A transform as written; `look_at` is read only (the writer gives the rotation it made).
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-struct AxisAngle {
-    axis: Xyz,
-    degrees: f64,
+pub(super) struct RawTransform {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) translation: Option<Xyz>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) rotation: Option<RawRotation>,
+    #[serde(default, skip_serializing)]
+    pub(super) look_at: Option<LookAt>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) scale: Option<Xyz>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, Clone, Copy, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct LookAt {
-    target: Xyz,
+pub(super) struct LookAt {
+    pub(super) target: Xyz,
     #[serde(default = "default_up")]
-    up: Xyz,
+    pub(super) up: Xyz,
 }
 
 fn default_up() -> Xyz {
@@ -201,13 +218,7 @@ impl TryFrom<RawTransform> for TransformDesc {
             (Some(_), Some(_)) => {
                 return Err("transform: give rotation or look_at, not both".into());
             }
-            (Some(r), None) => {
-                let axis = xyz(r.axis);
-                if !(axis.is_finite() && axis.length_squared() > 0.0 && r.degrees.is_finite()) {
-                    return Err("transform.rotation: axis must be finite and non-zero, degrees finite".into());
-                }
-                t.rotation = DQuat::from_axis_angle(axis.normalize(), r.degrees.to_radians());
-            }
+            (Some(r), None) => t.rotation = r.to_quat()?,
             (None, Some(l)) => {
                 t = Transform::looking_at(translation, xyz(l.target), xyz(l.up))
                     .map_err(|e| format!("transform.look_at: {e}"))?;
@@ -223,7 +234,7 @@ impl TryFrom<RawTransform> for TransformDesc {
 }
 
 /// Where a node's mesh comes from.
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 pub enum MeshDesc {
     /// `uv_sphere(sectors, stacks)`: the unit sphere with analytic normals.
     Sphere {
@@ -279,30 +290,34 @@ impl MeshDesc {
 }
 
 /// A base-colour texture: where its texels come from and how they are read.
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct TextureDesc {
     /// The texels.
     pub image: ImageDesc,
     /// Wrapping along u.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub wrap_u: Wrap,
     /// Wrapping along v.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub wrap_v: Wrap,
     /// The filter where the texture is magnified.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub mag_filter: Filter,
     /// The filter within a mipmap level where it is minified.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub min_filter: Filter,
     /// Between mipmap levels (`None`: level 0 only).
-    #[serde(default = "linear_mipmaps")]
+    #[serde(default = "linear_mipmaps", skip_serializing_if = "is_linear_mipmaps")]
     pub mipmap_filter: Option<Filter>,
 }
 
 fn linear_mipmaps() -> Option<Filter> {
     Some(Filter::Linear)
+}
+
+fn is_linear_mipmaps(filter: &Option<Filter>) -> bool {
+    *filter == linear_mipmaps()
 }
 
 impl TextureDesc {
@@ -319,7 +334,7 @@ impl TextureDesc {
 }
 
 /// Where a texture's texels come from.
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 pub enum ImageDesc {
     /// An image file (PNG or JPEG), relative to the scene file's folder, read by the world's
     /// `TextureFileReader` (`DefaultPlugins` registers one).
@@ -341,39 +356,53 @@ pub enum ImageDesc {
 }
 
 /// A material; colours RGBA.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(try_from = "RawMaterial")]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(try_from = "RawMaterial", into = "RawMaterial")]
 pub struct MaterialDesc(pub Material);
 
-#[derive(Deserialize)]
+/// A material as written.
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-struct RawMaterial {
-    ambient: Rgba,
-    diffuse: Rgba,
-    #[serde(default = "black")]
-    specular: Rgba,
-    #[serde(default)]
-    shininess: f64,
-    #[serde(default)]
-    specular_model: SpecularModel,
-    #[serde(default = "yes")]
-    cull_back_faces: bool,
-    #[serde(default)]
-    two_sided: bool,
-    #[serde(default = "black")]
-    emission: Rgba,
-    #[serde(default)]
-    alpha_mode: AlphaMode,
-    #[serde(default)]
-    tinted_emission: bool,
+pub(super) struct RawMaterial {
+    pub(super) ambient: Rgba,
+    pub(super) diffuse: Rgba,
+    #[serde(default = "black", skip_serializing_if = "is_black")]
+    pub(super) specular: Rgba,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub(super) shininess: f64,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub(super) specular_model: SpecularModel,
+    #[serde(default = "yes", skip_serializing_if = "is_yes")]
+    pub(super) cull_back_faces: bool,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub(super) two_sided: bool,
+    #[serde(default = "black", skip_serializing_if = "is_black")]
+    pub(super) emission: Rgba,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub(super) alpha_mode: AlphaMode,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub(super) tinted_emission: bool,
 }
 
 fn yes() -> bool {
     true
 }
 
+fn is_yes(value: &bool) -> bool {
+    *value
+}
+
+/// Whether `value` is +0, the default of a number field (−0 is written).
+fn is_zero(value: &f64) -> bool {
+    value.to_bits() == 0.0f64.to_bits()
+}
+
 fn black() -> Rgba {
     (0.0, 0.0, 0.0, 1.0)
+}
+
+fn is_black(colour: &Rgba) -> bool {
+    same_bits(rgba(*colour).to_array(), rgba(black()).to_array())
 }
 
 impl TryFrom<RawMaterial> for MaterialDesc {
@@ -400,45 +429,55 @@ impl TryFrom<RawMaterial> for MaterialDesc {
 }
 
 /// A light: homogeneous position (w = 1 point, w = 0 direction towards the light), colours, attenuation, spot.
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(try_from = "RawLight")]
 pub struct LightDesc(pub Light);
 
-#[derive(Deserialize)]
+/// A light as written.
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-struct RawLight {
-    position: Rgba,
-    #[serde(default = "black")]
-    ambient: Rgba,
-    #[serde(default = "white")]
-    diffuse: Rgba,
-    #[serde(default = "white")]
-    specular: Rgba,
-    #[serde(default = "no_attenuation")]
-    attenuation: Xyz,
-    #[serde(default)]
-    spot: Option<SpotDesc>,
-    #[serde(default)]
-    range: Option<f64>,
-    #[serde(default = "yes")]
-    enabled: bool,
+pub(super) struct RawLight {
+    pub(super) position: Rgba,
+    #[serde(default = "black", skip_serializing_if = "is_black")]
+    pub(super) ambient: Rgba,
+    #[serde(default = "white", skip_serializing_if = "is_white")]
+    pub(super) diffuse: Rgba,
+    #[serde(default = "white", skip_serializing_if = "is_white")]
+    pub(super) specular: Rgba,
+    #[serde(default = "no_attenuation", skip_serializing_if = "is_no_attenuation")]
+    pub(super) attenuation: Xyz,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) spot: Option<SpotDesc>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) range: Option<f64>,
+    #[serde(default = "yes", skip_serializing_if = "is_yes")]
+    pub(super) enabled: bool,
 }
 
-#[derive(Deserialize)]
+/// A light's spot cone as written.
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-struct SpotDesc {
-    direction: Xyz,
-    cutoff_degrees: f64,
-    #[serde(default)]
-    exponent: f64,
+pub(super) struct SpotDesc {
+    pub(super) direction: Xyz,
+    pub(super) cutoff_degrees: f64,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub(super) exponent: f64,
 }
 
 fn white() -> Rgba {
     (1.0, 1.0, 1.0, 1.0)
 }
 
+fn is_white(colour: &Rgba) -> bool {
+    same_bits(rgba(*colour).to_array(), rgba(white()).to_array())
+}
+
 fn no_attenuation() -> Xyz {
     (1.0, 0.0, 0.0)
+}
+
+fn is_no_attenuation(attenuation: &Xyz) -> bool {
+    same_bits(xyz(*attenuation).to_array(), xyz(no_attenuation()).to_array())
 }
 
 impl TryFrom<RawLight> for LightDesc {
@@ -456,7 +495,7 @@ impl TryFrom<RawLight> for LightDesc {
             .map_err(e)?
             .with_enabled(l.enabled);
         if let Some(s) = l.spot {
-            let spot = Spot::new(xyz(s.direction), s.cutoff_degrees.to_radians(), s.exponent).map_err(e)?;
+            let spot = Spot::new(xyz(s.direction), radians(s.cutoff_degrees), s.exponent).map_err(e)?;
             light = light.with_spot(spot).map_err(e)?;
         }
         Ok(Self(light))
@@ -464,30 +503,45 @@ impl TryFrom<RawLight> for LightDesc {
 }
 
 /// A perspective camera; its pose is the node's transform (looking along local −Z), its image size the scene's.
+///
+/// Two are equal when what the format says of a camera is (its projection, clip planes, viewer and MSAA): its
+/// image size, background and encoding are the scene's, set when it is spawned.
 #[derive(Debug, Clone, Copy, Deserialize)]
 #[serde(try_from = "RawCamera")]
 pub struct CameraDesc(pub crate::Camera);
 
-#[derive(Deserialize)]
+impl PartialEq for CameraDesc {
+    fn eq(&self, other: &Self) -> bool {
+        let key = |c: &crate::Camera| (c.kind(), c.near(), c.far(), c.viewer(), c.msaa());
+        key(&self.0) == key(&other.0)
+    }
+}
+
+/// A camera as written.
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-struct RawCamera {
-    fov_y_degrees: f64,
-    near: f64,
-    far: f64,
-    #[serde(default)]
-    viewer: crate::Viewer,
-    #[serde(default = "one")]
-    msaa: u32,
+pub(super) struct RawCamera {
+    pub(super) fov_y_degrees: f64,
+    pub(super) near: f64,
+    pub(super) far: f64,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub(super) viewer: crate::Viewer,
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub(super) msaa: u32,
 }
 
 fn one() -> u32 {
     1
 }
 
+fn is_one(value: &u32) -> bool {
+    *value == one()
+}
+
 impl TryFrom<RawCamera> for CameraDesc {
     type Error = String;
     fn try_from(c: RawCamera) -> Result<Self, String> {
-        crate::Camera::perspective(c.fov_y_degrees.to_radians(), c.near, c.far, 1, 1)
+        crate::Camera::perspective(radians(c.fov_y_degrees), c.near, c.far, 1, 1)
             .and_then(|camera| camera.with_msaa(c.msaa))
             .map(|camera| Self(camera.with_viewer(c.viewer)))
             .map_err(|e| format!("camera: {e}"))

@@ -1,8 +1,11 @@
 //! Scene files: a RON description of meshes, transforms and hierarchy, materials, lights, cameras, shading modes,
-//! output encoding and image size (the format is documented in `docs/scene-format.md`).
+//! output encoding and image size (the format is documented in `docs/scene-format.md`), read by
+//! [`SceneFile::load`] and written back, exactly, by [`SceneFile::save`].
 
 pub mod budget;
 pub mod desc;
+mod rotation;
+mod save;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -96,6 +99,22 @@ pub enum SceneError {
     NoCamera {
         /// The scene file.
         path: PathBuf,
+    },
+    /// A scene file could not be written (nothing at the path was changed).
+    #[error("{path}: cannot write: {source}")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The reason.
+        source: std::io::Error,
+    },
+    /// The scene cannot be written as a scene file that reads back to it: a value has no exact form in the format.
+    #[error("{path}: cannot be written as a scene file: {reason}")]
+    NotWritable {
+        /// The scene file.
+        path: PathBuf,
+        /// What cannot be written, naming the field.
+        reason: String,
     },
 }
 
