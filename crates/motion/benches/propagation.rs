@@ -1,7 +1,8 @@
 //! glint's transform propagation against bevy_transform 0.20's, on the same hierarchies in the same run.
 //!
 //! Hierarchies: wide (1,000 roots × 100 children), tree (branching 4, depth 8: 87,381 nodes), deep (100 chains ×
-//! 1,000). Each frame 100%, 1% or 0% of the local transforms change; only the propagation systems are timed (each
+//! 1,000). Each frame 100%, 1% (the same random 1% every frame, drawn with a fixed seed) or 0% of the local
+//! transforms change; only the propagation systems are timed (each
 //! engine's own systems in its own order, in a bare schedule), not the changes. bevy_transform runs with its
 //! multi-threaded propagation on the compute task pool; glint's is single-threaded.
 //!
@@ -82,12 +83,10 @@ impl Bench {
         bench
     }
 
-    /// Changes every `stride`-th local transform (none for stride 0), then times one propagation.
-    fn frame(&mut self, stride: usize, sign: f64) -> Duration {
-        if stride > 0 {
-            for &e in self.nodes.iter().step_by(stride) {
-                (self.touch)(&mut self.world, e, sign * 1e-3);
-            }
+    /// Changes the local transforms of the nodes at `selected`, then times one propagation.
+    fn frame(&mut self, selected: &[usize], sign: f64) -> Duration {
+        for &i in selected {
+            (self.touch)(&mut self.world, self.nodes[i], sign * 1e-3);
         }
         let start = Instant::now();
         self.schedule.run(&mut self.world);
@@ -140,6 +139,28 @@ fn bevy(parents: &[Option<usize>]) -> Bench {
     Bench::new(parents, spawn, s, touch)
 }
 
+/// `count` distinct node indices out of `0..nodes`, drawn uniformly with a fixed seed (splitmix64 driving a partial
+/// Fisher–Yates shuffle), so both engines and every run change the same nodes. Every hundredth node counted from 0
+/// would include the tree's root, and so recompute the whole tree: a random 1% is what "1% changed" means.
+fn random_selection(nodes: usize, count: usize, seed: u64) -> Vec<usize> {
+    let mut state = seed;
+    let mut next = || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    };
+    let mut order: Vec<usize> = (0..nodes).collect();
+    for k in 0..count.min(nodes) {
+        let pick = k + (next() % (nodes - k) as u64) as usize;
+        order.swap(k, pick);
+    }
+    order.truncate(count.min(nodes));
+    order.sort_unstable();
+    order
+}
+
 fn propagation(c: &mut Criterion) {
     for name in ["wide", "tree", "deep"] {
         let parents = shape(name);
@@ -148,7 +169,13 @@ fn propagation(c: &mut Criterion) {
             .sample_size(20)
             .measurement_time(Duration::from_secs(3))
             .warm_up_time(Duration::from_secs(1));
-        for (changed, stride) in [("100%", 1), ("1%", 100), ("0%", 0)] {
+        let n = parents.len();
+        let selections = [
+            ("100%", (0..n).collect::<Vec<_>>()),
+            ("1%", random_selection(n, n / 100, 0x6c69_6e74)),
+            ("0%", Vec::new()),
+        ];
+        for (changed, selected) in &selections {
             for (engine, make) in [
                 ("glint", glint as fn(&[Option<usize>]) -> Bench),
                 ("bevy_transform", bevy),
@@ -157,7 +184,7 @@ fn propagation(c: &mut Criterion) {
                 group.bench_function(BenchmarkId::new(engine, changed), |b| {
                     b.iter_custom(|iterations| {
                         (0..iterations)
-                            .map(|i| bench.frame(stride, if i % 2 == 0 { 1.0 } else { -1.0 }))
+                            .map(|i| bench.frame(selected, if i % 2 == 0 { 1.0 } else { -1.0 }))
                             .sum()
                     })
                 });
