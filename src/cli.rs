@@ -53,13 +53,15 @@ struct InspectArgs {
 struct RenderArgs {
     /// A RON scene file, or a .gltf/.glb model (chosen by extension); the embedded default scene when absent.
     scene: Option<PathBuf>,
-    /// The PNG to write (default: out/<scene name>.png); with --frames, the folder (default: out/<model name>/).
+    /// The PNG to write (default: out/<scene name>.png); with --frames, an animated .png (APNG) or .gif, or else
+    /// the folder of numbered PNGs (default: out/<scene name>/).
     #[arg(long)]
     out: Option<PathBuf>,
-    /// glTF: render frames START..END (END not included) to OUT/frame_NNNN.png, at time frame / fps.
-    #[arg(long, value_parser = crate::gltf_commands::parse_frames)]
-    frames: Option<crate::gltf_commands::FrameRange>,
-    /// glTF: frames per second of --frames.
+    /// Render frames START..END (END not included) at scene time frame / fps: to OUT as one animation when it ends
+    /// in .png or .gif, else to OUT/frame_NNNN.png.
+    #[arg(long, value_parser = crate::frames::parse_frames)]
+    frames: Option<crate::frames::FrameRange>,
+    /// Frames per second of --frames.
     #[arg(long, default_value_t = 30.0)]
     fps: f64,
     /// glTF: render through the scene's camera N (in node order; default: the first; the scene's bounds are
@@ -151,8 +153,8 @@ fn render(args: RenderArgs) -> anyhow::Result<()> {
         });
     }
     anyhow::ensure!(
-        args.frames.is_none() && args.camera.is_none() && args.gltf_scene.is_none(),
-        "--frames, --camera and --gltf-scene are for .gltf/.glb models"
+        args.camera.is_none() && args.gltf_scene.is_none(),
+        "--camera and --gltf-scene are for .gltf/.glb models"
     );
     let mut scene = match &args.scene {
         Some(path) => SceneFile::load(path)?,
@@ -164,11 +166,21 @@ fn render(args: RenderArgs) -> anyhow::Result<()> {
     if let Some(shading) = args.shading {
         scene.desc_mut().override_shading(shading.into());
     }
-    let out = args.out.unwrap_or_else(|| default_output(scene.path(), args.shading));
-    let (app, spawned) = scene_app(&scene)?;
+    let (mut app, spawned) = scene_app(&scene)?;
     let mut renderer = FrameRenderer::open(args.backend)?;
     tracing::info!("rendering with {}", renderer.describe());
     let camera = spawned.cameras[0];
+    if let Some(frames) = args.frames {
+        let stem = scene
+            .path()
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("scene")
+            .to_string();
+        let out = args.out.unwrap_or_else(|| Path::new("out").join(&stem));
+        return crate::frames::render_frames(&mut app, camera, &mut renderer, (frames, args.fps), &out, &stem);
+    }
+    let out = args.out.unwrap_or_else(|| default_output(scene.path(), args.shading));
     let image = renderer.render(app.world(), camera)?;
     write_png(&image, &out)?;
     println!("{}", out.display());

@@ -5,12 +5,14 @@
 //! reference renderer and image metrics) and [`gltf`] (the glTF 2.0 importer). [`DefaultPlugins`] adds every
 //! plugin to a `bevy_app::App`.
 
+pub mod animation_file;
 pub mod backend;
 pub mod gltf_view;
 pub mod naive_f32;
 mod plugins;
 pub mod sequence;
 
+pub use animation_file::{AnimationFormat, AnimationWriter};
 pub use backend::{Backend, FrameRenderer};
 pub use glint_gltf as gltf;
 pub use glint_motion as motion;
@@ -19,7 +21,7 @@ pub use glint_render as render;
 pub use glint_scene as scene;
 pub use gltf_view::{GltfView, GltfViewOptions, gltf_app};
 pub use plugins::{DefaultPlugins, headless_app, scene_app, spawn_drawable};
-pub use sequence::{record_example, render_sequence, spawn_example_camera};
+pub use sequence::{for_each_frame, record_example, render_animation, render_sequence, spawn_example_camera};
 
 /// Everything a typical program needs.
 pub mod prelude {

@@ -2,6 +2,7 @@
 //! files (`inspect`), and measures speed against error (`report`).
 
 mod cli;
+mod frames;
 mod gltf_commands;
 mod info;
 mod report;
