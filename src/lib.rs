@@ -1,9 +1,9 @@
 //! glint: an ECS scene engine for animated, lit 3D scenes on the classic lighting model.
 //!
 //! The workspace's crates, re-exported: [`scene`] (components, meshes, scene files, the f64 light model),
-//! [`motion`] (propagation and eye-space systems), [`render`] (the wgpu renderer), [`reference`] (the CPU f64
-//! reference renderer and image metrics) and [`gltf`] (the glTF 2.0 importer). [`DefaultPlugins`] adds every
-//! plugin to a `bevy_app::App`.
+//! [`motion`] (propagation and eye-space systems), [`render`] (the wgpu renderer), [`reference`](mod@reference)
+//! (the CPU f64 reference renderer and image metrics) and [`gltf`] (the glTF 2.0 importer). [`DefaultPlugins`]
+//! adds every plugin to a `bevy_app::App`.
 
 pub mod animation_file;
 pub mod backend;
