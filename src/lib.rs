@@ -23,12 +23,15 @@ pub use gltf_view::{GltfView, GltfViewOptions, gltf_app};
 pub use plugins::{DefaultPlugins, headless_app, scene_app, spawn_drawable};
 pub use sequence::{for_each_frame, record_example, render_animation, render_sequence, spawn_example_camera};
 
-/// Everything a typical program needs.
+/// Everything a typical program needs, plugins included: bevy's `App`, `Plugin` and schedules and the ECS prelude
+/// (`Component`, `Query`, `Res`, `IntoScheduleConfigs` for `.in_set(…)`, …), so a user's plugin needs nothing else.
 pub mod prelude {
     pub use crate::{
         Backend, DefaultPlugins, FrameRenderer, headless_app, record_example, render_sequence, scene_app,
         spawn_drawable, spawn_example_camera,
     };
+    pub use bevy_app::{App, First, Last, Plugin, PostUpdate, PreUpdate, Startup, Update};
+    pub use bevy_ecs::prelude::*;
     pub use glint_motion::prelude::*;
     pub use glint_render::prelude::*;
     pub use glint_scene::prelude::*;

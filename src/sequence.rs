@@ -84,11 +84,22 @@ pub fn spawn_example_camera(app: &mut App, eye: glam::DVec3) -> anyhow::Result<E
 
 /// Renders `frames` frames at `fps` on the GPU if there is one (the CPU reference renderer otherwise) and prints
 /// where they went: the end of every example program. They go into `out/<name>/` as numbered PNGs, or, when the
-/// program was run with `--out FILE.png` or `--out FILE.gif`, into that one animated file.
+/// program was run with `--out FILE.png` or `--out FILE.gif`, into that one animated file; `--frames N` renders the
+/// first N frames only.
 pub fn record_example(app: &mut App, camera: Entity, name: &str, frames: u32, fps: f64) -> anyhow::Result<()> {
     let mut renderer = FrameRenderer::open(crate::Backend::Auto)?;
     let args: Vec<String> = std::env::args().collect();
-    let out = args.iter().position(|a| a == "--out").and_then(|i| args.get(i + 1));
+    let value = |flag: &str| args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1));
+    let frames = match value("--frames") {
+        Some(n) => n
+            .parse::<u32>()
+            .ok()
+            .filter(|&n| n > 0)
+            .with_context(|| format!("--frames {n}: expected a frame count above 0"))?
+            .min(frames),
+        None => frames,
+    };
+    let out = value("--out");
     if let Some(out) = out {
         let path = render_animation(app, camera, &mut renderer, (frames, fps), Path::new(out))?;
         println!("{frames} frames in {} ({})", path.display(), renderer.describe());
