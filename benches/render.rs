@@ -5,8 +5,8 @@
 //! all in one run.
 //!
 //! `cargo bench --bench render` (add `-- --quick` style filters as criterion allows, e.g. `-- 1000/`).
-//! `GLINT_BENCH_TABLE=static` prints only the static rows of the table and skips criterion's cases: the quick
-//! before-and-after comparison of a shader change.
+//! `GLINT_BENCH_TABLE=static` (or `animated`) prints only those rows of the table and skips criterion's cases: the
+//! quick before-and-after comparison of a change.
 
 use std::time::{Duration, Instant};
 
@@ -119,8 +119,12 @@ fn frames(c: &mut Criterion) {
         "| objects | lights | mode | scene | frame ms | update ms | extract ms | upload ms | encode ms | GPU+read-back ms | records |"
     );
     eprintln!("|---|---|---|---|---|---|---|---|---|---|---|");
-    let static_only = std::env::var("GLINT_BENCH_TABLE").is_ok_and(|v| v == "static");
-    let scenes: &[bool] = if static_only { &[false] } else { &[false, true] };
+    let only = std::env::var("GLINT_BENCH_TABLE").ok();
+    let scenes: &[bool] = match only.as_deref() {
+        Some("static") => &[false],
+        Some("animated") => &[true],
+        _ => &[false, true],
+    };
     for objects in [1_000, 10_000] {
         for lights in [1, 8, 64] {
             for mode in ShadingMode::ALL {
@@ -130,7 +134,7 @@ fn frames(c: &mut Criterion) {
             }
         }
     }
-    if static_only {
+    if only.is_some() {
         return;
     }
     // Then criterion's statistics on the one-light cases.

@@ -3,8 +3,10 @@
 use std::collections::HashMap;
 
 use bevy_ecs::prelude::*;
-use glam::{DAffine3, DMat3, DMat4};
-use glint_scene::{BaseColourTexture, Camera, EyeLight, GlobalTransform, Light, Material, MeshHandle, ShadingMode};
+use glam::{DAffine3, DMat3, DMat4, DVec3, DVec4};
+use glint_scene::{
+    BaseColourTexture, Camera, EyeLight, GlobalTransform, Light, Material, MeshHandle, Meshes, ShadingMode,
+};
 
 /// A camera's view (world → eye, the inverse of its world transform) and projection (eye → clip), both f64.
 #[derive(Component, Debug, Clone, Copy, PartialEq, Default)]
@@ -29,8 +31,12 @@ pub struct ObjectView {
     pub mirrored: bool,
 }
 
-/// Every drawable's [`ObjectView`] for this camera, kept up to date incrementally: an entry is recomputed only
-/// when its object's world transform, material, shading mode or mesh, or the camera's view changed.
+/// The [`ObjectView`] of every drawable this camera can see, kept up to date incrementally: an entry is recomputed
+/// only when its object's world transform, material, shading mode or mesh, or the camera's view changed.
+///
+/// Drawables whose bounding sphere lies wholly outside the camera's view frustum are left out (culled in f64, see
+/// [`in_view`]): neither renderer draws or lights them. A drawable with a non-finite model-view is kept, so that the
+/// renderers' boundary check reports it.
 ///
 /// Two counters let renderers reuse what they uploaded: [`Self::generation`] moves whenever any entry changed,
 /// [`Self::layout_generation`] only when entries were added, removed or all rebuilt (the camera moved).
@@ -100,6 +106,57 @@ impl ModelViews {
     }
 }
 
+/// The six planes of the view frustum of `projection` (eye → wgpu clip space, depth 0..1), in eye space: a point
+/// `p` is inside where `plane.xyz · p + plane.w ≥ 0` for all six (left, right, bottom, top, near, far). From the
+/// rows of the projection (Gribb and Hartmann), so perspective and orthographic cameras alike.
+pub fn frustum_planes(projection: &DMat4) -> [DVec4; 6] {
+    let row = |i| projection.row(i);
+    let (x, y, z, w) = (row(0), row(1), row(2), row(3));
+    [w + x, w - x, w + y, w - y, z, w - z]
+}
+
+/// Whether a mesh's bounding sphere (`centre`, `radius`, in mesh space) under `model_view` can reach the frustum
+/// `planes`: false only when it lies wholly outside one plane. The radius is scaled by the model-view's largest
+/// column length, so non-uniform scale stays conservative. Non-finite input counts as in view.
+pub fn in_view(planes: &[DVec4; 6], model_view: &DAffine3, centre: DVec3, radius: f64) -> bool {
+    let c = model_view.transform_point3(centre);
+    let m = model_view.matrix3;
+    let scale = m.x_axis.length().max(m.y_axis.length()).max(m.z_axis.length());
+    let r = radius * scale;
+    if !(c.is_finite() && r.is_finite()) {
+        return true;
+    }
+    planes.iter().all(|p| {
+        let n = p.truncate();
+        // A relative margin for rounding: culling must never remove a pixel.
+        n.dot(c) + p.w >= -(r * n.length()) * (1.0 + 1e-9) - 1e-12 * n.length()
+    })
+}
+
+/// Mesh bounding spheres by handle, computed once per mesh and forgotten when the store frees meshes.
+#[derive(Default)]
+pub struct MeshBounds {
+    released: u64,
+    spheres: HashMap<MeshHandle, (DVec3, f64)>,
+}
+
+impl MeshBounds {
+    /// The bounding sphere of `handle`'s mesh, `None` where the store lacks it.
+    fn sphere(&mut self, meshes: &Meshes, handle: MeshHandle) -> Option<(DVec3, f64)> {
+        if meshes.released() != self.released {
+            self.released = meshes.released();
+            self.spheres.clear();
+        }
+        if let Some(&sphere) = self.spheres.get(&handle) {
+            return Some(sphere);
+        }
+        let (centre, radius) = meshes.get(handle)?.bounding_sphere();
+        let sphere = (centre.as_dvec3(), f64::from(radius));
+        self.spheres.insert(handle, sphere);
+        Some(sphere)
+    }
+}
+
 fn object_view(view: &DAffine3, entity: Entity, global: &GlobalTransform) -> ObjectView {
     let model_view = *view * global.0;
     let linear = model_view.matrix3;
@@ -146,17 +203,19 @@ pub fn compute_view_matrices(mut cameras: Query<(&Camera, &GlobalTransform, &mut
     }
 }
 
-/// Updates each camera's [`ModelViews`]: `V · G` per drawable in f64, its normal matrix and mirror flag. All
-/// entries are recomputed when the camera's view changed; otherwise only those of drawables whose world transform,
-/// mesh, material, shading mode or base-colour texture changed, or that were added or removed.
+/// Updates each camera's [`ModelViews`]: `V · G` per drawable in f64, its normal matrix and mirror flag, for the
+/// drawables in the camera's view frustum. All entries are recomputed when the camera's view or projection
+/// changed; otherwise only those of drawables whose world transform, mesh, material, shading mode or base-colour
+/// texture changed (entering or leaving the view with it), or that were added or removed.
 ///
-/// Reads `ViewMatrices`, drawables' `GlobalTransform`, removed `MeshHandle`s; writes `ModelViews`. Set:
-/// `EyeSpace`, after [`compute_view_matrices`].
+/// Reads `ViewMatrices`, drawables' `GlobalTransform` and `MeshHandle`, the `Meshes` store (bounding spheres,
+/// computed once per mesh), removed `MeshHandle`s; writes `ModelViews`. Set: `EyeSpace`, after
+/// [`compute_view_matrices`].
 pub fn compute_model_views(
     mut cameras: Query<(Ref<ViewMatrices>, &mut ModelViews)>,
-    all: Query<(Entity, &GlobalTransform), With<MeshHandle>>,
+    all: Query<(Entity, &GlobalTransform, &MeshHandle)>,
     moved: Query<
-        (Entity, &GlobalTransform),
+        (Entity, &GlobalTransform, &MeshHandle),
         (
             With<MeshHandle>,
             Or<(
@@ -170,6 +229,8 @@ pub fn compute_model_views(
     >,
     mut removed: RemovedComponents<MeshHandle>,
     mut untextured: RemovedComponents<BaseColourTexture>,
+    meshes: Option<Res<Meshes>>,
+    mut bounds: Local<MeshBounds>,
 ) {
     let removed: Vec<Entity> = removed.read().collect();
     let untextured: Vec<Entity> = untextured.read().collect();
@@ -177,12 +238,21 @@ pub fn compute_model_views(
         let views = views.as_mut();
         views.changed.clear();
         views.layout_changed = false;
+        let planes = frustum_planes(&matrices.projection);
+        // In view, or not to be judged here (a mesh missing from the store is the renderers' error to report).
+        let mut visible = |view: &ObjectView, handle: MeshHandle| {
+            let sphere = meshes.as_deref().and_then(|m| bounds.sphere(m, handle));
+            sphere.is_none_or(|(centre, radius)| in_view(&planes, &view.model_view, centre, radius))
+        };
         if matrices.is_changed() {
             views.views.clear();
             views.slots.clear();
             views.layout_changed = true;
-            for (entity, global) in &all {
-                views.upsert(object_view(&matrices.view, entity, global));
+            for (entity, global, &handle) in &all {
+                let view = object_view(&matrices.view, entity, global);
+                if visible(&view, handle) {
+                    views.upsert(view);
+                }
             }
         } else {
             for &entity in &removed {
@@ -190,8 +260,13 @@ pub fn compute_model_views(
                     views.remove(entity);
                 }
             }
-            for (entity, global) in moved.iter().chain(untextured.iter().filter_map(|&e| all.get(e).ok())) {
-                views.upsert(object_view(&matrices.view, entity, global));
+            for (entity, global, &handle) in moved.iter().chain(untextured.iter().filter_map(|&e| all.get(e).ok())) {
+                let view = object_view(&matrices.view, entity, global);
+                if visible(&view, handle) {
+                    views.upsert(view);
+                } else {
+                    views.remove(entity);
+                }
             }
         }
         if views.layout_changed {
@@ -226,6 +301,59 @@ pub fn collect_eye_lights(
 mod tests {
     use super::*;
     use glam::DVec3;
+
+    /// A 90° perspective camera, aspect 1, near 0.5, far 10, looking down −Z; and an orthographic one.
+    fn cameras() -> [[DVec4; 6]; 2] {
+        let perspective = Camera::perspective(std::f64::consts::FRAC_PI_2, 0.5, 10.0, 64, 64).unwrap();
+        let orthographic = Camera::orthographic(2.0, 2.0, 0.5, 10.0, 64, 64).unwrap();
+        [perspective, orthographic].map(|c| frustum_planes(&c.projection()))
+    }
+
+    fn sees(planes: &[DVec4; 6], at: DVec3, radius: f64) -> bool {
+        in_view(planes, &DAffine3::from_translation(at), DVec3::ZERO, radius)
+    }
+
+    #[test]
+    fn spheres_outside_any_plane_are_culled_and_those_touching_the_frustum_kept() {
+        for planes in cameras() {
+            assert!(sees(&planes, DVec3::new(0.0, 0.0, -3.0), 0.5), "in front");
+            assert!(!sees(&planes, DVec3::new(0.0, 0.0, 3.0), 0.5), "behind the camera");
+            assert!(!sees(&planes, DVec3::new(0.0, 0.0, -12.0), 1.0), "beyond the far plane");
+            assert!(
+                sees(&planes, DVec3::new(0.0, 0.0, -10.5), 1.0),
+                "reaching back over the far plane"
+            );
+            assert!(!sees(&planes, DVec3::new(-20.0, 0.0, -3.0), 1.0), "far to the left");
+            assert!(!sees(&planes, DVec3::new(0.0, 20.0, -3.0), 1.0), "far above");
+            assert!(
+                sees(&planes, DVec3::new(0.0, 0.0, -0.3), 0.4),
+                "reaching over the near plane"
+            );
+            assert!(
+                !sees(&planes, DVec3::new(0.0, 0.0, 0.2), 0.4),
+                "between the eye and the near plane"
+            );
+        }
+        // The perspective frustum's side plane at z = −3 lies at x = −3: a sphere straddling it is kept, one just
+        // clear of it is culled.
+        let [perspective, _] = cameras();
+        assert!(sees(&perspective, DVec3::new(-3.2, 0.0, -3.0), 0.3));
+        assert!(!sees(&perspective, DVec3::new(-3.5, 0.0, -3.0), 0.3));
+    }
+
+    #[test]
+    fn scale_grows_the_sphere_and_non_finite_input_is_kept_for_the_boundary_check() {
+        let [planes, _] = cameras();
+        let far_left = DAffine3::from_translation(DVec3::new(-8.0, 0.0, -3.0));
+        assert!(!in_view(&planes, &far_left, DVec3::ZERO, 1.0));
+        let stretched = far_left * DAffine3::from_scale(DVec3::new(6.0, 0.1, 0.1));
+        assert!(
+            in_view(&planes, &stretched, DVec3::ZERO, 1.0),
+            "stretched along x it reaches the view"
+        );
+        let broken = DAffine3::from_translation(DVec3::new(f64::NAN, 0.0, 100.0));
+        assert!(in_view(&planes, &broken, DVec3::ZERO, 1.0));
+    }
 
     #[test]
     fn normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale() {

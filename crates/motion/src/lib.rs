@@ -14,8 +14,8 @@ mod translucency;
 
 pub use animation::{AnimationClip, AnimationPlayer, Repeat};
 pub use eye_space::{
-    EyeLights, ModelViews, ObjectView, ViewMatrices, collect_eye_lights, compute_model_views, compute_view_matrices,
-    normal_matrix,
+    EyeLights, MeshBounds, ModelViews, ObjectView, ViewMatrices, collect_eye_lights, compute_model_views,
+    compute_view_matrices, frustum_planes, in_view, normal_matrix,
 };
 pub use plugin::MotionPlugin;
 pub use procedural::{Bob, MotionError, Orbit, Spin, apply_procedural_motion};
