@@ -58,11 +58,7 @@ impl AnimationWriter {
             fps.is_finite() && fps > 0.0,
             "frames per second must be positive, not {fps}"
         );
-        let dir = path
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the folder", dir.display()))?;
+        crate::output::create_parent_folder(path)?;
         let partial = path.with_extension("partial");
         let file = File::create(&partial).with_context(|| format!("{}: cannot write", partial.display()))?;
         let delay_ms = ((1000.0 / fps).round() as u32).clamp(1, u32::from(u16::MAX));

@@ -2,7 +2,6 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::Context;
 use clap::{Parser, Subcommand, ValueEnum};
 use glint::{Backend, FrameRenderer, scene_app};
 use glint_scene::scene_file::desc::ImageSize;
@@ -182,7 +181,7 @@ fn render(args: RenderArgs) -> anyhow::Result<()> {
     }
     let out = args.out.unwrap_or_else(|| default_output(scene.path(), args.shading));
     let image = renderer.render(app.world(), camera)?;
-    write_png(&image, &out)?;
+    glint::write_png(&image, &out)?;
     println!("{}", out.display());
     Ok(())
 }
@@ -211,20 +210,4 @@ fn default_output(scene: &Path, shading: Option<Shading>) -> PathBuf {
         None => format!("{stem}.png"),
     };
     Path::new("out").join(name)
-}
-
-/// Writes through a temporary file in the same folder and renames it into place, so a failure leaves any earlier
-/// file untouched.
-pub fn write_png(image: &image::RgbaImage, out: &Path) -> anyhow::Result<()> {
-    let dir = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the folder", dir.display()))?;
-    let tmp = out.with_extension("png.partial");
-    image
-        .save_with_format(&tmp, image::ImageFormat::Png)
-        .with_context(|| format!("{}: cannot write", tmp.display()))?;
-    std::fs::rename(&tmp, out).with_context(|| format!("{}: cannot write", out.display()))?;
-    Ok(())
 }

@@ -75,7 +75,7 @@ pub fn render_frames(
                 Some(writer) => writer.push(image)?,
                 None => {
                     let path = out.join(format!("frame_{frame:04}.png"));
-                    crate::cli::write_png(image, &path)?;
+                    glint::write_png(image, &path)?;
                     bar.suspend(|| println!("{}", path.display()));
                 }
             }

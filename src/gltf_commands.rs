@@ -58,7 +58,7 @@ pub fn render(job: GltfRender) -> anyhow::Result<()> {
     let Some(frames) = job.frames else {
         let out = job.out.unwrap_or_else(|| Path::new("out").join(format!("{stem}.png")));
         let image = job.renderer.render(app.world(), view.camera)?;
-        crate::cli::write_png(&image, &out)?;
+        glint::write_png(&image, &out)?;
         println!("{}", out.display());
         return Ok(());
     };

@@ -9,6 +9,7 @@ pub mod animation_file;
 pub mod backend;
 pub mod gltf_view;
 pub mod naive_f32;
+pub mod output;
 mod plugins;
 pub mod sequence;
 
@@ -20,6 +21,7 @@ pub use glint_reference as reference;
 pub use glint_render as render;
 pub use glint_scene as scene;
 pub use gltf_view::{GltfView, GltfViewOptions, gltf_app};
+pub use output::write_png;
 pub use plugins::{DefaultPlugins, headless_app, scene_app, spawn_drawable};
 pub use sequence::{for_each_frame, record_example, render_animation, render_sequence, spawn_example_camera};
 

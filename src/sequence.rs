@@ -49,9 +49,7 @@ pub fn render_sequence(
     let mut written = Vec::with_capacity(frames as usize);
     for_each_frame(app, camera, renderer, (0..frames, fps), |frame, image| {
         let path = dir.join(format!("frame_{frame:04}.png"));
-        image
-            .save(&path)
-            .with_context(|| format!("{}: cannot write", path.display()))?;
+        crate::write_png(image, &path)?;
         written.push(path);
         Ok(())
     })?;

@@ -266,9 +266,9 @@ impl Renderer {
         self.meshes.use_world(world.id());
         if let Some(store) = world.get_resource::<Meshes>() {
             self.meshes.sweep(store);
+            let max_binding = limits::max_binding(&device_limits);
             for &handle in &plan.meshes {
                 let mesh = store.get(handle).expect("the plan checked every mesh");
-                let max_binding = limits::max_binding(&device_limits);
                 self.meshes
                     .ensure(device, &self.pipelines.mesh_layout, handle, mesh, max_binding);
             }
