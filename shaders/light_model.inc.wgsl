@@ -1,14 +1,11 @@
 // The classic light model: the same equations, term for term and in the same order, as
 // glint_scene::light_model::shade (f64). All vectors are in eye space.
 
+#include "reflection.inc.wgsl"
+#include "reflection_models.inc.wgsl"
+
 // The smallest attenuation denominator (glint_scene::light_model::MIN_ATTENUATION_DENOMINATOR).
 const MIN_ATTENUATION_DENOMINATOR: f32 = 1e-6;
-// |l + v|^2 at or below which the halfway vector is zero (glint_scene::light_model::MIN_HALFWAY_LENGTH_SQUARED).
-const MIN_HALFWAY_LENGTH_SQUARED: f32 = 1e-8;
-const SPECULAR_PHONG: u32 = 0u;
-const SPECULAR_BLINN_PHONG: u32 = 1u;
-// Blinn-Phong with the exponent matched to the Phong shininess: β = 2α·|l + v|.
-const SPECULAR_BLINN_PHONG_MATCHED: u32 = 2u;
 
 // Mirrors glint_render::gpu_types::LightData.
 struct Light {
@@ -30,9 +27,11 @@ struct Material {
     ambient: vec4<f32>,
     diffuse: vec4<f32>,
     specular: vec4<f32>,
-    // (shininess, specular model as f32: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0;
+    // (shininess, the reflection model's id as f32 (glint_scene::SpecularModel::index); 1 if two-sided else 0;
     // the object's flags as f32, glint_render::gpu_types::flags)
     params: vec4<f32>,
+    // The reflection model's own parameters (glint_scene::Material::model_params).
+    model_params: vec4<f32>,
     // Emitted RGB, added whatever the lights; w: the alpha mask's cut-off, or -1 for none.
     emission: vec4<f32>,
 }
@@ -44,36 +43,6 @@ const FLAG_TINTED_EMISSION: u32 = 4u;
 
 fn has_flag(m: Material, flag: u32) -> bool {
     return (u32(m.params.w) & flag) != 0u;
-}
-
-// x^e with the model's conventions: 1 for e = 0, 0 for x <= 0 and e > 0.
-fn safe_pow(x: f32, e: f32) -> f32 {
-    if e == 0.0 {
-        return 1.0;
-    }
-    if x <= 0.0 {
-        return 0.0;
-    }
-    return pow(x, e);
-}
-
-// The unit vector along v, or zero where v is zero.
-fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
-    let len2 = dot(v, v);
-    if len2 > 0.0 {
-        return v * inverseSqrt(len2);
-    }
-    return vec3<f32>(0.0);
-}
-
-// The Blinn-Phong halfway vector (l + v)/|l + v| of unit l and v, or zero where |l + v|^2 <= MIN_HALFWAY_LENGTH_SQUARED.
-fn halfway(l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
-    let s = l + v;
-    let length_squared = dot(s, s);
-    if length_squared > MIN_HALFWAY_LENGTH_SQUARED {
-        return s * inverseSqrt(length_squared);
-    }
-    return vec3<f32>(0.0);
 }
 
 // One light's terms: (ambient + diffuse, specular).
@@ -111,27 +80,16 @@ fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, lig
             spot = safe_pow(cos_angle, light.spot_params.x);
         }
     }
-    let n_dot_l = dot(n, l);
-    let diffuse = max(n_dot_l, 0.0);
-    var specular = 0.0;
-    if n_dot_l > 0.0 {
-        let model = u32(m.params.y);
-        if model == SPECULAR_BLINN_PHONG {
-            let h = halfway(l, v);
-            specular = safe_pow(max(dot(n, h), 0.0), m.params.x);
-        } else if model == SPECULAR_BLINN_PHONG_MATCHED {
-            let h = halfway(l, v);
-            specular = safe_pow(max(dot(n, h), 0.0), 2.0 * m.params.x * length(l + v));
-        } else {
-            let r = 2.0 * n_dot_l * n - l;
-            specular = safe_pow(max(dot(r, v), 0.0), m.params.x);
-        }
-    }
-    let ambient_term = light.ambient.rgb * m.ambient.rgb;
-    let diffuse_term = diffuse * light.diffuse.rgb * m.diffuse.rgb;
-    let specular_term = specular * light.specular.rgb * m.specular.rgb;
+    let reflected = reflect_with_model(
+        u32(m.params.y),
+        n,
+        l,
+        v,
+        ReflectionLight(light.ambient.rgb, light.diffuse.rgb, light.specular.rgb),
+        ReflectionMaterial(m.ambient.rgb, m.diffuse.rgb, m.specular.rgb, m.params.x, m.model_params),
+    );
     let factor = attenuation * spot;
-    return LightTerms(factor * (ambient_term + diffuse_term), factor * specular_term);
+    return LightTerms(factor * reflected.primary, factor * reflected.secondary);
 }
 
 // The lit colour split as a texture modulates it (glint_scene::LitColour): the primary part, which the vertex colour

@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use anyhow::Context;
 use clap::{Parser, Subcommand, ValueEnum};
 use glint::{Backend, FrameRenderer, scene_app};
 use glint_scene::scene_file::desc::ImageSize;
@@ -40,6 +41,10 @@ struct ReportArgs {
     /// The folder to write the report into.
     #[arg(long, default_value = "report")]
     out: PathBuf,
+    /// Only this reflection model (a registered name: Phong, BlinnPhong, BlinnPhongMatched, Cel, OrenNayar or
+    /// one a plugin added), into speed_vs_error_NAME.md, .csv and .png.
+    #[arg(long, value_name = "NAME")]
+    model: Option<String>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -121,6 +126,8 @@ fn parse_size(text: &str) -> Result<ImageSize, String> {
 
 /// Runs the parsed command line; no subcommand renders the default scene into `out/`.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
+    // The example reflection models are the CLI's too: scene files and `report --model` can name them.
+    glint::models::register_example_models().context("registering the example reflection models")?;
     match cli.command {
         Some(Command::Render(args)) => render(args),
         Some(Command::Inspect(args)) => crate::gltf_commands::inspect(&args.model),
@@ -187,15 +194,25 @@ fn render(args: RenderArgs) -> anyhow::Result<()> {
 }
 
 fn report(args: ReportArgs) -> anyhow::Result<()> {
-    let command = if args.quick {
-        "glint report --quick"
-    } else {
-        "glint report"
-    };
+    let model = args
+        .model
+        .as_deref()
+        .map(glint::scene::SpecularModel::named)
+        .transpose()
+        .context("--model")?;
+    let mut command = String::from("glint report");
+    if args.quick {
+        command.push_str(" --quick");
+    }
+    if let Some(name) = &args.model {
+        command.push_str(" --model ");
+        command.push_str(name);
+    }
     let options = crate::report::ReportOptions {
         out_dir: args.out,
         quick: args.quick,
-        command: command.to_string(),
+        command,
+        model,
     };
     for path in crate::report::run(&options)? {
         println!("{}", path.display());

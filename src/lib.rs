@@ -5,9 +5,14 @@
 //! (the CPU f64 reference renderer and image metrics) and [`gltf`] (the glTF 2.0 importer). [`DefaultPlugins`]
 //! adds every plugin to a `bevy_app::App`.
 
+// The example models under examples/models/ are written as an outside crate would, naming `glint::…`.
+extern crate self as glint;
+
 pub mod animation_file;
 pub mod backend;
 pub mod gltf_view;
+pub mod model_check;
+pub mod models;
 pub mod naive_f32;
 pub mod output;
 mod plugins;

@@ -35,6 +35,9 @@ pub struct ReportOptions {
     pub quick: bool,
     /// The command line, for the report's header.
     pub command: String,
+    /// Only this reflection model (`--model NAME`): its speed-against-error tables and plot, into
+    /// `speed_vs_error_NAME.md`, `.csv` and `.png`; the model-independent sections are left out.
+    pub model: Option<SpecularModel>,
 }
 
 /// The measurement plan of a full or quick report.
@@ -46,13 +49,30 @@ struct Plan {
 }
 
 impl Plan {
-    fn new(quick: bool) -> Self {
+    fn new(quick: bool, model: Option<SpecularModel>) -> Self {
         let group = |shape, lights, kind, specular| Group {
             shape,
             lights,
             kind,
             specular,
         };
+        if let Some(model) = model {
+            let mut plan = Self::new(quick, None);
+            let (lights, kinds): (&[u32], &[LightKind]) = if quick {
+                (&[1], &[LightKind::Point])
+            } else {
+                (&[1, 8], &[LightKind::Point, LightKind::Directional])
+            };
+            plan.groups.clear();
+            for shape in [Shape::Sphere, Shape::Torus] {
+                for &count in lights {
+                    for &kind in kinds {
+                        plan.groups.push(group(shape, count, kind, model));
+                    }
+                }
+            }
+            return plan;
+        }
         if quick {
             return Self {
                 groups: vec![
@@ -118,7 +138,8 @@ fn progress_note(stage: &str) {
 
 /// Runs the report and writes its files; returns the paths written.
 pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
-    let plan = Plan::new(options.quick);
+    let plan = Plan::new(options.quick, options.model);
+    let headline_model = options.model.unwrap_or(SpecularModel::Phong);
     let mut renderer = Renderer::new(AdapterPreference::Cpu)?;
     let adapter = renderer.context().describe();
     tracing::info!("report on {adapter}");
@@ -153,25 +174,41 @@ pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
     let headline: Vec<Group> = plan
         .groups
         .iter()
-        .filter(|g| g.lights == 1 && g.kind == LightKind::Point && g.specular == SpecularModel::Phong)
+        .filter(|g| g.lights == 1 && g.kind == LightKind::Point && g.specular == headline_model)
         .copied()
         .collect();
     std::fs::create_dir_all(&options.out_dir)
         .with_context(|| format!("{}: cannot create the folder", options.out_dir.display()))?;
+    let stem = match options.model {
+        Some(model) => format!("speed_vs_error_{}", model.name()),
+        None => "speed_vs_error".to_string(),
+    };
     let provenance = Provenance {
+        plot_file: format!("{stem}.png"),
         adapter,
         size: plan.size,
         command: options.command.clone(),
         profile: if cfg!(debug_assertions) { "debug" } else { "release" },
         gpu_timestamps: renderer.last_stats().gpu_pass.is_some(),
     };
-    let md = options.out_dir.join("speed_vs_error.md");
-    let csv = options.out_dir.join("speed_vs_error.csv");
-    let png = options.out_dir.join("speed_vs_error.png");
+    let md = options.out_dir.join(format!("{stem}.md"));
+    let csv = options.out_dir.join(format!("{stem}.csv"));
+    let png = options.out_dir.join(&provenance.plot_file);
     write::write_file(&csv, write::csv(&measurements, &pareto).as_bytes())?;
     plot::write_plot(&png, &measurements, &pareto, &headline)?;
     let text = write::markdown(&measurements, &pareto, &plan.groups, &headline, &provenance);
     write::write_file(&md, text.as_bytes())?;
+    let print_bounds = || {
+        for group in &headline {
+            for sentence in analysis::bound_sentences(&measurements, group) {
+                println!("{sentence}");
+            }
+        }
+    };
+    if options.model.is_some() {
+        print_bounds();
+        return Ok(vec![md, csv, png]);
+    }
     progress_note("unused features and precision");
     let frames = if options.quick { 3 } else { 15 };
     let features = features::features_markdown(&mut renderer, plan.size, frames)?;
@@ -183,10 +220,6 @@ pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
     let filtering = texturing::texturing_markdown(&mut renderer, size, frames, samples)?;
     let filtering_md = options.out_dir.join("texture_filtering.md");
     write::write_file(&filtering_md, filtering.as_bytes())?;
-    for group in &headline {
-        for sentence in analysis::bound_sentences(&measurements, group) {
-            println!("{sentence}");
-        }
-    }
+    print_bounds();
     Ok(vec![md, csv, png, scene_md, filtering_md])
 }

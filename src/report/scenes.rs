@@ -97,6 +97,7 @@ impl Group {
             SpecularModel::Phong => "Phong",
             SpecularModel::BlinnPhong => "Blinn-Phong",
             SpecularModel::BlinnPhongMatched => "Blinn-Phong matched",
+            other => other.name(),
         }
     }
 }
@@ -126,12 +127,13 @@ pub struct Config {
     pub tessellation: (u32, u32),
 }
 
-/// The shiny material of every scene (its specular model varies).
+/// The shiny material of every scene (its reflection model varies; a model's own parameters are its
+/// `showcase_params`).
 fn material(specular: SpecularModel) -> anyhow::Result<Material> {
     // Blinn-Phong's lobe is about four times wider at the same exponent; 4× keeps the highlights comparable.
     let shininess = match specular {
-        SpecularModel::Phong | SpecularModel::BlinnPhongMatched => 60.0,
         SpecularModel::BlinnPhong => 240.0,
+        _ => 60.0,
     };
     Ok(Material::new(
         DVec4::new(0.15, 0.12, 0.1, 1.0),
@@ -139,7 +141,8 @@ fn material(specular: SpecularModel) -> anyhow::Result<Material> {
         DVec4::new(0.7, 0.7, 0.7, 1.0),
         shininess,
         specular,
-    )?)
+    )?
+    .with_model_params(specular.model().showcase_params())?)
 }
 
 /// `count` directions on the half of the unit sphere facing the camera (+Z), spread by the golden angle.

@@ -62,6 +62,8 @@ pub struct Provenance {
     pub profile: &'static str,
     /// Frame times are GPU pass times from timestamp queries (else wall times).
     pub gpu_timestamps: bool,
+    /// The plot's file name, beside the Markdown.
+    pub plot_file: String,
 }
 
 /// The Markdown report: how to read it, the headline bound sentences, the plot, and one table per group.
@@ -102,9 +104,10 @@ pub fn markdown(
     }
     let _ = writeln!(
         out,
-        "![Error against frame time](speed_vs_error.png)\n\n*RMSE error (1/255, log scale) against frame time \
+        "![Error against frame time]({})\n\n*RMSE error (1/255, log scale) against frame time \
          (ms, log scale), one series per shading mode joining its tessellations from coarse (left) to fine; ringed \
-         points are on the Pareto front.*\n"
+         points are on the Pareto front.*\n",
+        provenance.plot_file
     );
     let _ = writeln!(out, "## All measurements\n");
     for group in groups {

@@ -23,6 +23,7 @@ mod inspect;
 mod json_shape;
 pub mod light;
 pub mod material;
+mod material_extras;
 mod mesh;
 pub mod node;
 mod plugin;

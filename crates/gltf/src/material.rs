@@ -19,6 +19,7 @@
 //!   alpha is already below the cut-off hides its primitives whole ([`MaterialDesc::visible`]).
 //! - **doubleSided**: back faces drawn and lit with the flipped normal (`with_faces(false, true)`).
 //! - **emissiveFactor** → emission (added whatever the lights).
+//! - **extras.glint**: the reflection model and its parameters (`crate::material_extras`), Blinn-Phong otherwise.
 //! - **KHR_materials_unlit**: emission = base colour, tinted by the texture and COLOR_0
 //!   (`with_tinted_emission`), and no ambient, diffuse or specular: the surface shows its base colour whatever the
 //!   lights.
@@ -258,6 +259,7 @@ pub(crate) fn convert(
             desc.material = m;
         }
     }
+    desc.material = crate::material_extras::with_glint_extras(json, at, desc.material, warnings);
     desc.base_colour_texture = pbr
         .base_color_texture
         .as_ref()

@@ -3,7 +3,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec4, Mat3, Mat4};
 use glint_motion::ObjectView;
-use glint_scene::{AlphaMode, EyeLight, Material, SpecularModel, Viewer};
+use glint_scene::{AlphaMode, EyeLight, Material, Viewer};
 
 /// Mirrors WGSL `Frame` (frame.inc.wgsl): projection, global ambient and the number of lights.
 #[repr(C)]
@@ -51,9 +51,11 @@ pub struct MaterialData {
     pub diffuse: [f32; 4],
     /// Specular RGBA.
     pub specular: [f32; 4],
-    /// (shininess, specular model: 0 Phong, 1 Blinn-Phong, 2 Blinn-Phong matched; 1 if two-sided else 0;
+    /// (shininess, the reflection model's id (`SpecularModel::index`, exact as f32); 1 if two-sided else 0;
     /// the object's [`flags`] as an exact small integer).
     pub params: [f32; 4],
+    /// The reflection model's own parameters (`Material::model_params`).
+    pub model_params: [f32; 4],
     /// Emitted RGB; w: the alpha mask's cut-off, or −1 for none.
     pub emission: [f32; 4],
 }
@@ -125,11 +127,7 @@ impl MaterialData {
     /// A material's GPU record, for an object with the given [`flags`] (`TEXTURED` and `VERTEX_COLOURS`; the
     /// material adds `TINTED_EMISSION`).
     pub fn new(m: &Material, object_flags: u32) -> Self {
-        let model = match m.specular_model() {
-            SpecularModel::Phong => 0.0,
-            SpecularModel::BlinnPhong => 1.0,
-            SpecularModel::BlinnPhongMatched => 2.0,
-        };
+        let model = m.specular_model().index() as f32;
         let bits = object_flags | if m.tinted_emission() { flags::TINTED_EMISSION } else { 0 };
         let cutoff = match m.alpha_mode() {
             AlphaMode::Mask { cutoff } => cutoff as f32,
@@ -146,6 +144,7 @@ impl MaterialData {
                 if m.two_sided() { 1.0 } else { 0.0 },
                 bits as f32,
             ],
+            model_params: v4(m.model_params()),
             emission: [e.x, e.y, e.z, cutoff],
         }
     }

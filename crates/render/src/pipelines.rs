@@ -45,6 +45,8 @@ pub struct Pipelines {
     pub texture_layout: wgpu::BindGroupLayout,
     pipelines: HashMap<(PipelineKey, wgpu::TextureFormat), wgpu::RenderPipeline>,
     modules: HashMap<ShadingMode, wgpu::ShaderModule>,
+    /// How many registered reflection models the modules were composed with.
+    models_count: usize,
     layout: wgpu::PipelineLayout,
 }
 
@@ -69,7 +71,44 @@ fn shader_name(mode: ShadingMode) -> &'static str {
     }
 }
 
+/// The three shading modes' shader modules, composed with the first `models_count` reflection models.
+fn compile_modules(
+    device: &wgpu::Device,
+    models_count: usize,
+) -> Result<HashMap<ShadingMode, wgpu::ShaderModule>, RenderError> {
+    let mut modules = HashMap::new();
+    for mode in ShadingMode::ALL {
+        let name = shader_name(mode);
+        let text = shader::compose_with_models(name, models_count)?;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(name),
+            source: wgpu::ShaderSource::Wgsl(text.into()),
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Shader {
+                name: name.into(),
+                reason: e.to_string(),
+            });
+        }
+        modules.insert(mode, module);
+    }
+    Ok(modules)
+}
+
 impl Pipelines {
+    /// Recomposes the shaders if reflection models were registered since they were compiled (every pipeline is
+    /// then made again, as it is next asked for). Cheap when nothing changed: one atomic load.
+    pub fn include_new_models(&mut self, device: &wgpu::Device) -> Result<(), RenderError> {
+        let count = glint_scene::reflection::registered_count();
+        if count != self.models_count {
+            self.modules = compile_modules(device, count)?;
+            self.pipelines.clear();
+            self.models_count = count;
+        }
+        Ok(())
+    }
+
     /// Compiles the three shading modes' shaders and the shared layouts.
     pub fn new(device: &wgpu::Device) -> Result<Self, RenderError> {
         let both = wgpu::ShaderStages::VERTEX_FRAGMENT;
@@ -128,29 +167,15 @@ impl Pipelines {
             bind_group_layouts: &[Some(&frame_layout), Some(&mesh_layout), Some(&texture_layout)],
             immediate_size: 0,
         });
-        let mut modules = HashMap::new();
-        for mode in ShadingMode::ALL {
-            let name = shader_name(mode);
-            let text = shader::compose(name)?;
-            let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(name),
-                source: wgpu::ShaderSource::Wgsl(text.into()),
-            });
-            if let Some(e) = pollster::block_on(scope.pop()) {
-                return Err(RenderError::Shader {
-                    name: name.into(),
-                    reason: e.to_string(),
-                });
-            }
-            modules.insert(mode, module);
-        }
+        let models_count = glint_scene::reflection::registered_count();
+        let modules = compile_modules(device, models_count)?;
         Ok(Self {
             frame_layout,
             mesh_layout,
             texture_layout,
             pipelines: HashMap::new(),
             modules,
+            models_count,
             layout,
         })
     }

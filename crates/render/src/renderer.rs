@@ -205,6 +205,7 @@ impl Renderer {
         after: impl FnOnce(&mut wgpu::CommandEncoder),
     ) -> Result<(wgpu::SubmissionIndex, Instant), RenderError> {
         let start = Instant::now();
+        self.pipelines.include_new_models(&self.context.device)?;
         let missing = |missing| RenderError::NotACamera {
             entity: camera,
             missing,

@@ -2,6 +2,17 @@
 //!
 //! A line of the form `#include "name.inc.wgsl"` is replaced by that file's text, once per shader (a second
 //! include of the same file is dropped), recursively. Nothing else is rewritten.
+//!
+//! Besides the files under `shaders/`, three kinds of name resolve to the registered reflection models
+//! (`glint_scene::reflection`): `reflection.inc.wgsl` is their fixed interface, `model/NAME.wgsl` is model NAME's
+//! own WGSL, and `reflection_models.inc.wgsl` is made here from the registry — an `#include` of each model's file
+//! and `reflect_with_model`, a `switch` on the model id that calls each model's function (the one piece of WGSL
+//! this module writes; a model's text is only ever included, never pasted into a template).
+
+use std::borrow::Cow;
+use std::fmt::Write;
+
+use glint_scene::reflection::{self, INTERFACE_WGSL, ReflectionModel};
 
 use crate::RenderError;
 
@@ -23,19 +34,69 @@ pub const SOURCES: &[(&str, &str)] = &[
 /// The entry shaders (those that are not includes).
 pub const ENTRY_SHADERS: [&str; 3] = ["shade_flat.wgsl", "shade_gouraud.wgsl", "shade_phong.wgsl"];
 
-fn source(name: &str) -> Option<&'static str> {
-    SOURCES.iter().find(|(n, _)| *n == name).map(|(_, s)| *s)
+/// The first `count` registered reflection models, in id order.
+fn models(count: usize) -> impl Iterator<Item = &'static dyn ReflectionModel> {
+    reflection::registered().take(count).map(|(_, m)| m)
 }
 
-/// The fully expanded text of shader `name`.
+/// `reflection_models.inc.wgsl` for the first `count` models: each model's file included, then the dispatch on
+/// the id (an id without a model, which no material can hold, falls back to Phong's function).
+fn models_include(count: usize) -> String {
+    let mut text = String::from("// Made by glint_render::shader from the registered reflection models.\n");
+    for model in models(count) {
+        let _ = writeln!(text, "#include \"model/{}.wgsl\"", model.name());
+    }
+    text.push_str(
+        "\nfn reflect_with_model(model: u32, n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, light: ReflectionLight, \
+         material: ReflectionMaterial) -> Reflected {\n    switch model {\n",
+    );
+    for (id, model) in models(count).enumerate().skip(1) {
+        let _ = writeln!(
+            text,
+            "        case {id}u: {{ return {}(n, l, v, light, material); }}",
+            model.wgsl_function()
+        );
+    }
+    text.push_str("        default: { return reflect_phong(n, l, v, light, material); }\n    }\n}\n");
+    text
+}
+
+fn source(name: &str, models_count: usize) -> Option<Cow<'static, str>> {
+    if let Some((_, s)) = SOURCES.iter().find(|(n, _)| *n == name) {
+        return Some(Cow::Borrowed(*s));
+    }
+    if name == "reflection.inc.wgsl" {
+        return Some(Cow::Borrowed(INTERFACE_WGSL));
+    }
+    if name == "reflection_models.inc.wgsl" {
+        return Some(Cow::Owned(models_include(models_count)));
+    }
+    let model = name.strip_prefix("model/")?.strip_suffix(".wgsl")?;
+    models(models_count)
+        .find(|m| m.name() == model)
+        .map(|m| Cow::Borrowed(m.wgsl()))
+}
+
+/// The fully expanded text of shader `name`, with every reflection model registered now.
 pub fn compose(name: &str) -> Result<String, RenderError> {
+    compose_with_models(name, reflection::registered_count())
+}
+
+/// The fully expanded text of shader `name`, with the first `models_count` registered reflection models.
+pub fn compose_with_models(name: &str, models_count: usize) -> Result<String, RenderError> {
     let mut out = String::new();
     let mut included = Vec::new();
-    expand(name, &mut out, &mut included, 0)?;
+    expand(name, models_count, &mut out, &mut included, 0)?;
     Ok(out)
 }
 
-fn expand(name: &str, out: &mut String, included: &mut Vec<String>, depth: usize) -> Result<(), RenderError> {
+fn expand(
+    name: &str,
+    models_count: usize,
+    out: &mut String,
+    included: &mut Vec<String>,
+    depth: usize,
+) -> Result<(), RenderError> {
     let error = |reason: String| RenderError::Shader {
         name: name.to_string(),
         reason,
@@ -43,14 +104,14 @@ fn expand(name: &str, out: &mut String, included: &mut Vec<String>, depth: usize
     if depth > 8 {
         return Err(error("includes nest more than 8 deep".into()));
     }
-    let text = source(name).ok_or_else(|| error("no such shader".into()))?;
+    let text = source(name, models_count).ok_or_else(|| error("no such shader".into()))?;
     for (line_no, line) in text.lines().enumerate() {
         if let Some(rest) = line.trim().strip_prefix("#include") {
             let target = rest.trim().strip_prefix('"').and_then(|r| r.strip_suffix('"'));
             let target = target.ok_or_else(|| error(format!("line {}: malformed #include", line_no + 1)))?;
             if !included.iter().any(|i| i == target) {
                 included.push(target.to_string());
-                expand(target, out, included, depth + 1)?;
+                expand(target, models_count, out, included, depth + 1)?;
             }
         } else {
             out.push_str(line);

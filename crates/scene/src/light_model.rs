@@ -6,13 +6,23 @@
 //! For a surface point p with unit normal n, unit direction v towards the viewer and material m:
 //!
 //! ```text
-//! colour = m.emission + G·m.ambient + Σ_i att_i · spot_i · ( L_i.ambient·m.ambient
-//!                                              + max(n·l, 0) · L_i.diffuse·m.diffuse
-//!                                              + [n·l > 0] · s_i · L_i.specular·m.specular )
+//! colour = m.emission + G·m.ambient + Σ_i att_i · spot_i · reflected_i
 //! alpha  = m.diffuse.a
+//! ```
+//!
+//! where `reflected_i` is what the material's reflection model ([`crate::reflection`]) gives for light i (its
+//! primary and secondary parts summed); the built-in models give the classic
+//!
+//! ```text
+//! reflected = L.ambient·m.ambient + max(n·l, 0) · L.diffuse·m.diffuse + [n·l > 0] · s · L.specular·m.specular
 //! Phong:        s = max(r·v, 0)^α,  r = 2(n·l)n − l
 //! Blinn-Phong matched to Phong: the same with β = 2α·|l + v| (= 4α·cos(φ/2), φ the angle between l and v)
 //! Blinn-Phong:  s = max(n·h, 0)^β,  h = (l + v)/|l + v|, or 0 where |l + v|² ≤ MIN_HALFWAY_LENGTH_SQUARED
+//! ```
+//!
+//! and around every model:
+//!
+//! ```text
 //! att   = 1 / max(a + b·d + c·d², MIN_ATTENUATION_DENOMINATOR)   for point lights, 1 for directional ones,
 //!         times clamp(1 − (d/range)⁴, 0, 1)² for a point light with a range
 //! spot  = max(−l·s_dir, 0)^exponent inside the cone (−l·s_dir ≥ cos cut-off), 0 outside, 1 without a cone
@@ -26,7 +36,8 @@
 
 use glam::{DAffine3, DVec3, DVec4};
 
-use crate::{Attenuation, Light, Material, SpecularModel};
+use crate::reflection::{LightTerms, MaterialTerms, ReflectionInput};
+use crate::{Attenuation, Light, Material};
 
 /// The smallest attenuation denominator used: a light exactly on a surface with attenuation (0, 0, 1) gives a
 /// finite factor of 10⁶, not infinity.
@@ -249,36 +260,32 @@ fn light_contribution(p: DVec3, n: DVec3, v: DVec3, m: &Material, light: &EyeLig
             }
         }
     };
-    let n_dot_l = n.dot(l);
-    let diffuse = n_dot_l.max(0.0);
-    let specular = if n_dot_l > 0.0 {
-        match m.specular_model() {
-            SpecularModel::Phong => {
-                let r = 2.0 * n_dot_l * n - l;
-                safe_pow(r.dot(v).max(0.0), m.shininess())
-            }
-            SpecularModel::BlinnPhong => {
-                let h = halfway(l, v);
-                safe_pow(n.dot(h).max(0.0), m.shininess())
-            }
-            SpecularModel::BlinnPhongMatched => {
-                let h = halfway(l, v);
-                safe_pow(n.dot(h).max(0.0), matched_exponent(m.shininess(), l, v))
-            }
-        }
-    } else {
-        0.0
+    let input = ReflectionInput {
+        normal: n,
+        to_light: l,
+        to_viewer: v,
+        light: LightTerms {
+            ambient: light.ambient.truncate(),
+            diffuse: light.diffuse.truncate(),
+            specular: light.specular.truncate(),
+        },
+        material: MaterialTerms {
+            ambient: m.ambient().truncate(),
+            diffuse: m.diffuse().truncate(),
+            specular: m.specular().truncate(),
+            shininess: m.shininess(),
+            params: m.model_params(),
+        },
     };
-    let ambient = light.ambient.truncate() * m.ambient().truncate();
-    let diffuse = diffuse * light.diffuse.truncate() * m.diffuse().truncate();
-    let specular = specular * light.specular.truncate() * m.specular().truncate();
+    let reflected = m.specular_model().model().reflect(&input);
     let factor = attenuation * spot;
-    (factor * (ambient + diffuse), factor * specular)
+    (factor * reflected.primary, factor * reflected.secondary)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::SpecularModel;
 
     fn shiny(model: SpecularModel, shininess: f64) -> Material {
         Material::new(

@@ -5,6 +5,8 @@ use glam::DVec4;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::SpecularModel;
+
 /// A bad material parameter.
 #[derive(Debug, Error, PartialEq)]
 pub enum MaterialError {
@@ -21,6 +23,9 @@ pub enum MaterialError {
     /// An alpha cut-off outside [0, 1].
     #[error("alpha cut-off {0} is not in [0, 1]")]
     Cutoff(f64),
+    /// A reflection model parameter is not finite or its magnitude is above 10¹⁸.
+    #[error("reflection model parameters {0} must be finite and at most 1e18 in magnitude")]
+    ModelParams(DVec4),
 }
 
 /// How a material's alpha — the diffuse alpha times the vertex colour's and the base-colour texture's — is used.
@@ -39,20 +44,6 @@ pub enum AlphaMode {
     },
 }
 
-/// The specular term of the light model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-pub enum SpecularModel {
-    /// Phong: `max(r·v, 0)^shininess`, r the reflection of l about n.
-    #[default]
-    Phong,
-    /// Blinn-Phong: `max(n·h, 0)^shininess`, h = (l + v)/|l + v| the halfway vector.
-    BlinnPhong,
-    /// Blinn-Phong with its exponent matched to a Phong shininess α, so that the highlight has Phong's size:
-    /// `max(n·h, 0)^β` with β = 2α·|l + v| = 4α·cos(φ/2), φ the angle between l and v
-    /// (`glint_scene::light_model::matched_exponent`).
-    BlinnPhongMatched,
-}
-
 /// Ambient, diffuse and specular reflectances (RGBA), an emitted colour, a shininess exponent and the specular
 /// model. The material's alpha (opacity) is the diffuse alpha.
 #[derive(Component, Debug, Clone, Copy, PartialEq)]
@@ -63,6 +54,7 @@ pub struct Material {
     emission: DVec4,
     shininess: f64,
     specular_model: SpecularModel,
+    model_params: DVec4,
     cull_back_faces: bool,
     two_sided: bool,
     alpha_mode: AlphaMode,
@@ -79,6 +71,7 @@ impl Default for Material {
             emission: DVec4::new(0.0, 0.0, 0.0, 1.0),
             shininess: 0.0,
             specular_model: SpecularModel::Phong,
+            model_params: DVec4::ZERO,
             cull_back_faces: true,
             two_sided: false,
             alpha_mode: AlphaMode::Auto,
@@ -114,6 +107,7 @@ impl Material {
             emission: DVec4::new(0.0, 0.0, 0.0, 1.0),
             shininess,
             specular_model,
+            model_params: DVec4::ZERO,
             cull_back_faces: true,
             two_sided: false,
             alpha_mode: AlphaMode::Auto,
@@ -225,9 +219,34 @@ impl Material {
         self.shininess
     }
 
-    /// Which specular term is used.
+    /// Which reflection model is used ([`crate::reflection`]).
     pub fn specular_model(&self) -> SpecularModel {
         self.specular_model
+    }
+
+    /// This material using reflection model `model`.
+    pub fn with_specular_model(self, model: SpecularModel) -> Self {
+        Self {
+            specular_model: model,
+            ..self
+        }
+    }
+
+    /// The reflection model's own parameters (zero by default; the built-in models use none): what each component
+    /// means is the model's, as its docs say (a roughness, a number of bands, …).
+    pub fn model_params(&self) -> DVec4 {
+        self.model_params
+    }
+
+    /// This material with the reflection model's parameters `params` (finite; their meaning is the model's).
+    pub fn with_model_params(self, params: DVec4) -> Result<Self, MaterialError> {
+        if !params.is_finite() || params.abs().max_element() > crate::light_model::MAX_COLOUR_COMPONENT {
+            return Err(MaterialError::ModelParams(params));
+        }
+        Ok(Self {
+            model_params: params,
+            ..self
+        })
     }
 
     /// Opacity: the diffuse alpha.

@@ -372,6 +372,9 @@ pub(super) struct RawMaterial {
     pub(super) shininess: f64,
     #[serde(default, skip_serializing_if = "is_default")]
     pub(super) specular_model: SpecularModel,
+    /// The reflection model's own parameters (what they mean is the model's).
+    #[serde(default = "zero4", skip_serializing_if = "is_zero4")]
+    pub(super) model_params: Rgba,
     #[serde(default = "yes", skip_serializing_if = "is_yes")]
     pub(super) cull_back_faces: bool,
     #[serde(default, skip_serializing_if = "is_default")]
@@ -397,6 +400,14 @@ fn is_zero(value: &f64) -> bool {
     value.to_bits() == 0.0f64.to_bits()
 }
 
+fn zero4() -> Rgba {
+    (0.0, 0.0, 0.0, 0.0)
+}
+
+fn is_zero4(params: &Rgba) -> bool {
+    same_bits(rgba(*params).to_array(), [0.0; 4])
+}
+
 fn black() -> Rgba {
     (0.0, 0.0, 0.0, 1.0)
 }
@@ -417,6 +428,7 @@ impl TryFrom<RawMaterial> for MaterialDesc {
         )
         .and_then(|material| material.with_emission(rgba(m.emission)))
         .and_then(|material| material.with_alpha_mode(m.alpha_mode))
+        .and_then(|material| material.with_model_params(rgba(m.model_params)))
         .map(|material| {
             Self(
                 material

@@ -140,6 +140,7 @@ impl From<MaterialDesc> for RawMaterial {
             specular: m.specular().into(),
             shininess: m.shininess(),
             specular_model: m.specular_model(),
+            model_params: m.model_params().into(),
             cull_back_faces: m.cull_back_faces(),
             two_sided: m.two_sided(),
             emission: m.emission().into(),

@@ -160,10 +160,11 @@ fn material() -> BoxedStrategy<MaterialDesc> {
     ];
     let colours = (colour(), rgba(MAX_COLOUR, 1.0), colour(), colour());
     let flags = (any::<bool>(), any::<bool>(), any::<bool>());
-    (colours, within(0.0, f64::MAX), model, alpha_mode, flags)
+    let params = rgba(MAX_COLOUR, MAX_COLOUR);
+    (colours, within(0.0, f64::MAX), (model, params), alpha_mode, flags)
         .prop_filter_map(
             "a valid material",
-            |((ambient, diffuse, specular, emission), shininess, specular_model, alpha_mode, flags)| {
+            |((ambient, diffuse, specular, emission), shininess, (specular_model, model_params), alpha_mode, flags)| {
                 let (cull_back_faces, two_sided, tinted_emission) = flags;
                 MaterialDesc::try_from(RawMaterial {
                     ambient,
@@ -171,6 +172,7 @@ fn material() -> BoxedStrategy<MaterialDesc> {
                     specular,
                     shininess,
                     specular_model,
+                    model_params,
                     cull_back_faces,
                     two_sided,
                     emission,
