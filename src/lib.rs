@@ -33,6 +33,7 @@ pub use sequence::{for_each_frame, record_example, render_animation, render_sequ
 /// Everything a typical program needs, plugins included: bevy's `App`, `Plugin` and schedules and the ECS prelude
 /// (`Component`, `Query`, `Res`, `IntoScheduleConfigs` for `.in_set(…)`, …), so a user's plugin needs nothing else.
 pub mod prelude {
+    pub use crate::model_check::assert_model_matches;
     pub use crate::{
         Backend, DefaultPlugins, FrameRenderer, headless_app, record_example, render_sequence, scene_app,
         spawn_drawable, spawn_example_camera,

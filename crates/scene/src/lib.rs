@@ -32,6 +32,7 @@ pub use transform::{GlobalTransform, Transform, TransformError};
 
 /// The types most programs need, for `use glint_scene::prelude::*`.
 pub mod prelude {
+    pub use crate::reflection::{self, Reflected, ReflectionInput, ReflectionModel};
     pub use crate::{
         Attenuation, Camera, GlobalAmbient, GlobalTransform, Light, Material, Mesh, MeshHandle, Meshes, OutputEncoding,
         ScenePlugin, ShadingMode, SpecularModel, Spot, Texture, Textures, Transform, Viewer,
