@@ -40,6 +40,6 @@ fn main() -> anyhow::Result<()> {
             ShadingMode::Phong,
         );
     }
-    // A quarter turn of the light (side → behind the camera), π/2 / 0.5 ≈ 3.14 s, in 24 frames.
-    record_example(&mut app, cam, "oren_nayar", 24, 24.0 / 3.14)
+    // A quarter turn of the light (side → behind the camera), (π/2)/0.5 = π s, in 24 frames.
+    record_example(&mut app, cam, "oren_nayar", 24, 24.0 / std::f64::consts::PI)
 }
