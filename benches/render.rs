@@ -6,7 +6,8 @@
 //!
 //! `cargo bench --bench render` (add `-- --quick` style filters as criterion allows, e.g. `-- 1000/`).
 //! `GLINT_BENCH_TABLE=static` (or `animated`) prints only those rows of the table and skips criterion's cases: the
-//! quick before-and-after comparison of a change.
+//! quick before-and-after comparison of a change. `GLINT_BENCH_EXTRA_MODELS=1` registers the two example
+//! reflection models first (as the CLI does), so the shaders switch over five models instead of three.
 
 use std::time::{Duration, Instant};
 
@@ -110,6 +111,13 @@ fn table_row(renderer: &mut Renderer, objects: usize, lights: usize, mode: Shadi
 }
 
 fn frames(c: &mut Criterion) {
+    if std::env::var("GLINT_BENCH_EXTRA_MODELS").is_ok_and(|v| v == "1") {
+        glint::models::register_example_models().expect("the example models register");
+        eprintln!(
+            "reflection models registered: {}",
+            glint::scene::reflection::registered_count()
+        );
+    }
     let mut renderer =
         Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
     eprintln!("adapter: {}", renderer.context().describe());

@@ -23,6 +23,9 @@ struct Object {
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var<storage, read> lights: array<Light>;
 @group(0) @binding(2) var<storage, read> objects: array<Object>;
+// Each object's light list (glint_render::light_lists): for the object record r, at r * (light_count + 1), the
+// number of lights that can change its colour, then their indices into `lights`.
+@group(0) @binding(3) var<storage, read> light_lists: array<u32>;
 
 // Packed xyz triples, one per vertex.
 @group(1) @binding(0) var<storage, read> positions: array<f32>;
@@ -110,8 +113,8 @@ struct VertexLit {
     secondary: vec3<f32>,
 }
 
-fn vertex_lit(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>) -> VertexLit {
-    let lit = shade_parts(p, normal, view_direction(p), m);
+fn vertex_lit(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>, object: u32) -> VertexLit {
+    let lit = shade_parts(p, normal, view_direction(p), m, object);
     if has_flag(m, FLAG_TEXTURED) {
         let primary = vec4<f32>(tint.rgb * lit.primary, tint.a * lit.alpha);
         return VertexLit(clamp_colour(primary), clamp(lit.secondary, vec3<f32>(0.0), vec3<f32>(1.0)));
@@ -138,11 +141,11 @@ struct SideColours {
     back: VertexLit,
 }
 
-fn shade_sides(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>) -> SideColours {
-    let front = vertex_lit(p, normal, m, tint);
+fn shade_sides(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>, object: u32) -> SideColours {
+    let front = vertex_lit(p, normal, m, tint, object);
     var back = front;
     if is_two_sided(m) {
-        back = vertex_lit(p, -normal, m, tint);
+        back = vertex_lit(p, -normal, m, tint, object);
     }
     return SideColours(front, back);
 }

@@ -101,8 +101,9 @@ struct LitColour {
 }
 
 // Emission + ambient + diffuse + specular at eye-space point p with normal `normal` seen from direction `view`, split
-// into the primary and secondary parts. Reads the lights of the frame (frame.inc.wgsl).
-fn shade_parts(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material) -> LitColour {
+// into the primary and secondary parts. Reads the lights in the light list of object record `object`
+// (frame.inc.wgsl): those that can change its colour.
+fn shade_parts(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material, object: u32) -> LitColour {
     let n = safe_normalize(normal);
     let v = safe_normalize(view);
     let ambient = frame.global_ambient.rgb * m.ambient.rgb;
@@ -112,8 +113,10 @@ fn shade_parts(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material) ->
         primary = m.emission.rgb + ambient;
         secondary = vec3<f32>(0.0);
     }
-    for (var i = 0u; i < frame.light_count; i++) {
-        let terms = light_contribution(p, n, v, m, lights[i]);
+    let list = object * (frame.light_count + 1u);
+    let count = light_lists[list];
+    for (var k = 0u; k < count; k++) {
+        let terms = light_contribution(p, n, v, m, lights[light_lists[list + 1u + k]]);
         primary += terms.ambient_diffuse;
         secondary += terms.specular;
     }

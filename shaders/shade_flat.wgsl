@@ -53,6 +53,6 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if is_two_sided(material) && !front {
         normal = -normal;
     }
-    let lit = vertex_lit(in.centroid, normal, material, in.tint);
+    let lit = vertex_lit(in.centroid, normal, material, in.tint, in.instance);
     return vertex_lit_fragment(material, in.uv, true, lit, lit);
 }

@@ -21,7 +21,7 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     let normal = object.normal_matrix * vertex_normal(vertex);
     var out: VertexOut;
     out.clip = frame.projection * vec4<f32>(eye, 1.0);
-    let sides = shade_sides(eye, normal, object.material, vertex_tint(object, vertex));
+    let sides = shade_sides(eye, normal, object.material, vertex_tint(object, vertex), instance);
     out.colour = sides.front.colour;
     out.secondary = sides.front.secondary;
     out.back_colour = sides.back.colour;

@@ -35,6 +35,6 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if is_two_sided(material) && !front {
         normal = -normal;
     }
-    let lit = shade_parts(in.eye, normal, view_direction(in.eye), material);
+    let lit = shade_parts(in.eye, normal, view_direction(in.eye), material, in.instance);
     return masked(material, clamp_colour(tinted(lit, in.tint * tex)));
 }

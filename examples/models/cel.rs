@@ -60,6 +60,11 @@ impl ReflectionModel for Cel {
         }
     }
 
+    /// The bands and the highlight's step are at most 1.
+    fn max_gain(&self) -> Option<f64> {
+        Some(1.0)
+    }
+
     fn showcase_params(&self) -> glam::DVec4 {
         glam::DVec4::new(3.0, 0.04, 0.0, 0.0)
     }

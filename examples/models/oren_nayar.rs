@@ -72,6 +72,11 @@ impl ReflectionModel for OrenNayar {
         }
     }
 
+    /// n·l·(A + B·cos φ·sin α·tan β) ≤ A + B ≤ 1.45, since n·l ≤ cos β makes n·l·tan β ≤ sin β ≤ 1.
+    fn max_gain(&self) -> Option<f64> {
+        Some(1.45)
+    }
+
     fn showcase_params(&self) -> DVec4 {
         DVec4::new(0.5, 0.0, 0.0, 0.0)
     }

@@ -44,6 +44,8 @@ struct Placement {
 pub struct DrawPlan {
     /// Object records in upload order: opaque objects sorted by (pipeline, mesh), then translucent ones.
     pub objects: Vec<ObjectData>,
+    /// The entity and mesh of each record, in the same order.
+    pub sources: Vec<(Entity, MeshHandle)>,
     /// Opaque draws first, then the translucent shells farthest first.
     pub draws: Vec<Draw>,
     /// Meshes the frame uses.
@@ -151,6 +153,7 @@ impl DrawPlan {
         for (entity, mut place, record) in opaque.into_iter().chain(translucent) {
             place.slot = plan.objects.len() as u32;
             plan.objects.push(record);
+            plan.sources.push((entity, place.mesh));
             plan.placements.insert(entity, place);
             plan.meshes.push(place.mesh);
             plan.textures.extend(place.texture);

@@ -25,6 +25,12 @@ pub struct FrameStats {
     /// Object records uploaded (all of them after a layout change, the changed ones otherwise, none when nothing
     /// changed).
     pub records_uploaded: usize,
+    /// Objects whose light list was rebuilt (`glint_render::light_lists`): those whose record was uploaded, or all
+    /// of them when a light changed; none when nothing changed.
+    pub light_lists_rebuilt: usize,
+    /// Lights left out of the rebuilt lists, summed over those objects (each object's left-out lights add at most
+    /// 1/512 to any colour component).
+    pub lights_skipped: usize,
 }
 
 impl FrameStats {

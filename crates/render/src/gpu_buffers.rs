@@ -70,18 +70,20 @@ pub enum ObjectUpload<'a> {
     },
 }
 
-/// Group 0 of every pipeline: the frame uniform, the lights and the object records, and their bind group.
+/// Group 0 of every pipeline: the frame uniform, the lights, the object records and the objects' light lists, and
+/// their bind group.
 pub struct FrameBindings {
     frame: GrowBuffer,
     lights: GrowBuffer,
     objects: GrowBuffer,
+    light_lists: GrowBuffer,
     group: Option<wgpu::BindGroup>,
 }
 
 impl FrameBindings {
-    /// Bytes of the three buffers.
+    /// Bytes of the four buffers.
     pub fn bytes(&self) -> u64 {
-        [&self.frame, &self.lights, &self.objects]
+        [&self.frame, &self.lights, &self.objects, &self.light_lists]
             .iter()
             .map(|b| b.buffer.size())
             .sum()
@@ -93,11 +95,14 @@ impl FrameBindings {
             frame: GrowBuffer::new(device, "glint frame", wgpu::BufferUsages::UNIFORM),
             lights: GrowBuffer::new(device, "glint lights", wgpu::BufferUsages::STORAGE),
             objects: GrowBuffer::new(device, "glint objects", wgpu::BufferUsages::STORAGE),
+            light_lists: GrowBuffer::new(device, "glint light lists", wgpu::BufferUsages::STORAGE),
             group: None,
         }
     }
 
-    /// Uploads the frame's data, rebuilding the bind group when a buffer was reallocated; returns the group.
+    /// Uploads the frame's data (the light lists only where given: `None` keeps those uploaded), rebuilding the bind
+    /// group when a buffer was reallocated; returns the group.
+    #[allow(clippy::too_many_arguments)]
     pub fn upload(
         &mut self,
         device: &wgpu::Device,
@@ -106,8 +111,12 @@ impl FrameBindings {
         frame: &[u8],
         lights: &[u8],
         objects: ObjectUpload,
+        light_lists: Option<&[u8]>,
     ) -> &wgpu::BindGroup {
         let mut grown = self.frame.write(device, queue, frame) | self.lights.write(device, queue, lights);
+        if let Some(bytes) = light_lists {
+            grown |= self.light_lists.write(device, queue, bytes);
+        }
         match objects {
             ObjectUpload::All(bytes) => grown |= self.objects.write(device, queue, bytes),
             ObjectUpload::Slots {
@@ -149,6 +158,10 @@ impl FrameBindings {
                     wgpu::BindGroupEntry {
                         binding: 2,
                         resource: self.objects.buffer().as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 3,
+                        resource: self.light_lists.buffer().as_entire_binding(),
                     },
                 ],
             }));

@@ -12,6 +12,8 @@ use wgpu::util::DeviceExt;
 pub struct GpuMesh {
     /// The chunks, drawn in order with the same instances.
     pub chunks: Vec<GpuMeshChunk>,
+    /// The mesh's bounding sphere (local centre, radius), for the per-object light lists.
+    pub bounds: (glam::DVec3, f64),
 }
 
 /// A part of a mesh that fits every binding: its own vertex arrays and indices.
@@ -89,7 +91,11 @@ impl MeshStore {
                     parts.iter().map(|part| upload(device, layout, part)).collect()
                 }
             };
-            GpuMesh { chunks }
+            let (centre, radius) = mesh.bounding_sphere();
+            GpuMesh {
+                chunks,
+                bounds: (centre.as_dvec3(), f64::from(radius)),
+            }
         });
     }
 

@@ -37,7 +37,7 @@ pub struct PipelineKey {
 
 /// Layouts and pipelines for one colour format.
 pub struct Pipelines {
-    /// Group 0: frame uniform, lights, objects.
+    /// Group 0: frame uniform, lights, objects, the objects' light lists.
     pub frame_layout: wgpu::BindGroupLayout,
     /// Group 1: a mesh's positions, normals, indices, texture coordinates and colours.
     pub mesh_layout: wgpu::BindGroupLayout,
@@ -127,6 +127,7 @@ impl Pipelines {
                 },
                 storage(1, both),
                 storage(2, both),
+                storage(3, both),
             ],
         });
         let vertex = wgpu::ShaderStages::VERTEX;

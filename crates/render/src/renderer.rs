@@ -15,6 +15,7 @@ use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{FrameBindings, ObjectUpload};
 use crate::gpu_timer::PassTimer;
 use crate::gpu_types::{FrameUniform, LightData};
+use crate::light_lists::{EyeSphere, LightLists};
 use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
@@ -49,6 +50,8 @@ pub struct Renderer {
     device_losses: u32,
     /// The most bytes an image target may take.
     image_budget: u64,
+    /// The objects' light lists, as the light-list buffer holds them.
+    light_lists: LightLists,
 }
 
 /// A draw plan kept between frames, valid for one camera of one world.
@@ -95,6 +98,7 @@ impl Renderer {
             timer,
             device_losses: 0,
             image_budget: limits::IMAGE_MEMORY_BUDGET,
+            light_lists: LightLists::default(),
         })
     }
 
@@ -290,6 +294,21 @@ impl Renderer {
                 );
             }
         }
+        let (light_lists_rebuilt, lights_skipped) = update_light_lists(
+            &mut self.light_lists,
+            &self.meshes,
+            world,
+            views,
+            &lights.0,
+            &plan,
+            &upload,
+        );
+        let light_list_bytes = (light_lists_rebuilt > 0).then(|| bytemuck::cast_slice(&self.light_lists.data));
+        limits::check_buffer(
+            &device_limits,
+            "the frame's light lists",
+            size_of_val(self.light_lists.data.as_slice()) as u64,
+        )?;
         let group = self.bindings.upload(
             device,
             &self.context.queue,
@@ -309,6 +328,7 @@ impl Renderer {
                     slots: &[],
                 },
             },
+            light_list_bytes,
         );
         let (format, samples) = (into.format, into.samples);
         let key = |draw: &crate::draw_plan::Draw| crate::pipelines::PipelineKey { samples, ..draw.key };
@@ -402,6 +422,8 @@ impl Renderer {
                 Upload::Slots(slots) => slots.len(),
                 Upload::Nothing => 0,
             },
+            light_lists_rebuilt,
+            lights_skipped,
         };
         self.cached = Some(CachedPlan {
             world: world.id(),
@@ -412,6 +434,49 @@ impl Renderer {
         });
         Ok((submission, submitted))
     }
+}
+
+/// Rebuilds the light lists that this frame's changes touch: every list when a light changed or the plan is new,
+/// else those of the records uploaded. Returns (lists rebuilt, lights left out of them).
+fn update_light_lists(
+    light_lists: &mut LightLists,
+    meshes: &MeshStore,
+    world: &World,
+    views: &ModelViews,
+    lights: &[glint_scene::EyeLight],
+    plan: &DrawPlan,
+    upload: &Upload,
+) -> (usize, usize) {
+    let records = plan.objects.len();
+    let all = light_lists.lights_changed(lights)
+        || matches!(upload, Upload::All)
+        || light_lists.data.len() != records * (lights.len() + 1);
+    let slots: Vec<usize> = if all {
+        light_lists.reset(lights, records);
+        (0..records).collect()
+    } else {
+        match upload {
+            Upload::Slots(slots) => slots.iter().map(|&s| s as usize).collect(),
+            Upload::All | Upload::Nothing => Vec::new(),
+        }
+    };
+    let skipped_before = light_lists.skipped;
+    for &slot in &slots {
+        let (entity, mesh) = plan.sources[slot];
+        let (Some(view), Some(material), Some(gpu_mesh)) = (
+            views.get(entity),
+            world.get::<glint_scene::Material>(entity),
+            meshes.get(mesh),
+        ) else {
+            // The plan checked all three; were one missing, the object would be lit by every light.
+            light_lists.keep_all(slot);
+            continue;
+        };
+        let (centre, radius) = gpu_mesh.bounds;
+        let sphere = EyeSphere::new(&view.model_view, centre, radius);
+        light_lists.rebuild(slot, &sphere, material);
+    }
+    (slots.len(), light_lists.skipped - skipped_before)
 }
 
 /// The attachments a frame is drawn into, from whichever target.

@@ -47,6 +47,9 @@ impl ReflectionModel for Phong {
     fn wgsl(&self) -> &'static str {
         include_str!("../../../../shaders/models/phong.wgsl")
     }
+    fn max_gain(&self) -> Option<f64> {
+        Some(1.0)
+    }
     fn reflect(&self, input: &ReflectionInput) -> Reflected {
         let (n, l) = (input.normal, input.to_light);
         let n_dot_l = n.dot(l);
@@ -74,6 +77,9 @@ impl ReflectionModel for BlinnPhong {
     fn wgsl(&self) -> &'static str {
         include_str!("../../../../shaders/models/blinn_phong.wgsl")
     }
+    fn max_gain(&self) -> Option<f64> {
+        Some(1.0)
+    }
     fn reflect(&self, input: &ReflectionInput) -> Reflected {
         let specular = if input.normal.dot(input.to_light) > 0.0 {
             let h = halfway(input.to_light, input.to_viewer);
@@ -100,6 +106,9 @@ impl ReflectionModel for BlinnPhongMatched {
     }
     fn wgsl(&self) -> &'static str {
         include_str!("../../../../shaders/models/blinn_phong_matched.wgsl")
+    }
+    fn max_gain(&self) -> Option<f64> {
+        Some(1.0)
     }
     fn reflect(&self, input: &ReflectionInput) -> Reflected {
         let (l, v) = (input.to_light, input.to_viewer);

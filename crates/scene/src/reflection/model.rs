@@ -75,4 +75,12 @@ pub trait ReflectionModel: Send + Sync + 'static {
     fn showcase_params(&self) -> DVec4 {
         DVec4::ZERO
     }
+
+    /// A bound g on what the model reflects, for the renderer's per-object light lists: every component of
+    /// `primary + secondary` is at most g times that of `L.ambient·m.ambient + L.diffuse·m.diffuse +
+    /// L.specular·m.specular`, for every n, l, v. `None` (the default) when the model has none: then no light is
+    /// ever left out of an object's list for it.
+    fn max_gain(&self) -> Option<f64> {
+        None
+    }
 }

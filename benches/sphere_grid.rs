@@ -1,0 +1,207 @@
+//! The sphere grid of `../shared/bench-scenes.md`, rendered exactly as Bevy 0.20.1 was measured on it there, so
+//! glint's frame times can be put next to Bevy's: the same mesh (a radius-0.4 UV sphere of 32 sectors and 16
+//! stacks, 561 vertices, 960 triangles — the poles' zero-area triangles dropped), grid, lights, camera, motion and
+//! image sizes, each frame the app update + render + read-back, wall clock, the median of 30 after 10 warm-up
+//! frames (5 timed frames after 1 warm-up where the case would take over 60 s).
+//!
+//! `cargo bench --bench sphere_grid` runs every case (hours on lavapipe: the slow ones are what the issue is
+//! about). `GLINT_GRID` picks cases: space-separated `key=v1,v2` filters over `n` (1000, 10000), `m` (1, 8, 64),
+//! `size` (1280x720, 64x64), `motion` (static, rotate) and `mode` (flat, gouraud, phong), e.g.
+//! `GLINT_GRID="n=1000 size=64x64 mode=phong,gouraud"`. Prints one Markdown row per case, with Bevy's figure (the
+//! lower of the page's range) and the ratio.
+
+use std::time::{Duration, Instant};
+
+use bevy_app::App;
+use glam::{DVec3, DVec4, Vec3};
+use glint::prelude::*;
+use glint::scene::mesh::primitives;
+
+/// Bevy 0.20.1's median ms per frame from `../shared/bench-scenes.md` (the lower figure of each range):
+/// (n, m, [1280×720 static, 1280×720 rotate, 64×64 static, 64×64 rotate]).
+const BEVY_MS: [(usize, usize, [f64; 4]); 6] = [
+    (1_000, 1, [615.0, 596.0, 82.0, 86.0]),
+    (1_000, 8, [1_250.0, 1_226.0, 74.0, 76.0]),
+    (1_000, 64, [6_500.0, 6_467.0, 148.0, 143.0]),
+    (10_000, 1, [1_160.0, 1_243.0, 582.0, 594.0]),
+    (10_000, 8, [1_992.0, 1_999.0, 575.0, 613.0]),
+    (10_000, 64, [9_106.0, 8_621.0, 646.0, 620.0]),
+];
+
+/// One case of the grid.
+#[derive(Debug, Clone, Copy)]
+struct Case {
+    n: usize,
+    m: usize,
+    size: (u32, u32),
+    rotate: bool,
+    mode: ShadingMode,
+}
+
+impl Case {
+    fn bevy_ms(&self) -> f64 {
+        let column = match (self.size.0 == 64, self.rotate) {
+            (false, false) => 0,
+            (false, true) => 1,
+            (true, false) => 2,
+            (true, true) => 3,
+        };
+        BEVY_MS
+            .iter()
+            .find(|(n, m, _)| *n == self.n && *m == self.m)
+            .map_or(f64::NAN, |(_, _, ms)| ms[column])
+    }
+}
+
+/// The shared sphere: glint's UV sphere of radius 0.4 with its zero-area pole triangles dropped, as Bevy's mesh has.
+fn sphere() -> Mesh {
+    let uv = primitives::uv_sphere(32, 16).expect("valid segments");
+    let positions: Vec<Vec3> = uv.positions().iter().map(|p| *p * 0.4).collect();
+    let indices: Vec<u32> = uv
+        .triangles()
+        .filter(|t| {
+            let [a, b, c] = t.map(|i| positions[i as usize]);
+            (b - a).cross(c - a).length_squared() > 0.0
+        })
+        .flatten()
+        .collect();
+    let mesh = Mesh::new(positions, uv.normals().to_vec(), indices).expect("a valid mesh");
+    assert_eq!((mesh.positions().len(), mesh.triangle_count()), (561, 960));
+    mesh
+}
+
+/// The scene of one case and its camera.
+fn scene(case: &Case) -> (App, Entity) {
+    let mut app = headless_app();
+    app.world_mut()
+        .resource_mut::<SceneTime>()
+        .set_step(TimeStep::Fixed(1.0 / 60.0));
+    let cols = ((case.n as f64 * 16.0 / 9.0).sqrt()).ceil() as usize;
+    let rows = case.n.div_ceil(cols);
+    let (w, h) = (cols as f64, rows as f64);
+    let aspect = f64::from(case.size.0) / f64::from(case.size.1);
+    let t = 22.5f64.to_radians().tan();
+    let d = 1.05 * ((h / 2.0) / t).max((w / 2.0) / (t * aspect)) + 0.4;
+    let camera = Camera::perspective(45f64.to_radians(), 0.1, 2.0 * d, case.size.0, case.size.1)
+        .expect("a valid camera")
+        .with_encoding(OutputEncoding::Srgb)
+        .with_background(DVec4::new(0.0, 0.0, 0.0, 1.0))
+        .expect("a valid background");
+    let pose = Transform::looking_at(DVec3::new(0.0, 0.0, d), DVec3::ZERO, DVec3::Y).expect("a valid pose");
+    let cam = app.world_mut().spawn((camera, pose)).id();
+    let mesh = app.world_mut().resource_mut::<Meshes>().add(sphere());
+    let material = Material::new(
+        DVec4::new(0.08, 0.055, 0.03, 1.0),
+        DVec4::new(0.8, 0.55, 0.3, 1.0),
+        DVec4::new(0.3, 0.3, 0.3, 1.0),
+        32.0,
+        SpecularModel::BlinnPhong,
+    )
+    .expect("a valid material");
+    for i in 0..case.n {
+        let x = (i % cols) as f64 - (w - 1.0) / 2.0;
+        let y = (h - 1.0) / 2.0 - (i / cols) as f64;
+        let entity = app
+            .world_mut()
+            .spawn((mesh, Transform::from_xyz(x, y, 0.0), material, case.mode))
+            .id();
+        if case.rotate {
+            // 0.02 rad a frame at 60 frames a second.
+            app.world_mut()
+                .entity_mut(entity)
+                .insert(Spin::new(DVec3::Y, 0.02 * 60.0).expect("a valid spin"));
+        }
+    }
+    let m = case.m as f64;
+    let lc = ((m * w / h).sqrt().round()).clamp(1.0, m) as usize;
+    let lr = case.m.div_ceil(lc);
+    for k in 0..case.m {
+        let x = (((k % lc) as f64 + 0.5) / lc as f64 - 0.5) * w;
+        let y = (0.5 - ((k / lc) as f64 + 0.5) / lr as f64) * h;
+        let share = DVec4::new(1.0 / m, 1.0 / m, 1.0 / m, 1.0);
+        let light = Light::point()
+            .with_colours(DVec4::ZERO, share, share)
+            .expect("valid colours");
+        app.world_mut()
+            .spawn((light, Transform::from_xyz(x, y, 0.3 * w.max(h))));
+    }
+    (app, cam)
+}
+
+fn frame(app: &mut App, renderer: &mut Renderer, cam: Entity) -> Duration {
+    let start = Instant::now();
+    app.update();
+    renderer.render(app.world(), cam).expect("the frame renders");
+    start.elapsed()
+}
+
+/// The median frame time of `case` in ms, and the number of frames it was taken over.
+fn measure(renderer: &mut Renderer, case: &Case) -> (f64, usize) {
+    let (mut app, cam) = scene(case);
+    let first = frame(&mut app, renderer, cam);
+    let (warm_up, timed) = if first * 40 > Duration::from_secs(60) {
+        (0, 5)
+    } else {
+        (9, 30)
+    };
+    for _ in 0..warm_up {
+        frame(&mut app, renderer, cam);
+    }
+    let mut times: Vec<Duration> = (0..timed).map(|_| frame(&mut app, renderer, cam)).collect();
+    times.sort();
+    (times[times.len() / 2].as_secs_f64() * 1e3, timed)
+}
+
+/// Whether `value` passes the `key=…` filter of `GLINT_GRID` (no filter for the key: yes).
+fn wanted(filters: &str, key: &str, value: &str) -> bool {
+    filters
+        .split_whitespace()
+        .filter_map(|f| f.split_once('='))
+        .filter(|(k, _)| *k == key)
+        .all(|(_, values)| values.split(',').any(|v| v.eq_ignore_ascii_case(value)))
+}
+
+fn main() {
+    let filters = std::env::var("GLINT_GRID").unwrap_or_default();
+    let mut renderer =
+        Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
+    eprintln!("adapter: {}", renderer.context().describe());
+    println!("| N × M | image | motion | mode | glint ms | frames | Bevy ms | glint / Bevy |");
+    println!("|---|---|---|---|---|---|---|---|");
+    for size in [(1280, 720), (64, 64)] {
+        for n in [1_000, 10_000] {
+            for m in [1, 8, 64] {
+                for rotate in [false, true] {
+                    for mode in ShadingMode::ALL {
+                        let case = Case {
+                            n,
+                            m,
+                            size,
+                            rotate,
+                            mode,
+                        };
+                        let motion = if rotate { "rotate" } else { "static" };
+                        let size_name = format!("{}x{}", size.0, size.1);
+                        if !(wanted(&filters, "n", &n.to_string())
+                            && wanted(&filters, "m", &m.to_string())
+                            && wanted(&filters, "size", &size_name)
+                            && wanted(&filters, "motion", motion)
+                            && wanted(&filters, "mode", mode.name()))
+                        {
+                            continue;
+                        }
+                        let (ms, frames) = measure(&mut renderer, &case);
+                        let bevy = case.bevy_ms();
+                        println!(
+                            "| {n} × {m} | {}×{} | {motion} | {} | {ms:.0} | {frames} | {bevy:.0} | {:.2} |",
+                            size.0,
+                            size.1,
+                            mode.name(),
+                            ms / bevy
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
