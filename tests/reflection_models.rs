@@ -143,3 +143,30 @@ fn the_cli_renders_a_scene_naming_an_example_model_and_refuses_an_unknown_one() 
         "{stderr}"
     );
 }
+
+#[test]
+fn the_report_measures_one_model_on_its_own() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(["report", "--quick", "--model", "Cel", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    for file in [
+        "speed_vs_error_Cel.md",
+        "speed_vs_error_Cel.csv",
+        "speed_vs_error_Cel.png",
+    ] {
+        assert!(dir.path().join(file).exists(), "{file}");
+    }
+    let md = std::fs::read_to_string(dir.path().join("speed_vs_error_Cel.md")).unwrap();
+    assert!(
+        md.contains("sphere, 1 point light, Cel reflection") && md.contains("(speed_vs_error_Cel.png)"),
+        "{md}"
+    );
+    let csv = std::fs::read_to_string(dir.path().join("speed_vs_error_Cel.csv")).unwrap();
+    // 2 shapes × 3 modes × 3 tessellations, every one with the model.
+    assert_eq!(csv.lines().count(), 1 + 18, "{csv}");
+    assert!(csv.lines().skip(1).all(|l| l.contains("Cel")), "{csv}");
+}

@@ -107,11 +107,16 @@ impl fmt::Display for Group {
         let plural = if self.lights == 1 { "" } else { "s" };
         write!(
             f,
-            "{}, {} {} light{plural}, {} specular",
+            "{}, {} {} light{plural}, {} {}",
             self.shape.name(),
             self.lights,
             self.kind.name(),
-            self.specular_name()
+            self.specular_name(),
+            if SpecularModel::BUILT_IN.contains(&self.specular) {
+                "specular"
+            } else {
+                "reflection"
+            }
         )
     }
 }
