@@ -162,7 +162,12 @@ fn the_cli_renders_a_frame_range_of_an_animated_model_and_inspects_it() {
         .arg(dir.join("SimpleSkin/SimpleSkin.gltf"))
         .output()
         .unwrap();
-    assert!(String::from_utf8_lossy(&skin.stdout).contains("skins are not supported"));
+    let text = String::from_utf8_lossy(&skin.stdout);
+    assert!(
+        text.contains("skins: 1") && text.contains("skinned: 4 influences per vertex"),
+        "{text}"
+    );
+    assert!(text.contains("not supported or repaired: nothing"), "{text}");
 }
 
 #[test]

@@ -1,5 +1,6 @@
-//! glTF animations → glint_motion clips: every channel on translation, rotation and scale, STEP, LINEAR and
-//! CUBICSPLINE. Each glTF animation gives one `AnimationClip` per animated node.
+//! glTF animations → glint_motion clips: every channel on translation, rotation, scale and morph-target
+//! `weights` (as many per key as the node's mesh has targets), STEP, LINEAR and CUBICSPLINE. Each glTF animation
+//! gives one `AnimationClip` per animated node.
 //!
 //! A glTF animation is one timeline over many nodes, while a glint clip loops over its own channels' length. So
 //! that every node of a looping animation starts again together, each node's clip is padded to the whole
@@ -11,7 +12,7 @@ use std::sync::Arc;
 
 use glam::{DQuat, DVec3};
 use glint_motion::AnimationClip;
-use glint_motion::animation::{Channel, Interpolation, Keys};
+use glint_motion::animation::{Channel, Interpolation, Keys, WeightsChannel};
 use gltf::json::Root;
 use gltf::json::accessor::ComponentType;
 use gltf::json::animation::{Interpolation as JsonInterpolation, Property as JsonProperty};
@@ -32,13 +33,19 @@ pub struct AnimationDesc {
     pub clips: Vec<(usize, Arc<AnimationClip>)>,
     /// Channels converted.
     pub channels: usize,
-    /// Channels left out (morph-target weights, or invalid ones; each has a warning).
+    /// Channels left out (invalid ones; each has a warning).
     pub skipped: usize,
+}
+
+/// A channel's values as read: a transform property's, or `targets` morph weights per key.
+enum RawKeys {
+    Transform(Keys),
+    Weights { values: Vec<f64>, targets: usize },
 }
 
 struct RawChannel {
     times: Vec<f64>,
-    keys: Keys,
+    keys: RawKeys,
     interpolation: Interpolation,
 }
 
@@ -67,8 +74,23 @@ impl RawChannel {
         }
         let cubic = self.interpolation == Interpolation::CubicSpline;
         match &mut self.keys {
-            Keys::Translation(v) | Keys::Scale(v) => hold(v, cubic, DVec3::ZERO),
-            Keys::Rotation(v) => hold(v, cubic, DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)),
+            RawKeys::Transform(Keys::Translation(v) | Keys::Scale(v)) => hold(v, cubic, DVec3::ZERO),
+            RawKeys::Transform(Keys::Rotation(v)) => hold(v, cubic, DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)),
+            RawKeys::Weights { values, targets } => {
+                let m = *targets;
+                let n = values.len();
+                if cubic && n >= 3 * m && m > 0 {
+                    // The last key's out-tangent becomes zero; the new key holds its value with zero tangents.
+                    let last: Vec<f64> = values[n - 2 * m..n - m].to_vec();
+                    values[n - m..].fill(0.0);
+                    values.extend(std::iter::repeat_n(0.0, m));
+                    values.extend(last);
+                    values.extend(std::iter::repeat_n(0.0, m));
+                } else if !cubic && n >= m && m > 0 {
+                    let last: Vec<f64> = values[n - m..].to_vec();
+                    values.extend(last);
+                }
+            }
         }
     }
 }
@@ -93,15 +115,6 @@ pub(crate) fn convert(
         let at = format!("animations[{index}].channels[{c}]");
         let node = channel.target.node.value();
         let property = match channel.target.path {
-            Checked::Valid(JsonProperty::MorphTargetWeights) => {
-                warnings.push(
-                    WarningKind::Unsupported,
-                    &at,
-                    "morph target weights are not animated: channel skipped",
-                );
-                skipped += 1;
-                continue;
-            }
             Checked::Valid(p) => p,
             Checked::Invalid => {
                 warnings.push(WarningKind::Repaired, &at, "invalid target path: channel skipped");
@@ -125,7 +138,7 @@ pub(crate) fn convert(
                 format!("a second channel on node {node}'s {property:?}: the later one wins"),
             );
         }
-        if root.nodes[node].matrix.is_some() {
+        if root.nodes[node].matrix.is_some() && property != JsonProperty::MorphTargetWeights {
             warnings.push(
                 WarningKind::Repaired,
                 &at,
@@ -137,7 +150,7 @@ pub(crate) fn convert(
             buffers,
             animation,
             channel.sampler.value(),
-            property,
+            (node, property),
             &at,
             budget,
             warnings,
@@ -155,26 +168,35 @@ pub(crate) fn convert(
             longest.pad_to(duration);
         }
         let mut built = Vec::new();
+        let mut weights = None;
         for raw in raws {
-            match Channel::new(raw.times, raw.keys, raw.interpolation) {
-                Ok(ch) => built.push(ch),
-                Err(e) => {
-                    warnings.push(
-                        WarningKind::Repaired,
-                        format!("animations[{index}]"),
-                        format!("node {node}: {e}: channel skipped"),
-                    );
-                    skipped += 1;
+            let result = match raw.keys {
+                RawKeys::Transform(keys) => Channel::new(raw.times, keys, raw.interpolation).map(|c| built.push(c)),
+                RawKeys::Weights { values, targets } => {
+                    WeightsChannel::new(raw.times, values, targets, raw.interpolation).map(|c| weights = Some(c))
                 }
+            };
+            if let Err(e) = result {
+                warnings.push(
+                    WarningKind::Repaired,
+                    format!("animations[{index}]"),
+                    format!("node {node}: {e}: channel skipped"),
+                );
+                skipped += 1;
             }
         }
-        channels += built.len();
-        if !built.is_empty() {
+        channels += built.len() + usize::from(weights.is_some());
+        if !built.is_empty() || weights.is_some() {
             let label = format!(
                 "{}/node {node}",
                 name.clone().unwrap_or_else(|| format!("animation {index}"))
             );
-            clips.push((node, Arc::new(AnimationClip::new(label, built))));
+            let clip = AnimationClip::new(label, built);
+            let clip = match weights {
+                Some(w) => clip.with_weights(w),
+                None => clip,
+            };
+            clips.push((node, Arc::new(clip)));
         }
     }
     Ok(AnimationDesc {
@@ -192,7 +214,7 @@ fn read_channel(
     buffers: &[Vec<u8>],
     animation: &gltf::json::Animation,
     sampler: usize,
-    property: JsonProperty,
+    (node, property): (usize, JsonProperty),
     at: &str,
     budget: &mut MemoryBudget,
     warnings: &mut Warnings,
@@ -228,6 +250,9 @@ fn read_channel(
         );
     }
     let output = accessor::read(root, buffers, sampler.output.value(), budget)?;
+    if property == JsonProperty::MorphTargetWeights {
+        return Ok(weights_channel(root, node, times, output, interpolation, at, warnings));
+    }
     let want = if property == JsonProperty::Rotation { 4 } else { 3 };
     let float_only = property != JsonProperty::Rotation;
     let type_ok = output.components == want
@@ -240,7 +265,7 @@ fn read_channel(
         );
         return Ok(None);
     }
-    let keys = match property {
+    let keys = RawKeys::Transform(match property {
         JsonProperty::Translation => Keys::Translation(output.elements::<3>().map(DVec3::from_array).collect()),
         JsonProperty::Scale => Keys::Scale(output.elements::<3>().map(DVec3::from_array).collect()),
         _ => {
@@ -258,12 +283,53 @@ fn read_channel(
             }
             Keys::Rotation(q)
         }
-    };
+    });
     Ok(Some(RawChannel {
         times,
         keys,
         interpolation,
     }))
+}
+
+/// A `weights` channel of node `node`: SCALAR output of FLOAT or normalized integers, as many values per key as
+/// the node's mesh has morph targets (checked when the channel is built).
+fn weights_channel(
+    root: &Root,
+    node: usize,
+    times: Vec<f64>,
+    output: accessor::Values,
+    interpolation: Interpolation,
+    at: &str,
+    warnings: &mut Warnings,
+) -> Option<RawChannel> {
+    let targets = root.nodes[node]
+        .mesh
+        .map_or(0, |m| crate::mesh::morph_target_count(root, m.value()));
+    if targets == 0 {
+        warnings.push(
+            WarningKind::Repaired,
+            at,
+            format!("node {node} has no mesh with morph targets: weights channel skipped"),
+        );
+        return None;
+    }
+    let type_ok = output.components == 1 && (output.component_type == ComponentType::F32 || output.normalized);
+    if !type_ok {
+        warnings.push(
+            WarningKind::Repaired,
+            at,
+            "sampler output is not SCALAR of FLOAT or normalized integers: weights channel skipped",
+        );
+        return None;
+    }
+    Some(RawChannel {
+        times,
+        keys: RawKeys::Weights {
+            values: output.data,
+            targets,
+        },
+        interpolation,
+    })
 }
 
 #[cfg(test)]
@@ -280,14 +346,43 @@ mod tests {
     fn padding_holds_the_last_value_until_the_animation_ends() {
         let mut raw = RawChannel {
             times: vec![0.0, 1.0],
-            keys: Keys::Translation(vec![DVec3::ZERO, DVec3::X]),
+            keys: RawKeys::Transform(Keys::Translation(vec![DVec3::ZERO, DVec3::X])),
             interpolation: Interpolation::Linear,
         };
         raw.pad_to(3.0);
-        let c = Channel::new(raw.times, raw.keys, raw.interpolation).unwrap();
+        let RawKeys::Transform(keys) = raw.keys else {
+            unreachable!()
+        };
+        let c = Channel::new(raw.times, keys, raw.interpolation).unwrap();
         assert_eq!(c.end(), 3.0);
         for t in [1.0, 2.0, 3.0] {
             assert_eq!(translation_at(c.clone(), t), DVec3::X, "t = {t}");
+        }
+    }
+
+    #[test]
+    fn weights_padding_holds_the_last_weights_step_linear_and_cubic() {
+        for interpolation in [Interpolation::Linear, Interpolation::CubicSpline] {
+            let values = if interpolation == Interpolation::Linear {
+                vec![0.0, 1.0, 0.25, 0.75]
+            } else {
+                vec![0.0, 0.0, 0.0, 1.0, 9.0, 9.0, 7.0, 7.0, 0.25, 0.75, 3.0, 3.0]
+            };
+            let mut raw = RawChannel {
+                times: vec![0.0, 1.0],
+                keys: RawKeys::Weights { values, targets: 2 },
+                interpolation,
+            };
+            raw.pad_to(2.0);
+            let RawKeys::Weights { values, targets } = raw.keys else {
+                unreachable!()
+            };
+            let c = WeightsChannel::new(raw.times, values, targets, interpolation).unwrap();
+            for t in [1.0, 1.5, 2.0] {
+                let mut w = [0.0; 2];
+                c.sample(t, &mut w);
+                assert_eq!(w, [0.25, 0.75], "{interpolation:?} t = {t}");
+            }
         }
     }
 
@@ -296,11 +391,14 @@ mod tests {
         let v = |x: f64| DVec3::new(x, 0.0, 0.0);
         let mut raw = RawChannel {
             times: vec![0.0, 1.0],
-            keys: Keys::Translation(vec![v(0.0), v(0.0), v(5.0), v(-3.0), v(1.0), v(7.0)]),
+            keys: RawKeys::Transform(Keys::Translation(vec![v(0.0), v(0.0), v(5.0), v(-3.0), v(1.0), v(7.0)])),
             interpolation: Interpolation::CubicSpline,
         };
         raw.pad_to(2.0);
-        let c = Channel::new(raw.times, raw.keys, raw.interpolation).unwrap();
+        let RawKeys::Transform(keys) = raw.keys else {
+            unreachable!()
+        };
+        let c = Channel::new(raw.times, keys, raw.interpolation).unwrap();
         for t in [1.0, 1.3, 1.7, 2.0] {
             assert_eq!(translation_at(c.clone(), t), v(1.0), "t = {t}");
         }

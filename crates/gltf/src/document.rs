@@ -17,6 +17,7 @@ use crate::light::{self, LightDesc};
 use crate::material::{self, MaterialDesc, TextureInput};
 use crate::mesh::{self, MeshInput, Primitive};
 use crate::node::{self, NodeDesc};
+use crate::skin::{self, SkinDesc};
 use crate::source::{self, BufferSource};
 use crate::texture::{self, TextureDesc};
 use crate::{accessor, json_shape};
@@ -60,6 +61,7 @@ pub struct GltfScene {
     pub(crate) textures: Vec<TextureDesc>,
     pub(crate) cameras: Vec<Option<CameraDesc>>,
     pub(crate) lights: Vec<Option<LightDesc>>,
+    pub(crate) skins: Vec<SkinDesc>,
     pub(crate) animations: Vec<AnimationDesc>,
     pub(crate) scenes: Vec<SceneDesc>,
     pub(crate) default_scene: Option<usize>,
@@ -74,12 +76,14 @@ pub(crate) struct MeshEntry {
     pub primitives: Vec<Primitive>,
     /// Primitives in the file, drawable or not.
     pub declared: usize,
+    /// Its default morph-target weights, one per target (empty: no morph targets).
+    pub weights: Vec<f64>,
 }
 
 /// How many of each thing the file declares, drawn or not (for `glint inspect`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct FileCounts {
-    /// Skins (not drawn).
+    /// Skins.
     pub skins: usize,
     /// Textures (those a material uses as its base colour are drawn).
     pub textures: usize,
@@ -184,6 +188,16 @@ impl GltfScene {
         &self.lights
     }
 
+    /// The file's skins.
+    pub fn skins(&self) -> &[SkinDesc] {
+        &self.skins
+    }
+
+    /// The default morph-target weights of mesh `index` (empty where it has no morph targets).
+    pub fn mesh_weights(&self, index: usize) -> &[f64] {
+        self.meshes.get(index).map_or(&[], |m| m.weights.as_slice())
+    }
+
     /// The file's animations.
     pub fn animations(&self) -> &[AnimationDesc] {
         &self.animations
@@ -259,6 +273,7 @@ fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<G
             name: m.name.clone(),
             primitives: mesh::convert(&input, i, &mut budget, &mut warnings)?,
             declared: m.primitives.len(),
+            weights: mesh::default_weights(&root, i, &mut warnings),
         });
     }
     let texture_input = TextureInput {
@@ -317,6 +332,9 @@ fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<G
         })
         .collect();
     let nodes = node::convert(&root, &mut warnings)?;
+    let skins = skin::convert(&root, &buffers, &mut budget, &mut warnings)?;
+    check_skinned_meshes(&nodes, &meshes, &skins, &mut warnings)?;
+    check_skin_roots(&root, &nodes, &skins, &mut warnings);
     let mut animations = Vec::with_capacity(root.animations.len());
     for i in 0..root.animations.len() {
         animations.push(animation::convert(&root, &buffers, i, &mut budget, &mut warnings)?);
@@ -336,16 +354,6 @@ fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<G
         accessors: root.accessors.len(),
         buffers: root.buffers.len(),
     };
-    if counts.skins > 0 {
-        warnings.push(
-            WarningKind::Unsupported,
-            "skins",
-            format!(
-                "{} skins are not supported: meshes are drawn in their bind pose",
-                counts.skins
-            ),
-        );
-    }
     let default_scene = root.scene.map(|s| s.value());
     if default_scene.is_some_and(|s| s >= root.scenes.len()) {
         return Err(Problem::Schema(format!("scene {default_scene:?} does not exist")));
@@ -362,12 +370,110 @@ fn load_bytes(bytes: Vec<u8>, path: &Path, mut budget: MemoryBudget) -> Result<G
         textures,
         cameras,
         lights,
+        skins,
         animations,
         scenes,
         default_scene,
         warnings: warnings.0,
         counts,
     })
+}
+
+/// Every node that draws a skinned mesh with a skin: each primitive's joint indices inside the skin's joints
+/// (an error naming the JOINTS_0 accessor). A skinned mesh without a skin is drawn in its rest pose, a skin on a
+/// mesh without joints unskinned, each with a warning.
+fn check_skinned_meshes(
+    nodes: &[NodeDesc],
+    meshes: &[MeshEntry],
+    skins: &[SkinDesc],
+    warnings: &mut Warnings,
+) -> Result<(), Problem> {
+    for (n, node) in nodes.iter().enumerate() {
+        let Some(mesh) = node.mesh.and_then(|m| meshes.get(m)) else {
+            continue;
+        };
+        let m = node.mesh.unwrap_or_default();
+        let skinned: Vec<_> = mesh
+            .primitives
+            .iter()
+            .filter_map(|p| p.deform.influences.as_ref().map(|i| (p.index, i)))
+            .collect();
+        match node.skin.and_then(|s| skins.get(s).map(|skin| (s, skin))) {
+            Some((s, skin)) => {
+                if skinned.is_empty() {
+                    warnings.push(
+                        WarningKind::Repaired,
+                        format!("nodes[{n}]"),
+                        format!("has skin {s} but mesh {m} has no usable JOINTS_0/WEIGHTS_0: drawn unskinned"),
+                    );
+                }
+                for (p, influences) in skinned {
+                    if usize::from(influences.max_joint) >= skin.joints.len() {
+                        return Err(Problem::data(
+                            format!("meshes[{m}].primitives[{p}].attributes.JOINTS_0"),
+                            format!(
+                                "accessors[{}] names joint {} but skins[{s}] (of nodes[{n}]) has {} joints",
+                                influences.joints_accessor,
+                                influences.max_joint,
+                                skin.joints.len()
+                            ),
+                        ));
+                    }
+                }
+            }
+            None if !skinned.is_empty() => warnings.push(
+                WarningKind::Repaired,
+                format!("nodes[{n}]"),
+                format!("mesh {m} has JOINTS_0 but the node has no skin: drawn in its rest pose"),
+            ),
+            None => {}
+        }
+    }
+    Ok(())
+}
+
+/// Each skin's joints share one root node, and its `skeleton` (which glint does not need) is an ancestor of
+/// every joint: otherwise a warning (the skin is used as it is).
+fn check_skin_roots(root: &Root, nodes: &[NodeDesc], skins: &[SkinDesc], warnings: &mut Warnings) {
+    let mut parent = vec![None; nodes.len()];
+    for (i, n) in nodes.iter().enumerate() {
+        for &c in &n.children {
+            parent[c] = Some(i);
+        }
+    }
+    // The forest has no cycle (node.rs cut them): every walk up ends.
+    let ancestors = |mut n: usize| {
+        let mut path = vec![n];
+        while let Some(p) = parent[n] {
+            path.push(p);
+            n = p;
+        }
+        path
+    };
+    for (s, skin) in skins.iter().enumerate() {
+        let at = format!("skins[{s}]");
+        let tops: std::collections::BTreeSet<usize> = skin
+            .joints
+            .iter()
+            .filter_map(|&j| ancestors(j).last().copied())
+            .collect();
+        if tops.len() > 1 {
+            warnings.push(
+                WarningKind::Data,
+                &at,
+                format!("its joints do not have a common root (roots {tops:?})"),
+            );
+        }
+        if let Some(skeleton) = root.skins.get(s).and_then(|k| k.skeleton).map(|k| k.value())
+            && skin.joints.iter().any(|&j| !ancestors(j).contains(&skeleton))
+        {
+            warnings.push(
+                WarningKind::Data,
+                &at,
+                format!("skeleton node {skeleton} is not a common root of its joints: ignored"),
+            );
+        }
+    }
 }
 
 fn check_extensions(root: &Root, warnings: &mut Warnings) -> Result<(), Problem> {

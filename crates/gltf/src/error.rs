@@ -83,13 +83,14 @@ impl Problem {
 /// What a warning is about; each kind is listed in `docs/gltf.md` with what glint does about it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum WarningKind {
-    /// A feature glint does not draw (points and lines, skins, morph targets, textures other than the base colour,
+    /// A feature glint does not draw (points and lines, textures other than the base colour,
     /// texCoord ≠ 0, images that are not PNG or JPEG or are over glint's limits, unknown extensions): it is left
     /// out and the rest of the file is used.
     Unsupported,
     /// A value breaks the specification but is repaired or dropped: non-unit rotations are normalised, a broken
     /// camera, light or animation channel is left out, out-of-range factors and colours are clamped, a missing or
-    /// undecodable image or an unresolved texture reference leaves its materials untextured.
+    /// undecodable image or an unresolved texture reference leaves its materials untextured, skin weights that do
+    /// not sum to 1 are renormalised, a skin and a mesh that do not match leave the mesh unskinned.
     Repaired,
     /// The node graph is not a forest (a node with two parents, a cycle, a scene listing a non-root node): the
     /// offending edge is dropped.

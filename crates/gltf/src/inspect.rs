@@ -1,5 +1,5 @@
 //! A plain-text account of a loaded file: scenes, nodes, meshes (and which primitives have TEXCOORD_0 and
-//! COLOR_0), materials (and their base-colour textures), textures, images (size and source), cameras, lights,
+//! COLOR_0, joint influences and morph targets), skins, materials (and their base-colour textures), textures, images (size and source), cameras, lights,
 //! animations, bounds, and what glint does not draw or has repaired (the warnings). `glint inspect` prints it.
 
 use std::collections::BTreeMap;
@@ -68,16 +68,24 @@ impl GltfScene {
             if !n.children.is_empty() {
                 let _ = write!(line, ", children {:?}", n.children);
             }
-            if n.skinned {
-                line.push_str(", skinned (drawn unskinned)");
+            if let Some(s) = n.skin {
+                let _ = write!(line, ", skin {s}");
+            }
+            if let Some(w) = &n.weights {
+                let _ = write!(line, ", weights {w:?}");
             }
             writeln!(o, "{line}")?;
         }
         writeln!(o, "meshes: {}", self.meshes.len())?;
         for (i, m) in self.meshes.iter().enumerate() {
+            let weights = if m.weights.is_empty() {
+                String::new()
+            } else {
+                format!(", morph weights {:?}", m.weights)
+            };
             writeln!(
                 o,
-                "  [{i}]{}: {} of {} primitives drawn",
+                "  [{i}]{}: {} of {} primitives drawn{weights}",
                 name(&m.name),
                 m.primitives.len(),
                 m.declared
@@ -93,6 +101,21 @@ impl GltfScene {
                 if p.mesh.colours().is_some() {
                     attributes.push_str(", COLOR_0");
                 }
+                if let Some(i) = &p.deform.influences {
+                    let _ = write!(attributes, ", skinned: {} influences per vertex", i.per_vertex);
+                }
+                let targets = &p.deform.targets;
+                if !targets.is_empty() {
+                    let names: Vec<&str> = [
+                        ("POSITION", targets.iter().any(|t| t.positions.is_some())),
+                        ("NORMAL", targets.iter().any(|t| t.normals.is_some())),
+                        ("TANGENT", targets.iter().any(|t| t.tangents.is_some())),
+                    ]
+                    .into_iter()
+                    .filter_map(|(name, present)| present.then_some(name))
+                    .collect();
+                    let _ = write!(attributes, ", {} morph targets ({})", targets.len(), names.join(", "));
+                }
                 writeln!(
                     o,
                     "      primitive {}: {} vertices, {} triangles{attributes}, {material}",
@@ -101,6 +124,21 @@ impl GltfScene {
                     p.mesh.triangle_count()
                 )?;
             }
+        }
+        writeln!(o, "skins: {}", self.skins.len())?;
+        for (i, s) in self.skins.iter().enumerate() {
+            writeln!(
+                o,
+                "  [{i}]{}: {} joints {:?}, {}",
+                name(&s.name),
+                s.joints.len(),
+                s.joints,
+                if s.has_inverse_bind_matrices {
+                    "inverse bind matrices given"
+                } else {
+                    "identity inverse bind matrices"
+                }
+            )?;
         }
         writeln!(o, "materials: {}", self.materials.len())?;
         for (i, m) in self.materials.iter().enumerate() {

@@ -1,6 +1,7 @@
-//! glint_gltf: glTF 2.0 files as glint scenes — meshes (with TEXCOORD_0 and COLOR_0), the node hierarchy,
-//! cameras, KHR_lights_punctual lights, metallic-roughness materials mapped to the classic model with their
-//! base-colour textures (PNG and JPEG images, glTF samplers) and alpha modes, and animations as glint_motion clips.
+//! glint_gltf: glTF 2.0 files as glint scenes — meshes (with TEXCOORD_0 and COLOR_0), the node hierarchy, skins
+//! and morph targets (deformed by glint_motion's `deform`), cameras, KHR_lights_punctual lights,
+//! metallic-roughness materials mapped to the classic model with their base-colour textures (PNG and JPEG images,
+//! glTF samplers) and alpha modes, and animations (transforms and morph weights) as glint_motion clips.
 //!
 //! Untrusted input is read defensively: files are read with a size cap, GLB containers and buffer URIs are
 //! handled here (not by the gltf crate's importers), every accessor range is checked with overflow-checked
@@ -19,13 +20,16 @@ mod document;
 mod error;
 mod first_mesh;
 pub mod image;
+mod influence;
 mod inspect;
 mod json_shape;
 pub mod light;
 pub mod material;
 mod mesh;
+mod morph;
 pub mod node;
 mod plugin;
+mod skin;
 mod source;
 mod spawn;
 pub mod texture;
@@ -42,6 +46,7 @@ pub use light::{LightDesc, LightKind};
 pub use material::{AlphaUse, MaterialDesc};
 pub use node::NodeDesc;
 pub use plugin::GltfPlugin;
+pub use skin::SkinDesc;
 pub use source::MAX_FILE_BYTES;
 pub use spawn::{AnimationChoice, GltfNode, GltfPrimitive, SpawnOptions, SpawnedGltf};
 pub use texture::TextureDesc;

@@ -1,5 +1,6 @@
 //! glTF mesh primitives → glint meshes: POSITION and NORMAL (flat normals where a primitive has none, as glTF 2.0
 //! §3.7.2.1 requires), TEXCOORD_0 and COLOR_0 (`attribute.rs`; kept through the flat-normal unwelding),
+//! JOINTS_n/WEIGHTS_n (`influence.rs`) and morph targets (`morph.rs`), both unwelded with the corners too,
 //! u8/u16/u32 indices or none, TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN as triangle lists. Points and lines are
 //! reported and skipped; TEXCOORD_1 and above, COLOR_1 and above are not read.
 
@@ -10,10 +11,14 @@ use gltf::json::accessor::ComponentType;
 use gltf::json::mesh::{Mode, Semantic};
 use gltf::json::validation::Checked;
 
+use glint_motion::deform::MorphTarget;
+
 use crate::accessor::{self, Values};
 use crate::attribute;
 use crate::budget::MemoryBudget;
 use crate::error::{Problem, WarningKind, Warnings};
+use crate::influence::{self, RawInfluences};
+use crate::morph;
 
 /// One drawable primitive of a glTF mesh.
 #[derive(Debug, Clone)]
@@ -24,6 +29,26 @@ pub(crate) struct Primitive {
     pub material: Option<usize>,
     /// The primitive's index in its glTF mesh.
     pub index: usize,
+    /// What deforms it: joint influences and morph targets, per vertex of `mesh`.
+    pub deform: Deform,
+}
+
+/// The deformation data of a primitive, per vertex of its glint mesh.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Deform {
+    /// JOINTS_n/WEIGHTS_n.
+    pub influences: Option<RawInfluences>,
+    /// Morph targets.
+    pub targets: Vec<MorphTarget>,
+    /// The normals are generated face normals (the primitive has no NORMAL).
+    pub face_normals: bool,
+}
+
+impl Deform {
+    /// Whether anything deforms the primitive.
+    pub fn any(&self) -> bool {
+        self.influences.is_some() || !self.targets.is_empty()
+    }
 }
 
 /// Everything needed while converting.
@@ -42,18 +67,51 @@ pub(crate) fn convert(
     let Some(mesh) = input.root.meshes.get(index) else {
         return Err(Problem::data(format!("meshes[{index}]"), "does not exist"));
     };
+    let counts: Vec<usize> = mesh
+        .primitives
+        .iter()
+        .map(|p| p.targets.as_ref().map_or(0, Vec::len))
+        .collect();
+    if counts.windows(2).any(|w| w[0] != w[1]) {
+        return Err(Problem::data(
+            format!("meshes[{index}]"),
+            format!("its primitives have different numbers of morph targets ({counts:?})"),
+        ));
+    }
     let mut out = Vec::new();
     for (p, primitive) in mesh.primitives.iter().enumerate() {
         let at = format!("meshes[{index}].primitives[{p}]");
-        if let Some(mesh) = convert_primitive(input, primitive, &at, budget, warnings)? {
+        if let Some((mesh, deform)) = convert_primitive(input, primitive, &at, budget, warnings)? {
             out.push(Primitive {
                 mesh,
                 material: primitive.material.map(|m| m.value()),
                 index: p,
+                deform,
             });
         }
     }
     Ok(out)
+}
+
+/// The number of morph targets of mesh `index` (the same for all its primitives) and its default weights.
+pub(crate) fn default_weights(root: &Root, index: usize, warnings: &mut Warnings) -> Vec<f64> {
+    let Some(mesh) = root.meshes.get(index) else {
+        return Vec::new();
+    };
+    let targets = morph_target_count(root, index);
+    match &mesh.weights {
+        Some(w) => morph::fit_weights(w, targets, &format!("meshes[{index}].weights"), warnings),
+        None => vec![0.0; targets],
+    }
+}
+
+/// The number of morph targets of mesh `index` (its first primitive's).
+pub(crate) fn morph_target_count(root: &Root, index: usize) -> usize {
+    root.meshes
+        .get(index)
+        .and_then(|m| m.primitives.first())
+        .and_then(|p| p.targets.as_ref())
+        .map_or(0, Vec::len)
 }
 
 fn convert_primitive(
@@ -62,7 +120,7 @@ fn convert_primitive(
     at: &str,
     budget: &mut MemoryBudget,
     warnings: &mut Warnings,
-) -> Result<Option<Mesh>, Problem> {
+) -> Result<Option<(Mesh, Deform)>, Problem> {
     let fail = |reason: String| Problem::data(at, reason);
     let mode = match primitive.mode {
         Checked::Valid(m) => m,
@@ -75,13 +133,6 @@ fn convert_primitive(
             format!("mode {mode:?} is not drawn (glint draws triangles only): primitive skipped"),
         );
         return Ok(None);
-    }
-    if primitive.targets.as_ref().is_some_and(|t| !t.is_empty()) {
-        warnings.push(
-            WarningKind::Unsupported,
-            at,
-            "morph targets are ignored: the base mesh is drawn",
-        );
     }
     let attribute = |semantic: Semantic| primitive.attributes.get(&Checked::Valid(semantic)).map(|i| i.value());
     let Some(position_index) = attribute(Semantic::Positions) else {
@@ -147,6 +198,25 @@ fn convert_primitive(
     let colours = attribute(Semantic::Colors(0))
         .map(|i| attribute::colours(input, i, count, at, budget, warnings))
         .transpose()?;
+    let mut deform = Deform {
+        influences: influence::read(input, primitive, count, at, budget, warnings)?,
+        targets: morph::read_targets(input, primitive, count, normals.is_some(), at, budget, warnings)?,
+        face_normals: normals.is_none(),
+    };
+    if deform.face_normals && deform.any() {
+        // The mesh is unwelded below, corner after corner of `triangles`: so are its influences and targets.
+        let unweld =
+            |v: &Option<Vec<glam::DVec3>>| v.as_ref().map(|v| triangles.iter().map(|&i| v[i as usize]).collect());
+        budget.charge_elements(triangles.len() as u64, 24 * 3 * deform.targets.len() as u64 + 40, at)?;
+        deform.influences = deform.influences.map(|i| i.unwelded(&triangles));
+        for t in &mut deform.targets {
+            *t = MorphTarget {
+                positions: unweld(&t.positions),
+                normals: None,
+                tangents: unweld(&t.tangents),
+            };
+        }
+    }
     let mesh = match normals {
         Some(normals) => {
             budget.charge_elements(count as u64, 24, at)?;
@@ -163,7 +233,7 @@ fn convert_primitive(
             flat
         }
     };
-    mesh.map(Some).map_err(|e| fail(e.to_string()))
+    mesh.map(|m| Some((m, deform))).map_err(|e| fail(e.to_string()))
 }
 
 /// A mesh with the texture coordinates and colours it has.

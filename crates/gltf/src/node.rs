@@ -24,8 +24,10 @@ pub struct NodeDesc {
     pub light: Option<usize>,
     /// Its children, after dropping edges that would break the forest.
     pub children: Vec<usize>,
-    /// It names a skin (glint draws the mesh unskinned).
-    pub skinned: bool,
+    /// The skin that deforms its mesh.
+    pub skin: Option<usize>,
+    /// Its morph-target weights, overriding its mesh's (fitted to the mesh's number of targets).
+    pub weights: Option<Vec<f64>>,
 }
 
 /// Converts every node and checks the hierarchy.
@@ -34,16 +36,15 @@ pub(crate) fn convert(root: &Root, warnings: &mut Warnings) -> Result<Vec<NodeDe
     for (i, node) in root.nodes.iter().enumerate() {
         let at = format!("nodes[{i}]");
         let transform = transform(node, &at, warnings)?;
-        if node.skin.is_some() {
-            warnings.push(
-                WarningKind::Unsupported,
-                &at,
-                "skins are not supported: the mesh is drawn in its bind pose",
-            );
+        if node.skin.is_some() && node.mesh.is_none() {
+            warnings.push(WarningKind::Data, &at, "has a skin but no mesh: the skin is unused");
         }
-        if node.weights.is_some() {
-            warnings.push(WarningKind::Unsupported, &at, "morph target weights are ignored");
-        }
+        let weights = node.weights.as_ref().map(|w| {
+            let targets = node
+                .mesh
+                .map_or(0, |m| crate::mesh::morph_target_count(root, m.value()));
+            crate::morph::fit_weights(w, targets, format!("{at}.weights").as_str(), warnings)
+        });
         nodes.push(NodeDesc {
             name: node.name.clone(),
             transform,
@@ -55,7 +56,8 @@ pub(crate) fn convert(root: &Root, warnings: &mut Warnings) -> Result<Vec<NodeDe
                 .and_then(|e| e.khr_lights_punctual.as_ref())
                 .map(|l| l.light.value()),
             children: Vec::new(),
-            skinned: node.skin.is_some(),
+            skin: node.skin.map(|s| s.value()),
+            weights,
         });
     }
     let parents = build_forest(root, &mut nodes, warnings);

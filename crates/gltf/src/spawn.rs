@@ -4,6 +4,11 @@
 //! absent); a primitive whose material has a base-colour texture and whose mesh has texture coordinates gets a
 //! `BaseColourTexture` (the image's handle and the glTF texture's sampler).
 //!
+//! A skinned or morphed primitive also gets a `Deformable` (its rest pose, the skin's joint entities and inverse
+//! bind matrices, its node's `MorphWeights`), and its node entity the `MorphWeights` (the node's `weights`, else
+//! the mesh's): glint_motion's `deform_meshes` then draws it in its current pose from the first update on. A
+//! skin whose joints are not all in the scene spawned is an error, found before anything is spawned.
+//!
 //! Why a child per primitive rather than one merged mesh: glint's `Material` and `ShadingMode` are per entity,
 //! and glTF gives each primitive its own material, so a merged mesh would lose them. Node entities carry the
 //! node's `Transform`, its camera, light and animation player; primitive entities carry the mesh, the material,
@@ -14,7 +19,8 @@ use std::sync::Arc;
 
 use bevy_ecs::prelude::*;
 use glint_motion::animation::PlayingClip;
-use glint_motion::{AnimationPlayer, Repeat};
+use glint_motion::deform::Influences;
+use glint_motion::{AnimationPlayer, Deformable, MorphWeights, Repeat, RestPose, Skin};
 use glint_scene::{BaseColourTexture, MeshHandle, Meshes, ShadingMode, TextureHandle, Textures, Transform};
 
 use crate::document::GltfScene;
@@ -106,6 +112,8 @@ pub struct SpawnedGltf {
     pub textured: Vec<Entity>,
     /// Textures added to the world's `Textures` store (one per decoded image used by a spawned primitive).
     pub textures_added: usize,
+    /// Primitive entities that carry a `Deformable` (skinned or morphed).
+    pub deformed: Vec<Entity>,
 }
 
 impl SpawnedGltf {
@@ -149,6 +157,7 @@ impl GltfScene {
         glint_scene::Camera::perspective(1.0, 1.0, 2.0, width, height)
             .map_err(|e| fail(Problem::data("image size", e.to_string())))?;
         let order = self.spawn_order(scene);
+        let rest_poses = self.rest_poses(&order).map_err(fail)?;
         world.init_resource::<Meshes>();
         world.init_resource::<Textures>();
         let mut texture_handles: HashMap<usize, TextureHandle> = HashMap::new();
@@ -175,6 +184,7 @@ impl GltfScene {
             }
         }
         let mut entities: HashMap<usize, Entity> = HashMap::new();
+        let mut deformables = Vec::new();
         for &(node, parent) in &order {
             let desc = &self.nodes[node];
             let mut e = world.spawn((
@@ -195,6 +205,10 @@ impl GltfScene {
             if let Some(light) = desc.light.and_then(|l| self.lights.get(l).copied().flatten()) {
                 e.insert(light.light);
                 spawned.lights.push(e.id());
+            }
+            if let Some(m) = desc.mesh.filter(|&m| !self.mesh_weights(m).is_empty()) {
+                let weights = desc.weights.clone().unwrap_or_else(|| self.mesh_weights(m).to_vec());
+                e.insert(MorphWeights(weights));
             }
             let id = e.id();
             entities.insert(node, id);
@@ -223,6 +237,9 @@ impl GltfScene {
                     if material.visible {
                         child.insert((handles[&(m, k)], material.material, options.shading));
                         spawned.drawables.push(child.id());
+                        if let Some(rest) = rest_poses.get(&(node, k)) {
+                            deformables.push((child.id(), node, Arc::clone(rest)));
+                        }
                         let texture = material
                             .base_colour_texture
                             .filter(|_| p.mesh.texture_coordinates().is_some())
@@ -245,8 +262,92 @@ impl GltfScene {
                 }
             }
         }
+        self.attach_deformables(world, &entities, deformables, &mut spawned);
         self.attach_animations(world, options, &entities, &mut spawned);
         Ok(spawned)
+    }
+
+    /// The rest pose of every deformed primitive of the scene's nodes, by (node, primitive position), shared
+    /// between nodes that draw the same mesh the same way; and the check that every skin used has all its joints
+    /// in the scene. Everything that can fail is here, before anything is spawned.
+    fn rest_poses(&self, order: &[(usize, Option<usize>)]) -> Result<HashMap<(usize, usize), Arc<RestPose>>, Problem> {
+        let in_scene: std::collections::HashSet<usize> = order.iter().map(|(n, _)| *n).collect();
+        let mut shared: HashMap<(usize, usize, bool), Arc<RestPose>> = HashMap::new();
+        let mut out = HashMap::new();
+        for &(node, _) in order {
+            let desc = &self.nodes[node];
+            let Some(m) = desc.mesh else { continue };
+            let skin = desc.skin.and_then(|s| self.skins.get(s).map(|skin| (s, skin)));
+            for (k, p) in self
+                .meshes
+                .get(m)
+                .into_iter()
+                .flat_map(|e| e.primitives.iter().enumerate())
+            {
+                let skinned = skin.is_some() && p.deform.influences.is_some();
+                if !skinned && p.deform.targets.is_empty() {
+                    continue;
+                }
+                if let (true, Some((s, skin))) = (skinned, skin)
+                    && let Some(j) = skin.joints.iter().find(|j| !in_scene.contains(j))
+                {
+                    return Err(Problem::data(
+                        format!("skins[{s}]"),
+                        format!("joint node {j} (of nodes[{node}]'s skin) is not in the scene spawned"),
+                    ));
+                }
+                let at = format!("meshes[{m}].primitives[{}]", p.index);
+                let rest = match shared.get(&(m, k, skinned)) {
+                    Some(rest) => Arc::clone(rest),
+                    None => {
+                        let fail = |e: glint_motion::deform::DeformError| Problem::data(&at, e.to_string());
+                        let mut rest = RestPose::new(p.mesh.clone(), p.deform.face_normals)
+                            .with_targets(p.deform.targets.clone())
+                            .map_err(fail)?;
+                        if let (true, Some(i)) = (skinned, &p.deform.influences) {
+                            let influences =
+                                Influences::new(i.per_vertex, i.joints.clone(), i.weights.clone()).map_err(fail)?;
+                            rest = rest.with_influences(influences).map_err(fail)?;
+                        }
+                        let rest = Arc::new(rest);
+                        shared.insert((m, k, skinned), Arc::clone(&rest));
+                        rest
+                    }
+                };
+                out.insert((node, k), rest);
+            }
+        }
+        Ok(out)
+    }
+
+    /// Gives each deformed primitive entity its `Deformable`, now that every joint entity exists.
+    fn attach_deformables(
+        &self,
+        world: &mut World,
+        entities: &HashMap<usize, Entity>,
+        deformables: Vec<(Entity, usize, Arc<RestPose>)>,
+        spawned: &mut SpawnedGltf,
+    ) {
+        for (child, node, rest) in deformables {
+            let desc = &self.nodes[node];
+            let skin = desc.skin.and_then(|s| self.skins.get(s)).and_then(|skin| {
+                let joints = skin
+                    .joints
+                    .iter()
+                    .map(|j| entities.get(j).copied())
+                    .collect::<Option<Vec<_>>>()?;
+                Skin::new(joints, Arc::clone(&skin.inverse_bind_matrices)).ok()
+            });
+            let weights_from = entities.get(&node).copied();
+            match Deformable::new(rest, skin, weights_from) {
+                Ok(deformable) => {
+                    world.entity_mut(child).insert(deformable);
+                    spawned.deformed.push(child);
+                }
+                // Checked when the file was loaded and in `rest_poses`; reported should it ever happen.
+                Err(e) => tracing::warn!("{}: nodes[{node}]: {e}: drawn in its rest pose", self.path.display()),
+            }
+        }
     }
 
     /// The nodes of a scene, parents before children, each with its parent (iterative: no recursion limit).

@@ -63,7 +63,6 @@ fn count(json: &Value, scene: usize) -> Expected {
         .into_iter()
         .flatten()
         .flat_map(|a| a["channels"].as_array().unwrap().iter())
-        .filter(|c| c["target"]["path"] != "weights")
         .filter_map(|c| c["target"]["node"].as_u64())
         .filter(|n| order.contains(&(*n as usize)))
         .collect();

@@ -36,6 +36,16 @@ fn expected_errors(input: &Path) -> Option<u64> {
         .ok()
 }
 
+/// Inputs about skins and morph targets: the skin folders, and mesh inputs on joints, weights and morph targets.
+fn is_skin_or_morph(path: &Path) -> bool {
+    let p = path.to_string_lossy();
+    p.contains("/skin/")
+        || p.contains("/skin_data/")
+        || p.contains("morph")
+        || p.contains("joints")
+        || p.contains("weights")
+}
+
 #[derive(Default, Debug)]
 struct Tally {
     refused: usize,
@@ -53,6 +63,7 @@ fn every_invalid_validator_input_gives_an_error_or_a_warning_and_none_panics() {
     assert!(files.len() >= 200, "the corpus has {} inputs", files.len());
     // Each file loads on its own thread, so that a hang shows up as a timeout naming the file, not a stuck test.
     let mut tally = Tally::default();
+    let mut skin_and_morph = Vec::new();
     for file in &files {
         let errors = expected_errors(file).unwrap_or(0);
         let (send, receive) = std::sync::mpsc::channel();
@@ -65,6 +76,14 @@ fn every_invalid_validator_input_gives_an_error_or_a_warning_and_none_panics() {
             .recv_timeout(Duration::from_secs(20))
             .unwrap_or_else(|_| panic!("{}: no answer in 20 s (a panic or a hang)", file.display()));
         worker.join().expect("the loader thread ended");
+        if is_skin_or_morph(file) {
+            let outcome = match &result {
+                Err(e) => format!("refused: {}", e.rsplit(": ").take(2).collect::<Vec<_>>().join(" ← ")),
+                Ok(0) => "loaded, no warning".to_string(),
+                Ok(w) => format!("loaded, {w} warnings"),
+            };
+            skin_and_morph.push((errors, file.clone(), outcome));
+        }
         match (errors > 0, result) {
             (true, Err(_)) => tally.refused += 1,
             (true, Ok(w)) if w > 0 => tally.warned += 1,
@@ -85,6 +104,21 @@ fn every_invalid_validator_input_gives_an_error_or_a_warning_and_none_panics() {
         tally.valid_loaded,
         tally.valid_refused.len()
     );
+    let invalid_sm: Vec<_> = skin_and_morph.iter().filter(|(e, _, _)| *e > 0).collect();
+    println!(
+        "skin and morph inputs: {} ({} with errors in their report: {} refused, {} loaded with warnings)",
+        skin_and_morph.len(),
+        invalid_sm.len(),
+        invalid_sm.iter().filter(|(_, _, o)| o.starts_with("refused")).count(),
+        invalid_sm
+            .iter()
+            .filter(|(_, _, o)| o.starts_with("loaded, ") && !o.contains("no warning"))
+            .count()
+    );
+    for (errors, file, outcome) in &skin_and_morph {
+        let name = file.strip_prefix(samples.join("validator-tests")).unwrap_or(file);
+        println!("  {} ({errors} errors expected): {outcome}", name.display());
+    }
     for f in &tally.silent {
         println!("accepted silently: {}", f.display());
     }

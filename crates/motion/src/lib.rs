@@ -4,6 +4,7 @@
 //! its child; a headlight is a child of the camera; animated lights and objects just have changing `Transform`s.
 
 pub mod animation;
+pub mod deform;
 mod eye_space;
 mod plugin;
 mod procedural;
@@ -13,6 +14,7 @@ mod time;
 mod translucency;
 
 pub use animation::{AnimationClip, AnimationPlayer, Repeat};
+pub use deform::{Deformable, MorphWeights, RestPose, Skin, deform_meshes};
 pub use eye_space::{
     EyeLights, MeshBounds, ModelViews, ObjectView, ViewMatrices, collect_eye_lights, compute_model_views,
     compute_view_matrices, frustum_planes, in_view, normal_matrix,
@@ -27,7 +29,7 @@ pub use translucency::{Shell, ShellSide, TranslucentShells, is_translucent, sort
 /// The types most programs need.
 pub mod prelude {
     pub use crate::{
-        AnimationClip, AnimationPlayer, Bob, EyeLights, ModelViews, MotionPlugin, MotionSystems, Orbit, Repeat,
-        SceneTime, Spin, TimeStep, ViewMatrices,
+        AnimationClip, AnimationPlayer, Bob, Deformable, EyeLights, ModelViews, MorphWeights, MotionPlugin,
+        MotionSystems, Orbit, Repeat, SceneTime, Spin, TimeStep, ViewMatrices,
     };
 }

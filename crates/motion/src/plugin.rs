@@ -7,11 +7,11 @@ use glint_scene::{Camera, Transform};
 use crate::{
     EyeLights, ModelViews, MotionSystems, SceneTime, TransformTreeState, TranslucentShells, ViewMatrices,
     advance_scene_time, animation, apply_procedural_motion, collect_eye_lights, compute_model_views,
-    compute_view_matrices, mark_dirty_trees, propagate_transforms, sort_translucent_shells,
+    compute_view_matrices, deform_meshes, mark_dirty_trees, propagate_transforms, sort_translucent_shells,
 };
 
 /// Adds the scene clock (`First`), animation and procedural motion, propagation and the per-camera eye-space
-/// systems to `PostUpdate`, ordered `Animate → Propagate → EyeSpace`, and makes every `Camera` carry its derived components.
+/// systems to `PostUpdate`, ordered `Animate → Propagate → Deform → EyeSpace`, and makes every `Camera` carry its derived components.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct MotionPlugin;
 
@@ -27,6 +27,7 @@ impl Plugin for MotionPlugin {
                 (
                     MotionSystems::Animate,
                     MotionSystems::Propagate,
+                    MotionSystems::Deform,
                     MotionSystems::EyeSpace,
                 )
                     .chain(),
@@ -45,6 +46,7 @@ impl Plugin for MotionPlugin {
                     .chain()
                     .in_set(MotionSystems::Propagate),
             )
+            .add_systems(PostUpdate, deform_meshes.in_set(MotionSystems::Deform))
             .add_systems(
                 PostUpdate,
                 (

@@ -9,6 +9,9 @@ pub enum MotionSystems {
     Animate,
     /// Local transforms become `GlobalTransform`s.
     Propagate,
+    /// Skinned and morphed meshes whose pose changed are deformed into new meshes (`crate::deform`): after
+    /// `Propagate` (joints' world transforms are final) and before `EyeSpace` (which sees the new `MeshHandle`).
+    Deform,
     /// Per camera: view matrix, model-view and normal matrices, eye-space lights.
     EyeSpace,
 }

@@ -6,14 +6,17 @@ use bevy_ecs::prelude::*;
 use glint_scene::Transform;
 
 use super::channel::{Channel, Sample};
+use super::weights::WeightsChannel;
 use crate::SceneTime;
+use crate::deform::MorphWeights;
 
-/// A named set of channels that animate one entity's `Transform`.
+/// A named set of channels that animate one entity's `Transform` and, optionally, its [`MorphWeights`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct AnimationClip {
     /// A name, for messages.
     pub name: String,
     channels: Vec<Channel>,
+    weights: Option<WeightsChannel>,
 }
 
 impl AnimationClip {
@@ -22,7 +25,21 @@ impl AnimationClip {
         Self {
             name: name.into(),
             channels,
+            weights: None,
         }
+    }
+
+    /// This clip also driving the entity's morph-target weights (a `weights` channel replaces any earlier one).
+    pub fn with_weights(self, weights: WeightsChannel) -> Self {
+        Self {
+            weights: Some(weights),
+            ..self
+        }
+    }
+
+    /// The morph-target weights channel, if the clip has one.
+    pub fn weights(&self) -> Option<&WeightsChannel> {
+        self.weights.as_ref()
     }
 
     /// The channels.
@@ -32,7 +49,8 @@ impl AnimationClip {
 
     /// The last keyframe time of any channel, seconds.
     pub fn duration(&self) -> f64 {
-        self.channels.iter().map(Channel::end).fold(0.0, f64::max)
+        let weights = self.weights.as_ref().map_or(0.0, WeightsChannel::end);
+        self.channels.iter().map(Channel::end).fold(weights, f64::max)
     }
 
     /// Writes the clip's values at clip time `t` (seconds) into `transform`.
@@ -43,6 +61,14 @@ impl AnimationClip {
                 Sample::Rotation(q) => transform.rotation = q,
                 Sample::Scale(v) => transform.scale = v,
             }
+        }
+    }
+
+    /// Writes the clip's morph-target weights at clip time `t` (seconds) into `weights` (nothing when the clip
+    /// has no weights channel; a channel with fewer targets than `weights` leaves the others as they are).
+    pub fn apply_weights(&self, t: f64, weights: &mut MorphWeights) {
+        if let Some(channel) = &self.weights {
+            channel.sample(t, &mut weights.0);
         }
     }
 }
@@ -109,18 +135,35 @@ impl AnimationPlayer {
     }
 }
 
-/// Samples every player's clips at the scene time and writes the entity's `Transform` where the value changed.
+/// Samples every player's clips at the scene time and writes the entity's `Transform`, and its `MorphWeights`
+/// where it has them and a clip animates them, where the value changed (so that an unchanged pose triggers no
+/// propagation and no re-deformation).
 ///
-/// Reads `SceneTime`, `AnimationPlayer`; writes `Transform`. Set: [`crate::MotionSystems::Animate`].
-pub fn play_animations(time: Res<SceneTime>, mut players: Query<(&AnimationPlayer, &mut Transform)>) {
+/// Reads `SceneTime`, `AnimationPlayer`; writes `Transform`, `MorphWeights`. Set:
+/// [`crate::MotionSystems::Animate`].
+pub fn play_animations(
+    time: Res<SceneTime>,
+    mut players: Query<(&AnimationPlayer, &mut Transform, Option<&mut MorphWeights>)>,
+) {
     let t = time.elapsed();
-    for (player, mut transform) in &mut players {
+    for (player, mut transform, weights) in &mut players {
         let mut next = *transform;
         for playing in &player.clips {
             playing.clip.apply(playing.clip_time(t), &mut next);
         }
         if next != *transform {
             *transform = next;
+        }
+        let Some(mut weights) = weights else { continue };
+        if player.clips.iter().all(|p| p.clip.weights().is_none()) {
+            continue;
+        }
+        let mut next = weights.clone();
+        for playing in &player.clips {
+            playing.clip.apply_weights(playing.clip_time(t), &mut next);
+        }
+        if next != *weights {
+            *weights = next;
         }
     }
 }

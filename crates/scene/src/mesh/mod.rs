@@ -169,6 +169,32 @@ impl Mesh {
         }
     }
 
+    /// The same triangles, texture coordinates and colours with new positions and normals (one each per vertex,
+    /// finite; normals re-normalised, zero stays zero): a deformed pose of this mesh (skinning, morph targets).
+    pub fn with_positions_and_normals(&self, positions: Vec<Vec3>, normals: Vec<Vec3>) -> Result<Self, MeshError> {
+        let n = self.positions.len();
+        if positions.len() != n || normals.len() != n {
+            return Err(MeshError::Invalid(format!(
+                "{} positions and {} normals for a mesh of {n} vertices",
+                positions.len(),
+                normals.len()
+            )));
+        }
+        if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
+            return Err(MeshError::Invalid(format!("position {i} is not finite")));
+        }
+        if let Some(i) = normals.iter().position(|n| !n.is_finite()) {
+            return Err(MeshError::Invalid(format!("normal {i} is not finite")));
+        }
+        Ok(Self {
+            positions,
+            normals: normals.into_iter().map(Vec3::normalize_or_zero).collect(),
+            indices: self.indices.clone(),
+            texture_coordinates: self.texture_coordinates.clone(),
+            colours: self.colours.clone(),
+        })
+    }
+
     /// A per-vertex array in triangle-corner order.
     fn unweld<T: Copy>(&self, values: &[T]) -> Vec<T> {
         self.indices.iter().map(|&i| values[i as usize]).collect()
