@@ -18,6 +18,9 @@ struct Object {
     // Cofactor of the model-view's 3x3 part, scaled to unit range.
     normal_matrix: mat3x3<f32>,
     material: Material,
+    // Cached lighting (light_cache.wgsl): (first entry in lit_cache, entries before the back side's or 0 for one
+    // side, 1 if cached else 0, unused).
+    cache: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -26,6 +29,9 @@ struct Object {
 // Each object's light list (glint_render::light_lists): for the object record r, at r * (light_count + 1), the
 // number of lights that can change its colour, then their indices into `lights`.
 @group(0) @binding(3) var<storage, read> light_lists: array<u32>;
+// Cached lighting: per object, what shade_sides gives for each vertex (Gouraud) or triangle (flat), packed to 16-bit unorm pairs
+// (light_cache.wgsl).
+@group(0) @binding(4) var<storage, read> lit_cache: array<vec4<u32>>;
 
 // Packed xyz triples, one per vertex.
 @group(1) @binding(0) var<storage, read> positions: array<f32>;
@@ -139,6 +145,24 @@ fn vertex_lit_fragment(m: Material, uv: vec2<f32>, front: bool, front_lit: Verte
 struct SideColours {
     front: VertexLit,
     back: VertexLit,
+}
+
+fn unpack_lit(packed: vec4<u32>) -> VertexLit {
+    let secondary = unpack2x16unorm(packed.w);
+    return VertexLit(
+        vec4<f32>(unpack2x16unorm(packed.x), unpack2x16unorm(packed.y)),
+        vec3<f32>(unpack2x16unorm(packed.z), secondary.x),
+    );
+}
+
+// An object's cached colour parts for entry `entry` (a vertex or a triangle), both sides.
+fn cached_sides(object: Object, entry: u32) -> SideColours {
+    let front = unpack_lit(lit_cache[object.cache.x + entry]);
+    var back = front;
+    if object.cache.y != 0u {
+        back = unpack_lit(lit_cache[object.cache.x + object.cache.y + entry]);
+    }
+    return SideColours(front, back);
 }
 
 fn shade_sides(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>, object: u32) -> SideColours {

@@ -1,5 +1,7 @@
 // Flat shading: one colour per triangle, lit at its centroid with its face normal and the mean of its corners'
-// vertex colours. Drawn unindexed, three vertices per triangle.
+// vertex colours. Drawn unindexed, three vertices per triangle. Where the object is cached (light_cache.wgsl, which
+// lights each triangle once, and only when the object, its material or the lights changed), every vertex reads the
+// triangle's colour from the cache and the fragments only apply the texture; otherwise, as follows.
 //
 // Which vertex flat interpolation takes its outputs from (the provoking vertex) depends on the backend — the first
 // on Vulkan, Metal and D3D12, the last on OpenGL — so nothing here depends on it: every vertex fetches its whole
@@ -21,6 +23,13 @@ struct VertexOut {
     @location(2) @interpolate(flat, either) tint: vec4<f32>,
     @location(3) uv: vec2<f32>,
     @location(4) @interpolate(flat, either) instance: u32,
+    // Where the object is cached (light_cache.wgsl): the triangle's colour parts from the cache, the same on its
+    // three vertices.
+    @location(5) @interpolate(flat, either) cached: u32,
+    @location(6) @interpolate(flat, either) front_colour: vec4<f32>,
+    @location(7) @interpolate(flat, either) front_secondary: vec3<f32>,
+    @location(8) @interpolate(flat, either) back_colour: vec4<f32>,
+    @location(9) @interpolate(flat, either) back_secondary: vec3<f32>,
 }
 
 @vertex
@@ -32,6 +41,15 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     out.clip = frame.projection * vec4<f32>(corner, 1.0);
     out.uv = vertex_uv(object, indices[vertex]);
     out.instance = instance;
+    out.cached = object.cache.z;
+    if object.cache.z != 0u {
+        let sides = cached_sides(object, vertex / 3u);
+        out.front_colour = sides.front.colour;
+        out.front_secondary = sides.front.secondary;
+        out.back_colour = sides.back.colour;
+        out.back_secondary = sides.back.secondary;
+        return out;
+    }
     let ia = indices[first];
     let ib = indices[first + 1u];
     let ic = indices[first + 2u];
@@ -48,6 +66,11 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     let material = objects[in.instance].material;
+    if in.cached != 0u {
+        let front_lit = VertexLit(in.front_colour, in.front_secondary);
+        let back_lit = VertexLit(in.back_colour, in.back_secondary);
+        return vertex_lit_fragment(material, in.uv, front, front_lit, back_lit);
+    }
     // Back faces of a two-sided material are lit with the flipped normal (shade_sides' rule, for the side shown).
     var normal = in.face_normal;
     if is_two_sided(material) && !front {

@@ -21,7 +21,13 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     let normal = object.normal_matrix * vertex_normal(vertex);
     var out: VertexOut;
     out.clip = frame.projection * vec4<f32>(eye, 1.0);
-    let sides = shade_sides(eye, normal, object.material, vertex_tint(object, vertex), instance);
+    // Lit by the cache pass where the object is cached (light_cache.wgsl), else here.
+    var sides: SideColours;
+    if object.cache.z != 0u {
+        sides = cached_sides(object, vertex);
+    } else {
+        sides = shade_sides(eye, normal, object.material, vertex_tint(object, vertex), instance);
+    }
     out.colour = sides.front.colour;
     out.secondary = sides.front.secondary;
     out.back_colour = sides.back.colour;

@@ -31,6 +31,10 @@ pub struct FrameStats {
     /// Lights left out of the rebuilt lists, summed over those objects (each object's left-out lights add at most
     /// 1/512 to any colour component).
     pub lights_skipped: usize,
+    /// Objects whose cached lighting (`glint_render::light_cache`: Gouraud vertices, flat triangles) was lit again
+    /// by the cache pass: those whose record changed, or all cached ones when a light, the global ambient or the
+    /// viewer changed; none in a static frame.
+    pub objects_lit: usize,
 }
 
 impl FrameStats {

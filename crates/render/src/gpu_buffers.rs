@@ -78,6 +78,21 @@ pub struct FrameBindings {
     objects: GrowBuffer,
     light_lists: GrowBuffer,
     group: Option<wgpu::BindGroup>,
+    /// The same buffers but the lighting cache, for the cache pass (`light_cache`).
+    compute_group: Option<wgpu::BindGroup>,
+    /// The lighting cache's generation the groups were made with.
+    cache_generation: Option<u64>,
+}
+
+/// The lighting cache buffer the render group binds (binding 4), with its generation, and the cache pass's group 0
+/// layout where the device has the pass.
+pub struct CacheBinding<'a> {
+    /// The cache.
+    pub buffer: &'a wgpu::Buffer,
+    /// Moves whenever the buffer is replaced.
+    pub generation: u64,
+    /// The cache pass's group 0 layout.
+    pub compute_layout: Option<&'a wgpu::BindGroupLayout>,
 }
 
 impl FrameBindings {
@@ -97,6 +112,8 @@ impl FrameBindings {
             objects: GrowBuffer::new(device, "glint objects", wgpu::BufferUsages::STORAGE),
             light_lists: GrowBuffer::new(device, "glint light lists", wgpu::BufferUsages::STORAGE),
             group: None,
+            compute_group: None,
+            cache_generation: None,
         }
     }
 
@@ -112,7 +129,8 @@ impl FrameBindings {
         lights: &[u8],
         objects: ObjectUpload,
         light_lists: Option<&[u8]>,
-    ) -> &wgpu::BindGroup {
+        cache: CacheBinding,
+    ) {
         let mut grown = self.frame.write(device, queue, frame) | self.lights.write(device, queue, lights);
         if let Some(bytes) = light_lists {
             grown |= self.light_lists.write(device, queue, bytes);
@@ -142,30 +160,53 @@ impl FrameBindings {
                 }
             }
         }
-        if grown || self.group.is_none() {
+        if grown || self.group.is_none() || self.cache_generation != Some(cache.generation) {
+            self.cache_generation = Some(cache.generation);
+            let shared = [
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: self.frame.buffer().as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: self.lights.buffer().as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: self.objects.buffer().as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: self.light_lists.buffer().as_entire_binding(),
+                },
+            ];
+            let mut entries = shared.to_vec();
+            entries.push(wgpu::BindGroupEntry {
+                binding: 4,
+                resource: cache.buffer.as_entire_binding(),
+            });
             self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("glint frame"),
                 layout,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: self.frame.buffer().as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: self.lights.buffer().as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: self.objects.buffer().as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 3,
-                        resource: self.light_lists.buffer().as_entire_binding(),
-                    },
-                ],
+                entries: &entries,
             }));
+            self.compute_group = cache.compute_layout.map(|layout| {
+                device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("glint light cache frame"),
+                    layout,
+                    entries: &shared,
+                })
+            });
         }
-        self.group.as_ref().expect("made above")
+    }
+
+    /// The render pipelines' group 0 (after an [`Self::upload`]).
+    pub fn group(&self) -> Option<&wgpu::BindGroup> {
+        self.group.as_ref()
+    }
+
+    /// The cache pass's group 0, where the device has the pass (after an [`Self::upload`]).
+    pub fn compute_group(&self) -> Option<&wgpu::BindGroup> {
+        self.compute_group.as_ref()
     }
 }

@@ -80,6 +80,8 @@ pub struct ObjectData {
     pub normal_matrix: [[f32; 4]; 3],
     /// The object's material.
     pub material: MaterialData,
+    /// Cached lighting (`light_cache`): (first entry, entries before the back side's or 0, 1 if cached else 0, 0).
+    pub cache: [u32; 4],
 }
 
 fn v4(v: DVec4) -> [f32; 4] {
@@ -159,6 +161,7 @@ impl ObjectData {
             model_view: Mat4::from(view.model_view.as_affine3a()).to_cols_array_2d(),
             normal_matrix: [n.x_axis.extend(0.0), n.y_axis.extend(0.0), n.z_axis.extend(0.0)].map(|c| c.to_array()),
             material: MaterialData::new(material, object_flags),
+            cache: [0; 4],
         }
     }
 }
@@ -204,6 +207,7 @@ mod tests {
             std::mem::offset_of!(ObjectData, model_view),
             std::mem::offset_of!(ObjectData, normal_matrix),
             std::mem::offset_of!(ObjectData, material),
+            std::mem::offset_of!(ObjectData, cache),
         ];
         assert_eq!(offsets, rust.map(|o| o as u32));
     }

@@ -14,6 +14,8 @@ pub struct GpuMesh {
     pub chunks: Vec<GpuMeshChunk>,
     /// The mesh's bounding sphere (local centre, radius), for the per-object light lists.
     pub bounds: (glam::DVec3, f64),
+    /// Vertices and triangles of the whole mesh (what the lighting cache keeps an entry for).
+    pub counts: (u32, u32),
 }
 
 /// A part of a mesh that fits every binding: its own vertex arrays and indices.
@@ -95,6 +97,7 @@ impl MeshStore {
             GpuMesh {
                 chunks,
                 bounds: (centre.as_dvec3(), f64::from(radius)),
+                counts: (mesh.positions().len() as u32, mesh.triangle_count() as u32),
             }
         });
     }

@@ -37,9 +37,9 @@ pub struct PipelineKey {
 
 /// Layouts and pipelines for one colour format.
 pub struct Pipelines {
-    /// Group 0: frame uniform, lights, objects, the objects' light lists.
+    /// Group 0: frame uniform, lights, objects, the objects' light lists, the cached lighting.
     pub frame_layout: wgpu::BindGroupLayout,
-    /// Group 1: a mesh's positions, normals, indices, texture coordinates and colours.
+    /// Group 1: a mesh's positions, normals, indices, texture coordinates and colours (also the cache pass's).
     pub mesh_layout: wgpu::BindGroupLayout,
     /// Group 2: the base-colour texture and its sampler.
     pub texture_layout: wgpu::BindGroupLayout,
@@ -98,15 +98,22 @@ fn compile_modules(
 
 impl Pipelines {
     /// Recomposes the shaders if reflection models were registered since they were compiled (every pipeline is
-    /// then made again, as it is next asked for). Cheap when nothing changed: one atomic load.
-    pub fn include_new_models(&mut self, device: &wgpu::Device) -> Result<(), RenderError> {
+    /// then made again, as it is next asked for); returns whether it did. Cheap when nothing changed: one atomic
+    /// load.
+    pub fn include_new_models(&mut self, device: &wgpu::Device) -> Result<bool, RenderError> {
         let count = glint_scene::reflection::registered_count();
-        if count != self.models_count {
-            self.modules = compile_modules(device, count)?;
-            self.pipelines.clear();
-            self.models_count = count;
+        if count == self.models_count {
+            return Ok(false);
         }
-        Ok(())
+        self.modules = compile_modules(device, count)?;
+        self.pipelines.clear();
+        self.models_count = count;
+        Ok(true)
+    }
+
+    /// How many reflection models the shaders were composed with.
+    pub fn models_count(&self) -> usize {
+        self.models_count
     }
 
     /// Compiles the three shading modes' shaders and the shared layouts.
@@ -128,9 +135,11 @@ impl Pipelines {
                 storage(1, both),
                 storage(2, both),
                 storage(3, both),
+                storage(4, wgpu::ShaderStages::VERTEX),
             ],
         });
-        let vertex = wgpu::ShaderStages::VERTEX;
+        // The cache pass (light_cache) reads meshes too.
+        let vertex = wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::COMPUTE;
         let mesh_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("glint mesh"),
             entries: &[

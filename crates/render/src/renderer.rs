@@ -12,15 +12,20 @@ use image::RgbaImage;
 
 use crate::draw_plan::DrawPlan;
 use crate::frame_stats::FrameStats;
-use crate::gpu_buffers::{FrameBindings, ObjectUpload};
+use crate::gpu_buffers::{CacheBinding, FrameBindings, ObjectUpload};
 use crate::gpu_timer::PassTimer;
 use crate::gpu_types::{FrameUniform, LightData};
+use crate::light_cache::{FrameLighting, LightCache};
 use crate::light_lists::{EyeSphere, LightLists};
 use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::texture_store::TextureStore;
 use crate::{AdapterPreference, ContextOptions, GpuContext, GpuMemory, RenderError, limits};
+
+/// Storage buffers the vertex stage binds: lights, objects, light lists, the lighting cache, and a mesh's positions,
+/// normals, indices, texture coordinates and colours.
+pub const STORAGE_BUFFERS_PER_STAGE: u32 = 9;
 
 /// Which object records a frame uploads.
 enum Upload {
@@ -52,6 +57,8 @@ pub struct Renderer {
     image_budget: u64,
     /// The objects' light lists, as the light-list buffer holds them.
     light_lists: LightLists,
+    /// Cached per-vertex and per-triangle lighting.
+    light_cache: LightCache,
 }
 
 /// A draw plan kept between frames, valid for one camera of one world.
@@ -82,10 +89,27 @@ impl Renderer {
 
     /// A renderer on an existing device.
     pub fn with_context(context: GpuContext) -> Result<Self, RenderError> {
+        // The vertex stage binds the lights, objects, light lists, lighting cache and a mesh's five arrays.
+        let storage = context.device.limits().max_storage_buffers_per_shader_stage;
+        if storage < STORAGE_BUFFERS_PER_STAGE {
+            return Err(RenderError::OverLimit {
+                what: "the shading pipelines' storage buffers per shader stage".into(),
+                size: u64::from(STORAGE_BUFFERS_PER_STAGE),
+                limit_name: "this device's max_storage_buffers_per_shader_stage",
+                limit: u64::from(storage),
+                unit: "buffers",
+            });
+        }
         let pipelines = Pipelines::new(&context.device)?;
         let bindings = FrameBindings::new(&context.device);
         let timer = PassTimer::new(&context.device, &context.queue);
         let textures = TextureStore::new(&context.device, &context.queue, &pipelines.texture_layout);
+        let light_cache = LightCache::new(
+            &context.device,
+            &context.adapter,
+            &pipelines.mesh_layout,
+            pipelines.models_count(),
+        )?;
         Ok(Self {
             context,
             pipelines,
@@ -99,6 +123,7 @@ impl Renderer {
             device_losses: 0,
             image_budget: limits::IMAGE_MEMORY_BUDGET,
             light_lists: LightLists::default(),
+            light_cache,
         })
     }
 
@@ -108,7 +133,7 @@ impl Renderer {
         GpuMemory {
             meshes: self.meshes.bytes(),
             textures: self.textures.bytes(),
-            frame_buffers: self.bindings.bytes(),
+            frame_buffers: self.bindings.bytes() + self.light_cache.bytes(),
             target: self.target.as_ref().map_or(0, ImageTarget::gpu_bytes),
         }
     }
@@ -209,7 +234,13 @@ impl Renderer {
         after: impl FnOnce(&mut wgpu::CommandEncoder),
     ) -> Result<(wgpu::SubmissionIndex, Instant), RenderError> {
         let start = Instant::now();
-        self.pipelines.include_new_models(&self.context.device)?;
+        if self.pipelines.include_new_models(&self.context.device)? {
+            self.light_cache.include_models(
+                &self.context.device,
+                &self.pipelines.mesh_layout,
+                self.pipelines.models_count(),
+            )?;
+        }
         let missing = |missing| RenderError::NotACamera {
             entity: camera,
             missing,
@@ -242,7 +273,7 @@ impl Renderer {
         let reusable = self.cached.take().filter(|c| {
             c.world == world.id() && c.camera == camera && c.layout_generation == views.layout_generation()
         });
-        let (plan, upload) = match reusable {
+        let (mut plan, mut upload) = match reusable {
             Some(c) if c.generation == views.generation() => (c.plan, Upload::Nothing),
             Some(mut c) if c.generation + 1 == views.generation() => {
                 match c.plan.update(world, views, views.changed(), shells)? {
@@ -294,6 +325,7 @@ impl Renderer {
                 );
             }
         }
+        let lights_changed = self.light_lists.lights_changed(&lights.0);
         let (light_lists_rebuilt, lights_skipped) = update_light_lists(
             &mut self.light_lists,
             &self.meshes,
@@ -309,7 +341,29 @@ impl Renderer {
             "the frame's light lists",
             size_of_val(self.light_lists.data.as_slice()) as u64,
         )?;
-        let group = self.bindings.upload(
+        let lighting = FrameLighting {
+            global_ambient: bytemuck::cast(frame.global_ambient),
+            viewer_infinite: frame.viewer_infinite,
+        };
+        let changed = match &upload {
+            Upload::All => None,
+            Upload::Slots(slots) => Some(slots.as_slice()),
+            Upload::Nothing => Some(&[][..]),
+        };
+        let prepared = self.light_cache.prepare(
+            device,
+            world,
+            &mut plan,
+            &self.meshes,
+            changed,
+            lights_changed,
+            lighting,
+        );
+        if prepared.relaid {
+            upload = Upload::All;
+        }
+        let (cache_buffer, cache_generation) = self.light_cache.buffer();
+        self.bindings.upload(
             device,
             &self.context.queue,
             &self.pipelines.frame_layout,
@@ -329,6 +383,11 @@ impl Renderer {
                 },
             },
             light_list_bytes,
+            CacheBinding {
+                buffer: cache_buffer,
+                generation: cache_generation,
+                compute_layout: self.light_cache.frame_layout(),
+            },
         );
         let (format, samples) = (into.format, into.samples);
         let key = |draw: &crate::draw_plan::Draw| crate::pipelines::PipelineKey { samples, ..draw.key };
@@ -339,6 +398,19 @@ impl Renderer {
 
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("glint") });
+        let objects_lit = match self.bindings.compute_group() {
+            Some(frame_group) => self.light_cache.encode(
+                device,
+                &self.context.queue,
+                &mut encoder,
+                frame_group,
+                &plan,
+                &self.meshes,
+                &prepared.dirty,
+            ),
+            None => 0,
+        };
+        let group = self.bindings.group().expect("uploaded above");
         {
             let bg = cam.background();
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -424,6 +496,7 @@ impl Renderer {
             },
             light_lists_rebuilt,
             lights_skipped,
+            objects_lit,
         };
         self.cached = Some(CachedPlan {
             world: world.id(),

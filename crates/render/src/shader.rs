@@ -29,10 +29,16 @@ pub const SOURCES: &[(&str, &str)] = &[
         include_str!("../../../shaders/shade_gouraud.wgsl"),
     ),
     ("shade_phong.wgsl", include_str!("../../../shaders/shade_phong.wgsl")),
+    ("light_cache.wgsl", include_str!("../../../shaders/light_cache.wgsl")),
 ];
 
 /// The entry shaders (those that are not includes).
-pub const ENTRY_SHADERS: [&str; 3] = ["shade_flat.wgsl", "shade_gouraud.wgsl", "shade_phong.wgsl"];
+pub const ENTRY_SHADERS: [&str; 4] = [
+    "shade_flat.wgsl",
+    "shade_gouraud.wgsl",
+    "shade_phong.wgsl",
+    "light_cache.wgsl",
+];
 
 /// The first `count` registered reflection models, in id order.
 fn models(count: usize) -> impl Iterator<Item = &'static dyn ReflectionModel> {

@@ -1,0 +1,447 @@
+//! Cached lighting: what the vertex-lit modes light — every vertex of a Gouraud object, every triangle of a flat
+//! one — is lit by a compute pass (`shaders/light_cache.wgsl`) into a buffer kept from frame to frame, and lit
+//! again only for the objects whose record changed (model-view, material), or for all of them when a light, the
+//! global ambient or the viewer changed or the plan was rebuilt. The draws then read their colours from it: a
+//! static frame does no lighting at all, whatever the number of lights, and flat shading lights each triangle once.
+//!
+//! Each entry is `shade_sides`'s result packed as four `u32`s of 16-bit unsigned normalised pairs (colour RGBA,
+//! secondary RGB): 16 bytes per vertex or triangle, twice that for a two-sided material. The colours are clamped to
+//! [0, 1] before they are packed and are kept to 1/65535 (1/257 of 1/255); the f16 packing functions would need a
+//! shader capability some devices lack. Objects are cached in plan order while the cache fits
+//! the device's largest storage binding and [`LIGHT_CACHE_BUDGET`]; the others, Phong objects, meshes split into
+//! chunks, and every object on a device without compute shaders are lit in their draws as before.
+
+use bevy_ecs::world::World;
+use glint_scene::{Material, ShadingMode};
+
+use crate::RenderError;
+use crate::draw_plan::DrawPlan;
+use crate::gpu_buffers::GrowBuffer;
+use crate::mesh_store::MeshStore;
+
+/// The most bytes the lighting cache takes (it may take less: the device's largest storage binding).
+pub const LIGHT_CACHE_BUDGET: u64 = 256 << 20;
+
+/// Bytes of one cache entry.
+const ENTRY_BYTES: u64 = 16;
+
+/// Invocations per workgroup in `light_cache.wgsl`.
+const WORKGROUP: u32 = 64;
+
+/// Where an object's entries are: `[first entry, back side offset or 0, cached 1/0, 0]` (WGSL `Object.cache`).
+pub type CacheSlot = [u32; 4];
+
+/// What invalidates every entry besides the lights: the global ambient and the viewer.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameLighting {
+    /// The global ambient term (bits of the f32 record).
+    pub global_ambient: [u32; 4],
+    /// The viewer at infinity.
+    pub viewer_infinite: u32,
+}
+
+/// The compute side: pipelines and the layouts of their groups 0 and 3.
+struct ComputeParts {
+    /// Group 0 of the cache pass: the frame's buffers without the cache.
+    frame_layout: wgpu::BindGroupLayout,
+    /// Group 3: the cache (read-write), the dirty list and the job uniform (dynamic offset).
+    cache_layout: wgpu::BindGroupLayout,
+    vertices: wgpu::ComputePipeline,
+    triangles: wgpu::ComputePipeline,
+}
+
+/// The lighting cache and what it was laid out for.
+pub struct LightCache {
+    compute: Option<ComputeParts>,
+    cache: wgpu::Buffer,
+    dirty: GrowBuffer,
+    jobs: GrowBuffer,
+    /// Group 3, remade when one of its buffers is.
+    group: Option<wgpu::BindGroup>,
+    /// Moves whenever `cache` is replaced (the render group's binding 4 must follow).
+    generation: u64,
+    /// Per record slot.
+    slots: Vec<CacheSlot>,
+    /// Two-sided when laid out, per record slot.
+    two_sided: Vec<bool>,
+    lighting: Option<FrameLighting>,
+    job_stride: u64,
+}
+
+/// One dispatch of the cache pass.
+struct Job {
+    flat: bool,
+    mesh: glint_scene::MeshHandle,
+    first: u32,
+    count: u32,
+    entries: u32,
+}
+
+fn layout_entry(binding: u32, ty: wgpu::BindingType) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty,
+        count: None,
+    }
+}
+
+fn storage(read_only: bool) -> wgpu::BindingType {
+    wgpu::BindingType::Buffer {
+        ty: wgpu::BufferBindingType::Storage { read_only },
+        has_dynamic_offset: false,
+        min_binding_size: None,
+    }
+}
+
+impl LightCache {
+    /// The cache for `device` (no cache pass where the adapter lacks compute shaders). `mesh_layout` is the
+    /// pipelines' group 1.
+    pub fn new(
+        device: &wgpu::Device,
+        adapter: &wgpu::Adapter,
+        mesh_layout: &wgpu::BindGroupLayout,
+        models_count: usize,
+    ) -> Result<Self, RenderError> {
+        let compute = adapter
+            .get_downlevel_capabilities()
+            .flags
+            .contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
+            .then(|| Self::compute_parts(device, mesh_layout, models_count))
+            .transpose()?;
+        let job_stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
+        Ok(Self {
+            compute,
+            cache: Self::allocate(device, 256),
+            dirty: GrowBuffer::new(device, "glint light cache dirty list", wgpu::BufferUsages::STORAGE),
+            jobs: GrowBuffer::new(device, "glint light cache jobs", wgpu::BufferUsages::UNIFORM),
+            group: None,
+            generation: 0,
+            slots: Vec::new(),
+            two_sided: Vec::new(),
+            lighting: None,
+            job_stride,
+        })
+    }
+
+    fn compute_parts(
+        device: &wgpu::Device,
+        mesh_layout: &wgpu::BindGroupLayout,
+        models_count: usize,
+    ) -> Result<ComputeParts, RenderError> {
+        let uniform = wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        };
+        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("glint light cache frame"),
+            entries: &[
+                layout_entry(0, uniform),
+                layout_entry(1, storage(true)),
+                layout_entry(2, storage(true)),
+                layout_entry(3, storage(true)),
+            ],
+        });
+        let cache_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("glint light cache"),
+            entries: &[
+                layout_entry(0, storage(false)),
+                layout_entry(1, storage(true)),
+                layout_entry(
+                    2,
+                    wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: true,
+                        min_binding_size: wgpu::BufferSize::new(16),
+                    },
+                ),
+            ],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("glint light cache"),
+            bind_group_layouts: &[Some(&frame_layout), Some(mesh_layout), None, Some(&cache_layout)],
+            immediate_size: 0,
+        });
+        let text = crate::shader::compose_with_models("light_cache.wgsl", models_count)?;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("light_cache.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(text.into()),
+        });
+        let pipeline = |entry: &str| {
+            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(entry),
+                layout: Some(&layout),
+                module: &module,
+                entry_point: Some(entry),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        };
+        let (vertices, triangles) = (pipeline("cache_vertices"), pipeline("cache_triangles"));
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Shader {
+                name: "light_cache.wgsl".into(),
+                reason: e.to_string(),
+            });
+        }
+        Ok(ComputeParts {
+            frame_layout,
+            cache_layout,
+            vertices,
+            triangles,
+        })
+    }
+
+    fn allocate(device: &wgpu::Device, size: u64) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("glint light cache"),
+            size,
+            usage: wgpu::BufferUsages::STORAGE,
+            mapped_at_creation: false,
+        })
+    }
+
+    /// Recompiles the cache pass with `models_count` reflection models (after a model was registered).
+    pub fn include_models(
+        &mut self,
+        device: &wgpu::Device,
+        mesh_layout: &wgpu::BindGroupLayout,
+        models_count: usize,
+    ) -> Result<(), RenderError> {
+        if self.compute.is_some() {
+            self.compute = Some(Self::compute_parts(device, mesh_layout, models_count)?);
+            self.group = None;
+            self.lighting = None; // relight everything with the new shader
+        }
+        Ok(())
+    }
+
+    /// The cache buffer (the render pipelines' group 0, binding 4) and its generation.
+    pub fn buffer(&self) -> (&wgpu::Buffer, u64) {
+        (&self.cache, self.generation)
+    }
+
+    /// The layout of the cache pass's group 0, where the device has the pass.
+    pub fn frame_layout(&self) -> Option<&wgpu::BindGroupLayout> {
+        self.compute.as_ref().map(|c| &c.frame_layout)
+    }
+
+    /// Bytes on the GPU.
+    pub fn bytes(&self) -> u64 {
+        self.cache.size() + self.dirty.buffer().size() + self.jobs.buffer().size()
+    }
+
+    /// Lays the plan's objects out in the cache where `relayout` (a new plan) or a changed object's sidedness
+    /// changed, and returns the record slots to light again this frame: every cached one after a relayout or a
+    /// change of `lighting` (or when `lights_changed`), else the cached ones among `changed`. Writes each record's
+    /// [`CacheSlot`] into `plan.objects` for every slot when it returns `relaid = true`, else for `changed`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        world: &World,
+        plan: &mut DrawPlan,
+        meshes: &MeshStore,
+        changed: Option<&[u32]>,
+        lights_changed: bool,
+        lighting: FrameLighting,
+    ) -> Prepared {
+        let records = plan.objects.len();
+        let Some(_) = &self.compute else {
+            return Prepared::default();
+        };
+        let two_sided = |slot: usize| {
+            world
+                .get::<Material>(plan.sources[slot].0)
+                .is_some_and(Material::two_sided)
+        };
+        let sides_changed = changed.is_some_and(|c| {
+            c.iter()
+                .any(|&s| self.two_sided.get(s as usize) != Some(&two_sided(s as usize)))
+        });
+        let relayout = changed.is_none() || sides_changed || self.slots.len() != records;
+        if relayout {
+            self.lay_out(device, world, plan, meshes);
+        }
+        let everything = relayout || lights_changed || self.lighting != Some(lighting);
+        self.lighting = Some(lighting);
+        let dirty: Vec<u32> = if everything {
+            (0..records as u32)
+                .filter(|&s| self.slots[s as usize][2] != 0)
+                .collect()
+        } else {
+            changed
+                .unwrap_or_default()
+                .iter()
+                .copied()
+                .filter(|&s| self.slots[s as usize][2] != 0)
+                .collect()
+        };
+        let patch: Vec<u32> = if relayout {
+            (0..records as u32).collect()
+        } else {
+            changed.unwrap_or_default().to_vec()
+        };
+        for s in patch {
+            plan.objects[s as usize].cache = self.slots[s as usize];
+        }
+        Prepared {
+            dirty,
+            relaid: relayout,
+        }
+    }
+
+    fn lay_out(&mut self, device: &wgpu::Device, world: &World, plan: &DrawPlan, meshes: &MeshStore) {
+        let limit = device.limits().max_storage_buffer_binding_size.min(LIGHT_CACHE_BUDGET) / ENTRY_BYTES;
+        let mut next: u64 = 0;
+        self.slots.clear();
+        self.two_sided.clear();
+        for &(entity, mesh) in &plan.sources {
+            let material = world.get::<Material>(entity);
+            let two_sided = material.is_some_and(Material::two_sided);
+            self.two_sided.push(two_sided);
+            let mode = world.get::<ShadingMode>(entity).copied();
+            let entries = match (mode, meshes.get(mesh)) {
+                (Some(ShadingMode::Gouraud), Some(m)) if m.chunks.len() == 1 => m.counts.0,
+                (Some(ShadingMode::Flat), Some(m)) if m.chunks.len() == 1 => m.counts.1,
+                _ => 0,
+            };
+            let sides = if two_sided { 2 } else { 1 };
+            let needed = u64::from(entries) * sides;
+            if entries == 0 || next + needed > limit {
+                self.slots.push([0; 4]);
+                continue;
+            }
+            self.slots
+                .push([next as u32, if two_sided { entries } else { 0 }, 1, 0]);
+            next += needed;
+        }
+        let bytes = (next * ENTRY_BYTES).max(256).next_power_of_two();
+        if bytes > self.cache.size() || bytes * 4 <= self.cache.size() {
+            self.cache = Self::allocate(device, bytes);
+            self.generation += 1;
+            self.group = None;
+        }
+    }
+
+    /// Records the cache pass for `dirty` (from [`Self::prepare`]) into `encoder`: one dispatch per run of dirty
+    /// objects drawing the same mesh in the same mode. `frame_group` is group 0 made with
+    /// [`Self::frame_layout`]. Returns how many objects it lights.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        frame_group: &wgpu::BindGroup,
+        plan: &DrawPlan,
+        meshes: &MeshStore,
+        dirty: &[u32],
+    ) -> usize {
+        let Some(compute) = &self.compute else { return 0 };
+        if dirty.is_empty() {
+            return 0;
+        }
+        // Runs of consecutive dirty slots in one draw (draws hold consecutive slots of one mesh and mode; a
+        // translucent object has two draws of one slot, and is lit once).
+        let mut is_dirty = vec![false; plan.objects.len()];
+        for &s in dirty {
+            is_dirty[s as usize] = true;
+        }
+        let mut order: Vec<u32> = Vec::with_capacity(dirty.len());
+        let mut jobs: Vec<Job> = Vec::new();
+        let max_count = device.limits().max_compute_workgroups_per_dimension;
+        for draw in &plan.draws {
+            let flat = match draw.key.mode {
+                ShadingMode::Flat => true,
+                ShadingMode::Gouraud => false,
+                ShadingMode::Phong => continue,
+            };
+            let Some(mesh) = meshes.get(draw.mesh) else { continue };
+            let entries = if flat { mesh.counts.1 } else { mesh.counts.0 };
+            for slot in draw.first..draw.first + draw.count {
+                if !std::mem::take(&mut is_dirty[slot as usize]) {
+                    continue;
+                }
+                match jobs.last_mut() {
+                    Some(job)
+                        if job.mesh == draw.mesh
+                            && job.flat == flat
+                            && job.first + job.count == order.len() as u32
+                            && job.count < max_count =>
+                    {
+                        job.count += 1
+                    }
+                    _ => jobs.push(Job {
+                        flat,
+                        mesh: draw.mesh,
+                        first: order.len() as u32,
+                        count: 1,
+                        entries,
+                    }),
+                }
+                order.push(slot);
+            }
+        }
+        let mut job_bytes = vec![0u8; jobs.len() * self.job_stride as usize];
+        for (k, job) in jobs.iter().enumerate() {
+            let at = k * self.job_stride as usize;
+            job_bytes[at..at + 16].copy_from_slice(bytemuck::cast_slice(&[job.first, job.count, job.entries, 0]));
+        }
+        let grown =
+            self.dirty.write(device, queue, bytemuck::cast_slice(&order)) | self.jobs.write(device, queue, &job_bytes);
+        if grown || self.group.is_none() {
+            self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("glint light cache"),
+                layout: &compute.cache_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: self.cache.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: self.dirty.buffer().as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                            buffer: self.jobs.buffer(),
+                            offset: 0,
+                            size: wgpu::BufferSize::new(16),
+                        }),
+                    },
+                ],
+            }));
+        }
+        let group = self.group.as_ref().expect("made above");
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("glint light cache"),
+            timestamp_writes: None,
+        });
+        pass.set_bind_group(0, frame_group, &[]);
+        for (k, job) in jobs.iter().enumerate() {
+            let Some(mesh) = meshes.get(job.mesh) else { continue };
+            pass.set_pipeline(if job.flat {
+                &compute.triangles
+            } else {
+                &compute.vertices
+            });
+            pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);
+            pass.set_bind_group(3, group, &[(k as u64 * self.job_stride) as u32]);
+            pass.dispatch_workgroups(job.entries.div_ceil(WORKGROUP), job.count, 1);
+        }
+        order.len()
+    }
+}
+
+/// What [`LightCache::prepare`] decided.
+#[derive(Debug, Default)]
+pub struct Prepared {
+    /// Record slots to light again this frame.
+    pub dirty: Vec<u32>,
+    /// The objects were laid out anew: every record's cache slot changed.
+    pub relaid: bool,
+}

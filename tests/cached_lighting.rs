@@ -1,0 +1,162 @@
+//! Cached lighting (`glint_render::light_cache`): Gouraud vertices and flat triangles are lit by a compute pass and
+//! kept between frames. The picture matches the f64 reference in every frame, on each backend; a static frame
+//! lights nothing; moving one object lights that one again; a light, the global ambient or the viewer lights every
+//! cached object again; Phong objects are never cached (counts from `FrameStats::objects_lit`).
+
+mod common;
+
+use glam::{DVec3, DVec4};
+use glint::prelude::*;
+use glint::scene::mesh::primitives;
+use glint_reference::{Mask, compare};
+
+struct Scene {
+    app: App,
+    camera: Entity,
+    objects: Vec<Entity>,
+    light: Entity,
+}
+
+/// Two Gouraud spheres (one two-sided and open to show its inside), two flat tori and a Phong cube, under a point
+/// light and a directional one, 8 lights in all.
+fn scene() -> Scene {
+    let mut app = headless_app();
+    let camera = Camera::perspective(0.7, 0.5, 40.0, 384, 192).unwrap();
+    let pose = Transform::looking_at(DVec3::new(0.0, 1.5, 9.0), DVec3::ZERO, DVec3::Y).unwrap();
+    let camera = app.world_mut().spawn((camera, pose)).id();
+    let material = |model| {
+        Material::new(
+            DVec4::splat(0.15),
+            DVec4::new(0.7, 0.45, 0.3, 1.0),
+            DVec4::splat(0.8),
+            30.0,
+            model,
+        )
+        .unwrap()
+    };
+    let two_sided = material(SpecularModel::Phong).with_faces(false, true);
+    let specs = [
+        (
+            primitives::uv_sphere(20, 10).unwrap(),
+            -3.0,
+            material(SpecularModel::Phong),
+            ShadingMode::Gouraud,
+        ),
+        (
+            primitives::plane(1.6, 4).unwrap(),
+            -1.5,
+            two_sided,
+            ShadingMode::Gouraud,
+        ),
+        (
+            primitives::torus(0.6, 0.25, 20, 10).unwrap(),
+            0.0,
+            material(SpecularModel::BlinnPhong),
+            ShadingMode::Flat,
+        ),
+        (
+            primitives::torus(0.6, 0.25, 20, 10).unwrap(),
+            1.5,
+            two_sided,
+            ShadingMode::Flat,
+        ),
+        (
+            primitives::cube(),
+            3.0,
+            material(SpecularModel::Phong),
+            ShadingMode::Phong,
+        ),
+    ];
+    let objects = specs
+        .into_iter()
+        .map(|(mesh, x, m, mode)| {
+            let at = Transform::from_xyz(x, 0.0, 0.0)
+                .with_rotation(glam::DQuat::from_rotation_x(0.9))
+                .with_scale(DVec3::splat(0.7));
+            spawn_drawable(app.world_mut(), mesh, at, m, mode)
+        })
+        .collect();
+    let light = app
+        .world_mut()
+        .spawn((
+            Light::point().with_attenuation(Attenuation::new(1.0, 0.05, 0.01).unwrap()),
+            Transform::from_xyz(2.0, 3.0, 4.0),
+        ))
+        .id();
+    for k in 0..7 {
+        let dim = DVec4::new(0.05, 0.05, 0.06, 1.0);
+        let direction = DVec3::new(k as f64 - 3.0, 1.0, 1.0);
+        app.world_mut().spawn((
+            Light::directional(direction)
+                .unwrap()
+                .with_colours(DVec4::ZERO, dim, dim)
+                .unwrap(),
+            Transform::IDENTITY,
+        ));
+    }
+    Scene {
+        app,
+        camera,
+        objects,
+        light,
+    }
+}
+
+/// Renders a frame and checks it against the reference; returns the objects the cache pass lit.
+fn frame(renderer: &mut Renderer, s: &mut Scene) -> (usize, image::RgbaImage) {
+    s.app.update();
+    let gpu = renderer.render(s.app.world(), s.camera).unwrap();
+    let lit = renderer.last_stats().objects_lit;
+    let reference = glint_reference::render(s.app.world(), s.camera).unwrap();
+    // Flat objects' triangle edges and every silhouette left out.
+    let mask = Mask::triangle_interiors(&reference, 1);
+    let diff = compare(&gpu, &reference.to_rgba8(), &mask).unwrap();
+    assert!(diff.pixels > 1000 && diff.max <= 1.0, "{diff}");
+    (lit, gpu)
+}
+
+fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
+    let mut renderer = common::gpu();
+    let mut s = scene();
+    let (lit, first) = frame(&mut renderer, &mut s);
+    assert_eq!(
+        lit, 4,
+        "the first frame lights the four vertex-lit objects, not the Phong cube"
+    );
+    let (lit, again) = frame(&mut renderer, &mut s);
+    assert_eq!(lit, 0, "a static frame lights nothing");
+    assert!(first == again, "and draws the same picture from the cache");
+
+    s.app.world_mut().get_mut::<Transform>(s.objects[2]).unwrap().rotation *= glam::DQuat::from_rotation_y(0.4);
+    assert_eq!(frame(&mut renderer, &mut s).0, 1, "one object turned");
+    s.app
+        .world_mut()
+        .get_mut::<Transform>(s.objects[4])
+        .unwrap()
+        .translation
+        .y += 0.2;
+    assert_eq!(
+        frame(&mut renderer, &mut s).0,
+        0,
+        "the Phong cube moved: nothing cached to light"
+    );
+    s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
+    assert_eq!(frame(&mut renderer, &mut s).0, 4, "the light moved");
+    s.app
+        .world_mut()
+        .insert_resource(GlobalAmbient(DVec4::new(0.3, 0.2, 0.1, 1.0)));
+    assert_eq!(frame(&mut renderer, &mut s).0, 4, "the global ambient changed");
+    let m = s.app.world().get::<Material>(s.objects[0]).copied().unwrap();
+    s.app
+        .world_mut()
+        .entity_mut(s.objects[0])
+        .insert(m.with_faces(true, true));
+    assert_eq!(
+        frame(&mut renderer, &mut s).0,
+        4,
+        "an object became two-sided: the cache is laid out again"
+    );
+    assert_eq!(frame(&mut renderer, &mut s).0, 0);
+}
+
+common::on_each_backend!(cached_lighting_matches_the_reference_and_lights_only_what_changed,);
