@@ -27,6 +27,9 @@ enum Command {
     /// speed_vs_error.md, .csv and .png; then what unused features cost and the precision far from the origin,
     /// into scene_costs_and_precision.md.
     Report(ReportArgs),
+    /// Open a scene file (.ron), a glTF model (.gltf/.glb) or the embedded default scene in the interactive
+    /// viewer: orbit, select, inspect and edit it live.
+    View(ViewArgs),
     /// List every GPU adapter (Vulkan and OpenGL) with its driver, the limits and features glint relies on, and
     /// which one `--backend auto` picks and why.
     Info,
@@ -40,6 +43,18 @@ struct ReportArgs {
     /// The folder to write the report into.
     #[arg(long, default_value = "report")]
     out: PathBuf,
+}
+
+#[derive(Debug, clap::Args)]
+struct ViewArgs {
+    /// A RON scene file, or a .gltf/.glb model (chosen by extension); the embedded default scene when absent.
+    scene: Option<PathBuf>,
+    /// The window's size as WIDTHxHEIGHT.
+    #[arg(long, value_parser = parse_size, default_value = "1280x720")]
+    size: ImageSize,
+    /// Which GPU backend draws: the best present (auto), Vulkan or OpenGL.
+    #[arg(long, value_enum, default_value_t = ViewBackend::Auto)]
+    backend: ViewBackend,
 }
 
 #[derive(Debug, clap::Args)]
@@ -85,6 +100,24 @@ struct RenderArgs {
     backend: Backend,
 }
 
+/// The viewer's backends: a window needs a GPU driver (no CPU fallback).
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum ViewBackend {
+    Auto,
+    Vulkan,
+    Gl,
+}
+
+impl From<ViewBackend> for glint_render::BackendChoice {
+    fn from(b: ViewBackend) -> Self {
+        match b {
+            ViewBackend::Auto => Self::Auto,
+            ViewBackend::Vulkan => Self::Vulkan,
+            ViewBackend::Gl => Self::Gl,
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, ValueEnum)]
 enum Shading {
     Flat,
@@ -126,6 +159,11 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Inspect(args)) => crate::gltf_commands::inspect(&args.model),
         Some(Command::Report(args)) => report(args),
         Some(Command::Info) => crate::info::run(),
+        Some(Command::View(args)) => glint::view::view_file(
+            args.scene.as_deref(),
+            (args.size.width, args.size.height),
+            args.backend.into(),
+        ),
         None => render(RenderArgs::default()),
     }
 }

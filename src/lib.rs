@@ -12,6 +12,7 @@ pub mod naive_f32;
 pub mod output;
 mod plugins;
 pub mod sequence;
+pub mod view;
 
 pub use animation_file::{AnimationFormat, AnimationWriter};
 pub use backend::{Backend, FrameRenderer};
@@ -20,6 +21,7 @@ pub use glint_motion as motion;
 pub use glint_reference as reference;
 pub use glint_render as render;
 pub use glint_scene as scene;
+pub use glint_viewer as viewer;
 pub use gltf_view::{GltfView, GltfViewOptions, gltf_app};
 pub use output::write_png;
 pub use plugins::{DefaultPlugins, headless_app, scene_app, spawn_drawable};

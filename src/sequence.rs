@@ -83,10 +83,15 @@ pub fn spawn_example_camera(app: &mut App, eye: glam::DVec3) -> anyhow::Result<E
 /// Renders `frames` frames at `fps` on the GPU if there is one (the CPU reference renderer otherwise) and prints
 /// where they went: the end of every example program. They go into `out/<name>/` as numbered PNGs, or, when the
 /// program was run with `--out FILE.png` or `--out FILE.gif`, into that one animated file; `--frames N` renders the
-/// first N frames only.
+/// first N frames only; `--window` opens the scene in the interactive viewer instead (writing nothing).
 pub fn record_example(app: &mut App, camera: Entity, name: &str, frames: u32, fps: f64) -> anyhow::Result<()> {
-    let mut renderer = FrameRenderer::open(crate::Backend::Auto)?;
     let args: Vec<String> = std::env::args().collect();
+    if args.iter().any(|a| a == "--window") {
+        let app = std::mem::take(app);
+        let title = format!("glint — {name}");
+        return crate::view::run_in_viewer(app, title, (1280, 720), glint_render::BackendChoice::Auto);
+    }
+    let mut renderer = FrameRenderer::open(crate::Backend::Auto)?;
     let value = |flag: &str| args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1));
     let frames = match value("--frames") {
         Some(n) => n

@@ -44,7 +44,7 @@ pub struct ObjectView {
 pub struct ModelViews {
     views: Vec<ObjectView>,
     slots: HashMap<Entity, usize>,
-    /// Indices into `views` written by the last update (all of them after a rebuild).
+    /// Indices into `views` written by the last update that wrote any (all of them after a rebuild).
     changed: Vec<usize>,
     generation: u64,
     layout_generation: u64,
@@ -62,7 +62,8 @@ impl ModelViews {
         self.slots.get(&entity).map(|&i| &self.views[i])
     }
 
-    /// Indices into [`Self::views`] written by the last update, for renderers that upload only what changed.
+    /// Indices into [`Self::views`] written by the last update that changed anything — the step to
+    /// [`Self::generation`] from the one before — for renderers that upload only what changed.
     pub fn changed(&self) -> &[usize] {
         &self.changed
     }
@@ -236,7 +237,9 @@ pub fn compute_model_views(
     let untextured: Vec<Entity> = untextured.read().collect();
     for (matrices, mut views) in &mut cameras {
         let views = views.as_mut();
-        views.changed.clear();
+        // An update that changes nothing keeps the last changes (and the generation): a renderer that skipped
+        // that update still finds, one generation on, the entries that moved since it last drew.
+        let previous = std::mem::take(&mut views.changed);
         views.layout_changed = false;
         let planes = frustum_planes(&matrices.projection);
         // In view, or not to be judged here (a mesh missing from the store is the renderers' error to report).
@@ -274,6 +277,8 @@ pub fn compute_model_views(
         }
         if views.layout_changed || !views.changed.is_empty() {
             views.generation += 1;
+        } else {
+            views.changed = previous;
         }
     }
 }

@@ -221,12 +221,13 @@ fn model_views_update_for_moved_added_and_removed_drawables_only() {
     app.update();
     let views = app.world().get::<ModelViews>(cam).unwrap();
     assert_eq!((views.views().len(), views.changed().len()), (5, 5));
+    let generation = views.generation();
     app.update();
-    assert_eq!(
-        app.world().get::<ModelViews>(cam).unwrap().changed().len(),
-        0,
-        "static frame"
-    );
+    // A static frame moves nothing: the generation stays, and the changes that led to it are kept for a renderer
+    // that skipped the update before.
+    let views = app.world().get::<ModelViews>(cam).unwrap();
+    assert_eq!(views.generation(), generation, "static frame");
+    assert_eq!(views.changed().len(), 5, "the last changes are kept");
     app.world_mut().get_mut::<Transform>(objects[2]).unwrap().translation.y = 1.0;
     app.world_mut().despawn(objects[4]);
     app.update();
@@ -255,4 +256,37 @@ fn switched_off_lights_are_left_out_of_eye_space() {
         2,
         "switched back on"
     );
+}
+
+#[test]
+fn model_views_keep_the_last_changes_through_static_frames() {
+    let mut app = app();
+    let camera = Camera::perspective(1.0, 0.1, 100.0, 64, 64).unwrap();
+    let cam = app
+        .world_mut()
+        .spawn((camera, Transform::from_xyz(0.0, 0.0, 10.0)))
+        .id();
+    let mesh = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(glint_scene::mesh::primitives::cube());
+    let objects: Vec<Entity> = (0..3)
+        .map(|i| {
+            app.world_mut()
+                .spawn((mesh, Transform::from_xyz(f64::from(i), 0.0, 0.0)))
+                .id()
+        })
+        .collect();
+    app.update();
+    let seen = app.world().get::<ModelViews>(cam).unwrap().generation();
+    // One object moves, then two static frames: a renderer that last drew generation `seen` finds the one step
+    // and the one changed entry.
+    app.world_mut().get_mut::<Transform>(objects[1]).unwrap().translation.y = 1.0;
+    app.update();
+    app.update();
+    app.update();
+    let views = app.world().get::<ModelViews>(cam).unwrap();
+    assert_eq!(views.generation(), seen + 1);
+    let changed: Vec<Entity> = views.changed().iter().map(|&i| views.views()[i].entity).collect();
+    assert_eq!(changed, vec![objects[1]]);
 }

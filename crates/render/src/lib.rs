@@ -30,7 +30,7 @@ pub use plugin::{GpuFrame, GpuRenderer, RenderPlugin, RenderUnavailable, render_
 pub use renderer::Renderer;
 /// The wgpu version glint renders with: its types appear in [`GpuContext`] and [`ContextOptions`].
 pub use wgpu;
-pub use window_target::{Presented, WindowTarget, surface_format};
+pub use window_target::{Overlay, Presented, WindowTarget, surface_format};
 
 /// The types most programs need.
 pub mod prelude {

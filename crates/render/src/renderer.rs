@@ -348,6 +348,10 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
+            if let Some([x, y, w, h]) = into.viewport {
+                pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+                pass.set_scissor_rect(x, y, w, h);
+            }
             pass.set_bind_group(0, group, &[]);
             // Opaque draws come first in the plan, translucent shells after them, farthest first.
             debug_assert!(
@@ -425,4 +429,7 @@ pub(crate) struct FrameViews<'a> {
     pub format: wgpu::TextureFormat,
     /// Samples per pixel.
     pub samples: u32,
+    /// The rectangle drawn into (x, y, width, height in pixels; `None`: all of it). Outside it the pass only
+    /// clears.
+    pub viewport: Option<[u32; 4]>,
 }

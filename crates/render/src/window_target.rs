@@ -17,6 +17,22 @@ pub enum Presented {
     Skipped,
 }
 
+/// What an overlay draws with: the frame's encoder, after the scene's pass, and the surface image it went into.
+pub struct Overlay<'a> {
+    /// The renderer's device.
+    pub device: &'a wgpu::Device,
+    /// The renderer's queue.
+    pub queue: &'a wgpu::Queue,
+    /// The frame's encoder: passes recorded here run after the scene's and are submitted with it.
+    pub encoder: &'a mut wgpu::CommandEncoder,
+    /// The surface image (single-sampled, already holding the scene): load it, do not clear it.
+    pub view: &'a wgpu::TextureView,
+    /// The surface image's format.
+    pub format: wgpu::TextureFormat,
+    /// The surface image's size, pixels.
+    pub size: (u32, u32),
+}
+
 /// A window's surface, configured for one size and format, with its depth and MSAA attachments.
 pub struct WindowTarget {
     surface: wgpu::Surface<'static>,
@@ -25,6 +41,8 @@ pub struct WindowTarget {
     attachments: Option<Attachments>,
     /// The renderer's device-loss count the surface was configured under: a new device needs a new configuration.
     device_losses: u32,
+    /// Where in the surface the scene is drawn (x, y, width, height in pixels; `None`: all of it).
+    viewport: Option<[u32; 4]>,
 }
 
 impl std::fmt::Debug for WindowTarget {
@@ -67,6 +85,7 @@ impl WindowTarget {
             config,
             attachments: None,
             device_losses: 0,
+            viewport: None,
         };
         target.surface.configure(&context.device, &target.config);
         Ok(target)
@@ -77,6 +96,13 @@ impl WindowTarget {
         self.config.width = width.max(1);
         self.config.height = height.max(1);
         self.surface.configure(&context.device, &self.config);
+    }
+
+    /// Draws the scene into the rectangle `viewport` (x, y, width, height in pixels, clipped to the surface) from
+    /// now on, or into all of the surface for `None`; the rest is cleared to the camera's background. The camera's
+    /// image size should follow the rectangle's (for the aspect ratio).
+    pub fn set_viewport(&mut self, viewport: Option<[u32; 4]>) {
+        self.viewport = viewport;
     }
 
     /// The configured size, pixels.
@@ -93,6 +119,18 @@ impl WindowTarget {
         renderer: &mut Renderer,
         world: &World,
         camera: Entity,
+    ) -> Result<Presented, RenderError> {
+        self.present_with(renderer, world, camera, |_| {})
+    }
+
+    /// Like [`present`](Self::present), with `overlay` recording more passes (a user interface) on the frame's
+    /// encoder after the scene's pass, into the surface image, before the one submission.
+    pub fn present_with(
+        &mut self,
+        renderer: &mut Renderer,
+        world: &World,
+        camera: Entity,
+        overlay: impl FnOnce(Overlay<'_>),
     ) -> Result<Presented, RenderError> {
         renderer.recover_lost_device()?;
         if self.device_losses != renderer.device_losses() {
@@ -146,8 +184,24 @@ impl WindowTarget {
             _ => Attachments::new(&renderer.context().device, width, height, format, samples),
         };
         let view = frame.texture.create_view(&Default::default());
-        let views = attachments.views(&view);
-        let drawn = renderer.draw(world, camera, &views, |_| {});
+        let mut views = attachments.views(&view);
+        views.viewport = self.viewport.and_then(|[x, y, w, h]| {
+            let (x, y) = (x.min(width), y.min(height));
+            let (w, h) = (w.min(width - x), h.min(height - y));
+            (w > 0 && h > 0).then_some([x, y, w, h])
+        });
+        let (device, queue) = (renderer.context().device.clone(), renderer.context().queue.clone());
+        let size = (width, height);
+        let drawn = renderer.draw(world, camera, &views, |encoder| {
+            overlay(Overlay {
+                device: &device,
+                queue: &queue,
+                encoder,
+                view: &view,
+                format,
+                size,
+            })
+        });
         self.attachments = Some(attachments);
         let (_, submitted) = drawn?;
         renderer.context().queue.present(frame);
