@@ -286,10 +286,13 @@ fn a_pose_that_did_not_change_draws_no_new_mesh() {
     let views = cameras.single(app.world()).unwrap();
     let changed: Vec<Entity> = views.changed().iter().map(|&i| views.views()[i].entity).collect();
     assert_eq!(changed, [drawn], "only the re-deformed drawable changed this frame");
+    let generation = views.generation();
     app.update();
     let mut cameras = app.world_mut().query::<&glint_motion::ModelViews>();
     let views = cameras.single(app.world()).unwrap();
-    assert!(views.changed().is_empty(), "the pose held: nothing to re-upload");
+    // An update that changes nothing keeps the generation (and the last change list, for a renderer that skipped
+    // an update): a renderer that drew the last generation uploads nothing.
+    assert_eq!(views.generation(), generation, "the pose held: nothing to re-upload");
     app.update();
     app.update();
     let meshes = app.world().resource::<Meshes>();

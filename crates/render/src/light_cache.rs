@@ -3,6 +3,10 @@
 //! again only for the objects whose record changed (model-view, material), or for all of them when a light, the
 //! global ambient or the viewer changed or the plan was rebuilt. The draws then read their colours from it: a
 //! static frame does no lighting at all, whatever the number of lights, and flat shading lights each triangle once.
+//! A flat object whose inputs changed is lit in its draw that frame (per fragment, as before) and cached the first
+//! frame they hold still: a small object has fewer fragments than triangles, so lighting its triangles every frame
+//! while it moves would cost more (measured: 10,000 spinning spheres under 64 lights, 2.0 s a frame lit per
+//! fragment against 6.2 s lit per triangle).
 //!
 //! Each entry is `shade_sides`'s result packed as four `u32`s of 16-bit unsigned normalised pairs (colour RGBA,
 //! secondary RGB): 16 bytes per vertex or triangle, twice that for a two-sided material. The colours are clamped to
@@ -64,6 +68,12 @@ pub struct LightCache {
     slots: Vec<CacheSlot>,
     /// Two-sided when laid out, per record slot.
     two_sided: Vec<bool>,
+    /// Flat (entries per triangle), per record slot.
+    flat: Vec<bool>,
+    /// Whether the record's entries hold its lighting (what its `cache[2]` on the GPU says), per record slot.
+    valid: Vec<bool>,
+    /// Flat objects drawn uncached last frame because their inputs changed: cached this frame if they hold still.
+    settling: Vec<u32>,
     lighting: Option<FrameLighting>,
     job_stride: u64,
 }
@@ -119,6 +129,9 @@ impl LightCache {
             generation: 0,
             slots: Vec::new(),
             two_sided: Vec::new(),
+            flat: Vec::new(),
+            valid: Vec::new(),
+            settling: Vec::new(),
             lighting: None,
             job_stride,
         })
@@ -233,10 +246,12 @@ impl LightCache {
         self.cache.size() + self.dirty.buffer().size() + self.jobs.buffer().size()
     }
 
-    /// Lays the plan's objects out in the cache where `relayout` (a new plan) or a changed object's sidedness
-    /// changed, and returns the record slots to light again this frame: every cached one after a relayout or a
-    /// change of `lighting` (or when `lights_changed`), else the cached ones among `changed`. Writes each record's
-    /// [`CacheSlot`] into `plan.objects` for every slot when it returns `relaid = true`, else for `changed`.
+    /// Lays the plan's objects out in the cache on a new plan (`changed` is `None`) or where a changed object's
+    /// sidedness changed, and decides what to light this frame. An object's inputs are stale when its record
+    /// changed (`changed`), or for every object after a relayout, a change of `lighting` or `lights_changed`.
+    /// A stale Gouraud object is lit again now. A stale flat object is drawn uncached (lit in its draw) this
+    /// frame and lit into the cache the first frame its inputs hold still. Writes the [`CacheSlot`] of the
+    /// records in [`Prepared::write`] into `plan.objects`.
     #[allow(clippy::too_many_arguments)]
     pub fn prepare(
         &mut self,
@@ -267,29 +282,65 @@ impl LightCache {
         }
         let everything = relayout || lights_changed || self.lighting != Some(lighting);
         self.lighting = Some(lighting);
-        let dirty: Vec<u32> = if everything {
-            (0..records as u32)
-                .filter(|&s| self.slots[s as usize][2] != 0)
-                .collect()
+        let allocated = |slots: &[CacheSlot], s: u32| slots[s as usize][2] != 0;
+        let stale: Vec<u32> = if everything {
+            (0..records as u32).filter(|&s| allocated(&self.slots, s)).collect()
         } else {
             changed
                 .unwrap_or_default()
                 .iter()
                 .copied()
-                .filter(|&s| self.slots[s as usize][2] != 0)
+                .filter(|&s| allocated(&self.slots, s))
                 .collect()
         };
-        let patch: Vec<u32> = if relayout {
+        // Which records the frame must write: those the plan rewrote (their cache slot was reset), and those whose
+        // validity flips below.
+        let mut write: Vec<u32> = if relayout {
             (0..records as u32).collect()
         } else {
             changed.unwrap_or_default().to_vec()
         };
-        for s in patch {
-            plan.objects[s as usize].cache = self.slots[s as usize];
+        let mut dirty = Vec::new();
+        let mut settling = Vec::new();
+        let mut is_stale = vec![false; records];
+        for &slot in &stale {
+            is_stale[slot as usize] = true;
+            if self.flat[slot as usize] {
+                // A flat object whose inputs changed is lit in its draw this frame and cached once they hold still
+                // for a frame: lighting its triangles every frame would cost more than its fragments.
+                self.set_valid(slot, false, &mut write);
+                settling.push(slot);
+            } else {
+                self.set_valid(slot, true, &mut write);
+                dirty.push(slot);
+            }
+        }
+        for slot in std::mem::take(&mut self.settling) {
+            if (slot as usize) < records && !is_stale[slot as usize] && allocated(&self.slots, slot) {
+                self.set_valid(slot, true, &mut write);
+                dirty.push(slot);
+            }
+        }
+        self.settling = settling;
+        write.sort_unstable();
+        write.dedup();
+        for &slot in &write {
+            let mut cache = self.slots[slot as usize];
+            cache[2] = u32::from(self.valid[slot as usize]);
+            plan.objects[slot as usize].cache = cache;
         }
         Prepared {
             dirty,
             relaid: relayout,
+            write,
+        }
+    }
+
+    /// Marks the cache entries of record `slot` valid or not, noting the record in `write` when that flips.
+    fn set_valid(&mut self, slot: u32, valid: bool, write: &mut Vec<u32>) {
+        if self.valid[slot as usize] != valid {
+            self.valid[slot as usize] = valid;
+            write.push(slot);
         }
     }
 
@@ -298,6 +349,9 @@ impl LightCache {
         let mut next: u64 = 0;
         self.slots.clear();
         self.two_sided.clear();
+        self.flat.clear();
+        self.valid.clear();
+        self.settling.clear();
         for &(entity, mesh) in &plan.sources {
             let material = world.get::<Material>(entity);
             let two_sided = material.is_some_and(Material::two_sided);
@@ -308,6 +362,8 @@ impl LightCache {
                 (Some(ShadingMode::Flat), Some(m)) if m.chunks.len() == 1 => m.counts.1,
                 _ => 0,
             };
+            self.flat.push(mode == Some(ShadingMode::Flat));
+            self.valid.push(false);
             let sides = if two_sided { 2 } else { 1 };
             let needed = u64::from(entries) * sides;
             if entries == 0 || next + needed > limit {
@@ -444,4 +500,6 @@ pub struct Prepared {
     pub dirty: Vec<u32>,
     /// The objects were laid out anew: every record's cache slot changed.
     pub relaid: bool,
+    /// Record slots whose cache field this frame rewrote (to upload, besides those the plan changed).
+    pub write: Vec<u32>,
 }

@@ -359,9 +359,18 @@ impl Renderer {
             lights_changed,
             lighting,
         );
-        if prepared.relaid {
-            upload = Upload::All;
-        }
+        upload = match upload {
+            _ if prepared.relaid => Upload::All,
+            Upload::All => Upload::All,
+            Upload::Slots(mut slots) => {
+                slots.extend(&prepared.write);
+                slots.sort_unstable();
+                slots.dedup();
+                Upload::Slots(slots)
+            }
+            Upload::Nothing if prepared.write.is_empty() => Upload::Nothing,
+            Upload::Nothing => Upload::Slots(prepared.write.clone()),
+        };
         let (cache_buffer, cache_generation) = self.light_cache.buffer();
         self.bindings.upload(
             device,
