@@ -121,7 +121,11 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
     let mut lit = |s: &mut Scene| frame(&mut renderer, s).0;
     // Gouraud objects are lit into the cache the frame their inputs change; flat ones are lit in their draws that
     // frame and cached the first frame their inputs hold still.
-    assert_eq!(lit(&mut s), 2, "the first frame lights the two Gouraud objects (not the Phong cube)");
+    assert_eq!(
+        lit(&mut s),
+        2,
+        "the first frame lights the two Gouraud objects (not the Phong cube)"
+    );
     assert_eq!(lit(&mut s), 2, "the flat ones held still: now they are cached");
     assert_eq!(lit(&mut s), 0, "a static frame lights nothing");
 
@@ -130,15 +134,29 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
     assert_eq!(lit(&mut s), 1, "and cached once it held still");
     s.app.world_mut().get_mut::<Transform>(s.objects[0]).unwrap().rotation *= glam::DQuat::from_rotation_y(0.4);
     assert_eq!(lit(&mut s), 1, "a Gouraud sphere turned");
-    s.app.world_mut().get_mut::<Transform>(s.objects[4]).unwrap().translation.y += 0.2;
+    s.app
+        .world_mut()
+        .get_mut::<Transform>(s.objects[4])
+        .unwrap()
+        .translation
+        .y += 0.2;
     assert_eq!(lit(&mut s), 0, "the Phong cube moved: nothing cached to light");
     s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
     assert_eq!((lit(&mut s), lit(&mut s)), (2, 2), "the light moved");
-    s.app.world_mut().insert_resource(GlobalAmbient(DVec4::new(0.3, 0.2, 0.1, 1.0)));
+    s.app
+        .world_mut()
+        .insert_resource(GlobalAmbient(DVec4::new(0.3, 0.2, 0.1, 1.0)));
     assert_eq!((lit(&mut s), lit(&mut s)), (2, 2), "the global ambient changed");
     let m = s.app.world().get::<Material>(s.objects[0]).copied().unwrap();
-    s.app.world_mut().entity_mut(s.objects[0]).insert(m.with_faces(true, true));
-    assert_eq!((lit(&mut s), lit(&mut s)), (2, 2), "an object became two-sided: the cache is laid out again");
+    s.app
+        .world_mut()
+        .entity_mut(s.objects[0])
+        .insert(m.with_faces(true, true));
+    assert_eq!(
+        (lit(&mut s), lit(&mut s)),
+        (2, 2),
+        "an object became two-sided: the cache is laid out again"
+    );
     let (lit_now, still) = frame(&mut renderer, &mut s);
     let (lit_again, again) = frame(&mut renderer, &mut s);
     assert_eq!((lit_now, lit_again), (0, 0));

@@ -37,6 +37,7 @@ struct Placement {
     texture: Option<BaseColourTexture>,
     mirrored: bool,
     mode: ShadingMode,
+    model: glint_scene::SpecularModel,
 }
 
 /// The object records and the draws of one frame.
@@ -64,6 +65,7 @@ fn placement(d: &Drawable, mirrored: bool, slot: u32) -> Placement {
         cull_back_faces: d.material.cull_back_faces(),
         pass: Pass::Opaque,
         samples: 1,
+        model: d.material.specular_model(),
     });
     Placement {
         slot,
@@ -72,6 +74,7 @@ fn placement(d: &Drawable, mirrored: bool, slot: u32) -> Placement {
         texture: d.texture,
         mirrored,
         mode: d.mode,
+        model: d.material.specular_model(),
     }
 }
 
@@ -195,6 +198,7 @@ impl DrawPlan {
                 cull_back_faces: true,
                 pass,
                 samples: 1,
+                model: p.model,
             };
             self.draws.push(Draw {
                 key,

@@ -15,8 +15,10 @@
 //! the device's largest storage binding and [`LIGHT_CACHE_BUDGET`]; the others, Phong objects, meshes split into
 //! chunks, and every object on a device without compute shaders are lit in their draws as before.
 
+use std::collections::HashMap;
+
 use bevy_ecs::world::World;
-use glint_scene::{Material, ShadingMode};
+use glint_scene::{Material, ShadingMode, SpecularModel};
 
 use crate::RenderError;
 use crate::draw_plan::DrawPlan;
@@ -44,14 +46,51 @@ pub struct FrameLighting {
     pub viewer_infinite: u32,
 }
 
-/// The compute side: pipelines and the layouts of their groups 0 and 3.
+/// The compute side: the layouts of the pass's groups 0 and 3, and its pipelines by (flat, reflection model),
+/// compiled on first use (each composed for one model, as the draws' are).
 struct ComputeParts {
     /// Group 0 of the cache pass: the frame's buffers without the cache.
     frame_layout: wgpu::BindGroupLayout,
     /// Group 3: the cache (read-write), the dirty list and the job uniform (dynamic offset).
     cache_layout: wgpu::BindGroupLayout,
-    vertices: wgpu::ComputePipeline,
-    triangles: wgpu::ComputePipeline,
+    layout: wgpu::PipelineLayout,
+    pipelines: HashMap<(bool, SpecularModel), wgpu::ComputePipeline>,
+}
+
+impl ComputeParts {
+    /// The pipeline lighting triangles (`flat`) or vertices for materials of `model`.
+    fn pipeline(
+        &mut self,
+        device: &wgpu::Device,
+        flat: bool,
+        model: SpecularModel,
+    ) -> Result<&wgpu::ComputePipeline, RenderError> {
+        if !self.pipelines.contains_key(&(flat, model)) {
+            let text = crate::shader::compose_for("light_cache.wgsl", model)?;
+            let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("light_cache.wgsl"),
+                source: wgpu::ShaderSource::Wgsl(text.into()),
+            });
+            let entry = if flat { "cache_triangles" } else { "cache_vertices" };
+            let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(entry),
+                layout: Some(&self.layout),
+                module: &module,
+                entry_point: Some(entry),
+                compilation_options: Default::default(),
+                cache: None,
+            });
+            if let Some(e) = pollster::block_on(scope.pop()) {
+                return Err(RenderError::Shader {
+                    name: format!("light_cache.wgsl for reflection model {model}"),
+                    reason: e.to_string(),
+                });
+            }
+            self.pipelines.insert((flat, model), pipeline);
+        }
+        Ok(&self.pipelines[&(flat, model)])
+    }
 }
 
 /// The lighting cache and what it was laid out for.
@@ -81,6 +120,7 @@ pub struct LightCache {
 /// One dispatch of the cache pass.
 struct Job {
     flat: bool,
+    model: SpecularModel,
     mesh: glint_scene::MeshHandle,
     first: u32,
     count: u32,
@@ -111,14 +151,18 @@ impl LightCache {
         device: &wgpu::Device,
         adapter: &wgpu::Adapter,
         mesh_layout: &wgpu::BindGroupLayout,
-        models_count: usize,
     ) -> Result<Self, RenderError> {
-        let compute = adapter
+        let mut compute = adapter
             .get_downlevel_capabilities()
             .flags
             .contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
-            .then(|| Self::compute_parts(device, mesh_layout, models_count))
-            .transpose()?;
+            .then(|| Self::compute_parts(device, mesh_layout));
+        if let Some(parts) = &mut compute {
+            // The built-in default's two pipelines now, so that a device that cannot compile them fails here.
+            for flat in [false, true] {
+                parts.pipeline(device, flat, SpecularModel::Phong)?;
+            }
+        }
         let job_stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
         Ok(Self {
             compute,
@@ -137,11 +181,7 @@ impl LightCache {
         })
     }
 
-    fn compute_parts(
-        device: &wgpu::Device,
-        mesh_layout: &wgpu::BindGroupLayout,
-        models_count: usize,
-    ) -> Result<ComputeParts, RenderError> {
+    fn compute_parts(device: &wgpu::Device, mesh_layout: &wgpu::BindGroupLayout) -> ComputeParts {
         let uniform = wgpu::BindingType::Buffer {
             ty: wgpu::BufferBindingType::Uniform,
             has_dynamic_offset: false,
@@ -176,35 +216,12 @@ impl LightCache {
             bind_group_layouts: &[Some(&frame_layout), Some(mesh_layout), None, Some(&cache_layout)],
             immediate_size: 0,
         });
-        let text = crate::shader::compose_with_models("light_cache.wgsl", models_count)?;
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("light_cache.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(text.into()),
-        });
-        let pipeline = |entry: &str| {
-            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(entry),
-                layout: Some(&layout),
-                module: &module,
-                entry_point: Some(entry),
-                compilation_options: Default::default(),
-                cache: None,
-            })
-        };
-        let (vertices, triangles) = (pipeline("cache_vertices"), pipeline("cache_triangles"));
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Shader {
-                name: "light_cache.wgsl".into(),
-                reason: e.to_string(),
-            });
-        }
-        Ok(ComputeParts {
+        ComputeParts {
             frame_layout,
             cache_layout,
-            vertices,
-            triangles,
-        })
+            layout,
+            pipelines: HashMap::new(),
+        }
     }
 
     fn allocate(device: &wgpu::Device, size: u64) -> wgpu::Buffer {
@@ -214,21 +231,6 @@ impl LightCache {
             usage: wgpu::BufferUsages::STORAGE,
             mapped_at_creation: false,
         })
-    }
-
-    /// Recompiles the cache pass with `models_count` reflection models (after a model was registered).
-    pub fn include_models(
-        &mut self,
-        device: &wgpu::Device,
-        mesh_layout: &wgpu::BindGroupLayout,
-        models_count: usize,
-    ) -> Result<(), RenderError> {
-        if self.compute.is_some() {
-            self.compute = Some(Self::compute_parts(device, mesh_layout, models_count)?);
-            self.group = None;
-            self.lighting = None; // relight everything with the new shader
-        }
-        Ok(())
     }
 
     /// The cache buffer (the render pipelines' group 0, binding 4) and its generation.
@@ -395,10 +397,9 @@ impl LightCache {
         plan: &DrawPlan,
         meshes: &MeshStore,
         dirty: &[u32],
-    ) -> usize {
-        let Some(compute) = &self.compute else { return 0 };
-        if dirty.is_empty() {
-            return 0;
+    ) -> Result<usize, RenderError> {
+        if self.compute.is_none() || dirty.is_empty() {
+            return Ok(0);
         }
         // Runs of consecutive dirty slots in one draw (draws hold consecutive slots of one mesh and mode; a
         // translucent object has two draws of one slot, and is lit once).
@@ -425,6 +426,7 @@ impl LightCache {
                     Some(job)
                         if job.mesh == draw.mesh
                             && job.flat == flat
+                            && job.model == draw.key.model
                             && job.first + job.count == order.len() as u32
                             && job.count < max_count =>
                     {
@@ -432,6 +434,7 @@ impl LightCache {
                     }
                     _ => jobs.push(Job {
                         flat,
+                        model: draw.key.model,
                         mesh: draw.mesh,
                         first: order.len() as u32,
                         count: 1,
@@ -448,6 +451,12 @@ impl LightCache {
         }
         let grown =
             self.dirty.write(device, queue, bytemuck::cast_slice(&order)) | self.jobs.write(device, queue, &job_bytes);
+        let Some(compute) = &mut self.compute else {
+            return Ok(0);
+        };
+        for job in &jobs {
+            compute.pipeline(device, job.flat, job.model)?;
+        }
         if grown || self.group.is_none() {
             self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("glint light cache"),
@@ -480,16 +489,12 @@ impl LightCache {
         pass.set_bind_group(0, frame_group, &[]);
         for (k, job) in jobs.iter().enumerate() {
             let Some(mesh) = meshes.get(job.mesh) else { continue };
-            pass.set_pipeline(if job.flat {
-                &compute.triangles
-            } else {
-                &compute.vertices
-            });
+            pass.set_pipeline(&compute.pipelines[&(job.flat, job.model)]);
             pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);
             pass.set_bind_group(3, group, &[(k as u64 * self.job_stride) as u32]);
             pass.dispatch_workgroups(job.entries.div_ceil(WORKGROUP), job.count, 1);
         }
-        order.len()
+        Ok(order.len())
     }
 }
 

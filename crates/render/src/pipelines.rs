@@ -2,7 +2,7 @@
 
 use std::collections::HashMap;
 
-use glint_scene::ShadingMode;
+use glint_scene::{ShadingMode, SpecularModel};
 
 use crate::{RenderError, shader};
 
@@ -33,6 +33,8 @@ pub struct PipelineKey {
     pub pass: Pass,
     /// Samples per pixel of the target (1, or 4 for MSAA).
     pub samples: u32,
+    /// The objects' reflection model: each pipeline's shader is composed for one.
+    pub model: SpecularModel,
 }
 
 /// Layouts and pipelines for one colour format.
@@ -44,9 +46,8 @@ pub struct Pipelines {
     /// Group 2: the base-colour texture and its sampler.
     pub texture_layout: wgpu::BindGroupLayout,
     pipelines: HashMap<(PipelineKey, wgpu::TextureFormat), wgpu::RenderPipeline>,
-    modules: HashMap<ShadingMode, wgpu::ShaderModule>,
-    /// How many registered reflection models the modules were composed with.
-    models_count: usize,
+    /// Shader modules by shading mode and reflection model, compiled on first use.
+    modules: HashMap<(ShadingMode, SpecularModel), wgpu::ShaderModule>,
     layout: wgpu::PipelineLayout,
 }
 
@@ -71,51 +72,29 @@ fn shader_name(mode: ShadingMode) -> &'static str {
     }
 }
 
-/// The three shading modes' shader modules, composed with the first `models_count` reflection models.
-fn compile_modules(
+/// The shader module of `mode` composed for reflection model `model`.
+fn compile_module(
     device: &wgpu::Device,
-    models_count: usize,
-) -> Result<HashMap<ShadingMode, wgpu::ShaderModule>, RenderError> {
-    let mut modules = HashMap::new();
-    for mode in ShadingMode::ALL {
-        let name = shader_name(mode);
-        let text = shader::compose_with_models(name, models_count)?;
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(name),
-            source: wgpu::ShaderSource::Wgsl(text.into()),
+    mode: ShadingMode,
+    model: SpecularModel,
+) -> Result<wgpu::ShaderModule, RenderError> {
+    let name = shader_name(mode);
+    let text = shader::compose_for(name, model)?;
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(name),
+        source: wgpu::ShaderSource::Wgsl(text.into()),
+    });
+    if let Some(e) = pollster::block_on(scope.pop()) {
+        return Err(RenderError::Shader {
+            name: format!("{name} for reflection model {model}"),
+            reason: e.to_string(),
         });
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Shader {
-                name: name.into(),
-                reason: e.to_string(),
-            });
-        }
-        modules.insert(mode, module);
     }
-    Ok(modules)
+    Ok(module)
 }
 
 impl Pipelines {
-    /// Recomposes the shaders if reflection models were registered since they were compiled (every pipeline is
-    /// then made again, as it is next asked for); returns whether it did. Cheap when nothing changed: one atomic
-    /// load.
-    pub fn include_new_models(&mut self, device: &wgpu::Device) -> Result<bool, RenderError> {
-        let count = glint_scene::reflection::registered_count();
-        if count == self.models_count {
-            return Ok(false);
-        }
-        self.modules = compile_modules(device, count)?;
-        self.pipelines.clear();
-        self.models_count = count;
-        Ok(true)
-    }
-
-    /// How many reflection models the shaders were composed with.
-    pub fn models_count(&self) -> usize {
-        self.models_count
-    }
-
     /// Compiles the three shading modes' shaders and the shared layouts.
     pub fn new(device: &wgpu::Device) -> Result<Self, RenderError> {
         let both = wgpu::ShaderStages::VERTEX_FRAGMENT;
@@ -177,15 +156,20 @@ impl Pipelines {
             bind_group_layouts: &[Some(&frame_layout), Some(&mesh_layout), Some(&texture_layout)],
             immediate_size: 0,
         });
-        let models_count = glint_scene::reflection::registered_count();
-        let modules = compile_modules(device, models_count)?;
+        // The built-in default's three modules now, so that a device that cannot compile them fails here.
+        let mut modules = HashMap::new();
+        for mode in ShadingMode::ALL {
+            modules.insert(
+                (mode, SpecularModel::Phong),
+                compile_module(device, mode, SpecularModel::Phong)?,
+            );
+        }
         Ok(Self {
             frame_layout,
             mesh_layout,
             texture_layout,
             pipelines: HashMap::new(),
             modules,
-            models_count,
             layout,
         })
     }
@@ -198,6 +182,9 @@ impl Pipelines {
         format: wgpu::TextureFormat,
     ) -> Result<&wgpu::RenderPipeline, RenderError> {
         if !self.pipelines.contains_key(&(key, format)) {
+            if let std::collections::hash_map::Entry::Vacant(entry) = self.modules.entry((key.mode, key.model)) {
+                entry.insert(compile_module(device, key.mode, key.model)?);
+            }
             let pipeline = self.create(device, key, format)?;
             self.pipelines.insert((key, format), pipeline);
         }
@@ -210,7 +197,7 @@ impl Pipelines {
         key: PipelineKey,
         format: wgpu::TextureFormat,
     ) -> Result<wgpu::RenderPipeline, RenderError> {
-        let module = &self.modules[&key.mode];
+        let module = &self.modules[&(key.mode, key.model)];
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(shader_name(key.mode)),

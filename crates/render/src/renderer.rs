@@ -104,12 +104,7 @@ impl Renderer {
         let bindings = FrameBindings::new(&context.device);
         let timer = PassTimer::new(&context.device, &context.queue);
         let textures = TextureStore::new(&context.device, &context.queue, &pipelines.texture_layout);
-        let light_cache = LightCache::new(
-            &context.device,
-            &context.adapter,
-            &pipelines.mesh_layout,
-            pipelines.models_count(),
-        )?;
+        let light_cache = LightCache::new(&context.device, &context.adapter, &pipelines.mesh_layout)?;
         Ok(Self {
             context,
             pipelines,
@@ -234,13 +229,6 @@ impl Renderer {
         after: impl FnOnce(&mut wgpu::CommandEncoder),
     ) -> Result<(wgpu::SubmissionIndex, Instant), RenderError> {
         let start = Instant::now();
-        if self.pipelines.include_new_models(&self.context.device)? {
-            self.light_cache.include_models(
-                &self.context.device,
-                &self.pipelines.mesh_layout,
-                self.pipelines.models_count(),
-            )?;
-        }
         let missing = |missing| RenderError::NotACamera {
             entity: camera,
             missing,
@@ -416,7 +404,7 @@ impl Renderer {
                 &plan,
                 &self.meshes,
                 &prepared.dirty,
-            ),
+            )?,
             None => 0,
         };
         let group = self.bindings.group().expect("uploaded above");

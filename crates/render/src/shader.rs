@@ -5,9 +5,12 @@
 //!
 //! Besides the files under `shaders/`, three kinds of name resolve to the registered reflection models
 //! (`glint_scene::reflection`): `reflection.inc.wgsl` is their fixed interface, `model/NAME.wgsl` is model NAME's
-//! own WGSL, and `reflection_models.inc.wgsl` is made here from the registry — an `#include` of each model's file
-//! and `reflect_with_model`, a `switch` on the model id that calls each model's function (the one piece of WGSL
-//! this module writes; a model's text is only ever included, never pasted into a template).
+//! own WGSL, and `reflection_models.inc.wgsl` is made here — an `#include` of the model's file and
+//! `reflect_with_model`, which calls the model's function (the one piece of WGSL this module writes; a model's text
+//! is only ever included, never pasted into a template). The renderer composes each shader for one model
+//! ([`compose_for`]): a pipeline per shading mode and model, so a shader does only its own model's work, with no
+//! branch on the model per light (lavapipe runs every branch of a `switch` whose value it cannot prove uniform).
+//! [`compose`] includes every registered model behind a `switch` on the id, to check them all together.
 
 use std::borrow::Cow;
 use std::fmt::Write;
@@ -67,7 +70,27 @@ fn models_include(count: usize) -> String {
     text
 }
 
-fn source(name: &str, models_count: usize) -> Option<Cow<'static, str>> {
+/// `reflection_models.inc.wgsl` for `model` alone: its file included, and `reflect_with_model` calling it.
+fn one_model_include(model: &dyn ReflectionModel) -> String {
+    format!(
+        "// Made by glint_render::shader for the reflection model {name}.\n#include \"model/{name}.wgsl\"\n\n\
+         fn reflect_with_model(model: u32, n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, light: ReflectionLight, \
+         material: ReflectionMaterial) -> Reflected {{\n    return {function}(n, l, v, light, material);\n}}\n",
+        name = model.name(),
+        function = model.wgsl_function()
+    )
+}
+
+/// Which reflection models a composition includes.
+#[derive(Clone, Copy)]
+enum Models {
+    /// The first n registered, behind a switch on the id.
+    First(usize),
+    /// One, called directly.
+    One(glint_scene::SpecularModel),
+}
+
+fn source(name: &str, which: Models) -> Option<Cow<'static, str>> {
     if let Some((_, s)) = SOURCES.iter().find(|(n, _)| *n == name) {
         return Some(Cow::Borrowed(*s));
     }
@@ -75,12 +98,17 @@ fn source(name: &str, models_count: usize) -> Option<Cow<'static, str>> {
         return Some(Cow::Borrowed(INTERFACE_WGSL));
     }
     if name == "reflection_models.inc.wgsl" {
-        return Some(Cow::Owned(models_include(models_count)));
+        return Some(Cow::Owned(match which {
+            Models::First(count) => models_include(count),
+            Models::One(model) => one_model_include(model.model()),
+        }));
     }
-    let model = name.strip_prefix("model/")?.strip_suffix(".wgsl")?;
-    models(models_count)
-        .find(|m| m.name() == model)
-        .map(|m| Cow::Borrowed(m.wgsl()))
+    let wanted = name.strip_prefix("model/")?.strip_suffix(".wgsl")?;
+    let found = match which {
+        Models::First(count) => models(count).find(|m| m.name() == wanted),
+        Models::One(model) => Some(model.model()).filter(|m| m.name() == wanted),
+    };
+    found.map(|m| Cow::Borrowed(m.wgsl()))
 }
 
 /// The fully expanded text of shader `name`, with every reflection model registered now.
@@ -90,15 +118,24 @@ pub fn compose(name: &str) -> Result<String, RenderError> {
 
 /// The fully expanded text of shader `name`, with the first `models_count` registered reflection models.
 pub fn compose_with_models(name: &str, models_count: usize) -> Result<String, RenderError> {
+    expand_all(name, Models::First(models_count))
+}
+
+/// The fully expanded text of shader `name` for materials of reflection model `model` alone.
+pub fn compose_for(name: &str, model: glint_scene::SpecularModel) -> Result<String, RenderError> {
+    expand_all(name, Models::One(model))
+}
+
+fn expand_all(name: &str, models: Models) -> Result<String, RenderError> {
     let mut out = String::new();
     let mut included = Vec::new();
-    expand(name, models_count, &mut out, &mut included, 0)?;
+    expand(name, models, &mut out, &mut included, 0)?;
     Ok(out)
 }
 
 fn expand(
     name: &str,
-    models_count: usize,
+    models: Models,
     out: &mut String,
     included: &mut Vec<String>,
     depth: usize,
@@ -110,14 +147,14 @@ fn expand(
     if depth > 8 {
         return Err(error("includes nest more than 8 deep".into()));
     }
-    let text = source(name, models_count).ok_or_else(|| error("no such shader".into()))?;
+    let text = source(name, models).ok_or_else(|| error("no such shader".into()))?;
     for (line_no, line) in text.lines().enumerate() {
         if let Some(rest) = line.trim().strip_prefix("#include") {
             let target = rest.trim().strip_prefix('"').and_then(|r| r.strip_suffix('"'));
             let target = target.ok_or_else(|| error(format!("line {}: malformed #include", line_no + 1)))?;
             if !included.iter().any(|i| i == target) {
                 included.push(target.to_string());
-                expand(target, models_count, out, included, depth + 1)?;
+                expand(target, models, out, included, depth + 1)?;
             }
         } else {
             out.push_str(line);
@@ -141,6 +178,21 @@ mod tests {
             naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
                 .validate(&module)
                 .unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        }
+    }
+
+    #[test]
+    fn every_entry_shader_composes_for_each_built_in_model_alone() {
+        for name in ENTRY_SHADERS {
+            for model in glint_scene::SpecularModel::BUILT_IN {
+                let text = compose_for(name, model).unwrap();
+                assert!(!text.contains("switch model"), "{name} {model}: no dispatch");
+                let module = naga::front::wgsl::parse_str(&text)
+                    .unwrap_or_else(|e| panic!("{name} {model}: {}", e.emit_to_string(&text)));
+                naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+                    .validate(&module)
+                    .unwrap_or_else(|e| panic!("{name} {model}: {e:?}"));
+            }
         }
     }
 

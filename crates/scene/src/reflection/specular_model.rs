@@ -14,7 +14,7 @@ use super::{ReflectionModel, ReflectionModelError};
 ///
 /// In scene files it is written as the model's name, bare (`specular_model: OrenNayar`) or quoted; reading a name
 /// no model has is an error naming it and the registered ones.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
 pub struct SpecularModel(u16);
 
 #[allow(non_upper_case_globals)]
