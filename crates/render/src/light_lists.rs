@@ -122,6 +122,8 @@ pub struct LightLists {
     lights: Vec<EyeLight>,
     /// Lights left out of lists by the last rebuild, summed over the objects rebuilt.
     pub skipped: usize,
+    /// (bound, light) pairs of the object being rebuilt, kept to spare an allocation per object.
+    scratch: Vec<(f64, u32)>,
 }
 
 impl LightLists {
@@ -147,29 +149,43 @@ impl LightLists {
     /// the weakest whose bounds sum to at most [`SKIPPED_LIGHT_BOUND`].
     pub fn rebuild(&mut self, slot: usize, sphere: &EyeSphere, material: &Material) {
         let stride = self.stride();
-        let mut bounds: Vec<(f64, u32)> = self
-            .lights
-            .iter()
-            .enumerate()
-            .map(|(i, light)| (light_bound(light, sphere, material), i as u32))
-            .collect();
+        let mut bounds = std::mem::take(&mut self.scratch);
+        bounds.clear();
+        bounds.extend(
+            self.lights
+                .iter()
+                .enumerate()
+                .map(|(i, light)| (light_bound(light, sphere, material), i as u32)),
+        );
+        let list = &mut self.data[slot * stride..(slot + 1) * stride];
+        // The common case, lights that reach the whole scene: not even the weakest can be left out.
+        if bounds.iter().all(|&(bound, _)| bound > SKIPPED_LIGHT_BOUND) {
+            list[0] = bounds.len() as u32;
+            for (entry, &(_, i)) in list[1..].iter_mut().zip(&bounds) {
+                *entry = i;
+            }
+            self.scratch = bounds;
+            return;
+        }
         bounds.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut left_out = 0.0;
         let mut skip = 0;
-        for &(bound, _) in &bounds {
+        for &(bound, _) in bounds.iter() {
             if left_out + bound > SKIPPED_LIGHT_BOUND {
                 break;
             }
             left_out += bound;
             skip += 1;
         }
-        let mut kept: Vec<u32> = bounds[skip..].iter().map(|&(_, i)| i).collect();
-        kept.sort_unstable();
-        let list = &mut self.data[slot * stride..(slot + 1) * stride];
+        let kept = &mut bounds[skip..];
+        kept.sort_unstable_by_key(|&(_, i)| i);
         list[0] = kept.len() as u32;
-        list[1..=kept.len()].copy_from_slice(&kept);
+        for (entry, &(_, i)) in list[1..].iter_mut().zip(kept.iter()) {
+            *entry = i;
+        }
         list[kept.len() + 1..].fill(0);
         self.skipped += skip;
+        self.scratch = bounds;
     }
 
     /// Gives record `slot` every light (for an object whose bounds are not known).

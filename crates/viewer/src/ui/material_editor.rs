@@ -1,6 +1,7 @@
 //! The material editor: RGBA ambient, diffuse, specular and emission, shininess on a logarithmic slider (and typed
-//! exactly), the specular model, alpha and its mode, back-face culling and two-sided lighting. Every edit goes
-//! through `Material::new` and its `with_*` checks; a refused one shows why.
+//! exactly), the reflection model (every registered one: the built-ins and those plugins added) and its own
+//! parameters, alpha and its mode, back-face culling and two-sided lighting. Every edit goes through
+//! `Material::new` and its `with_*` checks; a refused one shows why.
 
 use bevy_ecs::{entity::Entity, world::World};
 use glint_scene::{AlphaMode, Material, MaterialError, SpecularModel};
@@ -28,6 +29,7 @@ pub fn show(ui: &mut egui::Ui, world: &mut World, entity: Entity) {
             );
             let mut shininess = material.shininess();
             let mut model = material.specular_model();
+            let mut params = material.model_params();
             let mut alpha_mode = material.alpha_mode();
             let (mut cull, mut two_sided) = (material.cull_back_faces(), material.two_sided());
             let mut changed = rgba_row(ui, "Ambient", &mut ambient);
@@ -55,12 +57,25 @@ pub fn show(ui: &mut egui::Ui, world: &mut World, entity: Entity) {
             });
             ui.horizontal_wrapped(|ui| {
                 ui.label("Specular");
-                for (m, name) in [
-                    (SpecularModel::Phong, "Phong (r·v)"),
-                    (SpecularModel::BlinnPhong, "Blinn-Phong"),
-                    (SpecularModel::BlinnPhongMatched, "Blinn-Phong matched"),
-                ] {
+                for (m, reflection_model) in glint_scene::reflection::registered() {
+                    let name = match m {
+                        SpecularModel::Phong => "Phong (r·v)",
+                        SpecularModel::BlinnPhong => "Blinn-Phong",
+                        SpecularModel::BlinnPhongMatched => "Blinn-Phong matched",
+                        _ => reflection_model.name(),
+                    };
                     changed |= ui.selectable_value(&mut model, m, name).changed();
+                }
+            });
+            ui.horizontal(|ui| {
+                let label = ui
+                    .label("Model params")
+                    .on_hover_text("The reflection model's own parameters (what they mean is the model's)");
+                for component in [&mut params.x, &mut params.y, &mut params.z, &mut params.w] {
+                    changed |= ui
+                        .add(egui::DragValue::new(component).speed(0.01))
+                        .labelled_by(label.id)
+                        .changed();
                 }
             });
             ui.horizontal(|ui| {
@@ -100,6 +115,7 @@ pub fn show(ui: &mut egui::Ui, world: &mut World, entity: Entity) {
                 let built = Material::new(ambient, diffuse, specular, shininess, model)
                     .and_then(|m| m.with_emission(emission))
                     .and_then(|m| m.with_alpha_mode(alpha_mode))
+                    .and_then(|m| m.with_model_params(params))
                     .map(|m| {
                         m.with_faces(cull, two_sided)
                             .with_tinted_emission(material.tinted_emission())
