@@ -10,9 +10,9 @@ use crate::budget::MemoryBudget;
 use crate::error::{Problem, WarningKind, Warnings};
 use crate::mesh::MeshInput;
 
-/// FLOAT, or normalized UNSIGNED_BYTE or UNSIGNED_SHORT: the component types glTF allows for TEXCOORD_n and
-/// COLOR_n.
-fn allowed(values: &Values) -> bool {
+/// FLOAT, or normalized UNSIGNED_BYTE or UNSIGNED_SHORT: the component types glTF allows for TEXCOORD_n, COLOR_n
+/// and WEIGHTS_n.
+pub(crate) fn float_or_unsigned_normalized(values: &Values) -> bool {
     match values.component_type {
         ComponentType::F32 => true,
         ComponentType::U8 | ComponentType::U16 => values.normalized,
@@ -20,21 +20,32 @@ fn allowed(values: &Values) -> bool {
     }
 }
 
-/// Reads accessor `index` as attribute `what` of a primitive (at `at`) with `count` vertices: the component type
-/// and count checked, every value finite. The caller checks the element type.
-fn read(
+/// What a per-vertex accessor must hold.
+pub(crate) struct Expected {
+    /// The element sizes allowed (2 for VEC2, …).
+    pub components: &'static [usize],
+    /// The component types allowed.
+    pub types: fn(&Values) -> bool,
+    /// Both, as the error says them: "VEC2 of FLOAT, or of normalized UNSIGNED_BYTE or UNSIGNED_SHORT".
+    pub description: &'static str,
+}
+
+/// Reads accessor `index` as per-vertex data `what` of a primitive (at `at`) with `count` vertices: its element
+/// and component types as `expected` says, one element per vertex, every value finite.
+pub(crate) fn read_per_vertex(
     input: &MeshInput,
     index: usize,
     count: usize,
     what: &str,
     at: &str,
     budget: &mut MemoryBudget,
+    expected: &Expected,
 ) -> Result<Values, Problem> {
     let values = accessor::read(input.root, input.buffers, index, budget)?;
-    if !allowed(&values) {
+    if !expected.components.contains(&values.components) || !(expected.types)(&values) {
         return Err(Problem::data(
             format!("accessors[{index}]"),
-            format!("{what} must be FLOAT, or normalized UNSIGNED_BYTE or UNSIGNED_SHORT"),
+            format!("{what} must be {}", expected.description),
         ));
     }
     if values.count() != count {
@@ -67,10 +78,12 @@ pub(crate) fn texture_coordinates(
     at: &str,
     budget: &mut MemoryBudget,
 ) -> Result<Vec<Vec2>, Problem> {
-    let values = read(input, index, count, "TEXCOORD_0", at, budget)?;
-    if values.components != 2 {
-        return Err(Problem::data(format!("accessors[{index}]"), "TEXCOORD_0 must be VEC2"));
-    }
+    let expected = Expected {
+        components: &[2],
+        types: float_or_unsigned_normalized,
+        description: "VEC2 of FLOAT, or of normalized UNSIGNED_BYTE or UNSIGNED_SHORT",
+    };
+    let values = read_per_vertex(input, index, count, "TEXCOORD_0", at, budget, &expected)?;
     budget.charge_elements(count as u64, 8, at)?;
     let uvs = values
         .elements::<2>()
@@ -90,14 +103,13 @@ pub(crate) fn colours(
     budget: &mut MemoryBudget,
     warnings: &mut Warnings,
 ) -> Result<Vec<Vec4>, Problem> {
-    let values = read(input, index, count, "COLOR_0", at, budget)?;
+    let expected = Expected {
+        components: &[3, 4],
+        types: float_or_unsigned_normalized,
+        description: "VEC3 or VEC4 of FLOAT, or of normalized UNSIGNED_BYTE or UNSIGNED_SHORT",
+    };
+    let values = read_per_vertex(input, index, count, "COLOR_0", at, budget, &expected)?;
     let n = values.components;
-    if n != 3 && n != 4 {
-        return Err(Problem::data(
-            format!("accessors[{index}]"),
-            "COLOR_0 must be VEC3 or VEC4",
-        ));
-    }
     budget.charge_elements(count as u64, 16, at)?;
     let mut clamped = 0usize;
     let mut unit = |v: f64| {

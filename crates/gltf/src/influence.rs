@@ -10,9 +10,10 @@ use gltf::json::accessor::ComponentType;
 use gltf::json::mesh::Semantic;
 use gltf::json::validation::Checked;
 
-use crate::accessor::{self, Values};
+use crate::accessor::Values;
 use crate::budget::MemoryBudget;
 use crate::error::{Problem, WarningKind, Warnings};
+use crate::attribute::{Expected, float_or_unsigned_normalized, read_per_vertex};
 use crate::mesh::MeshInput;
 
 /// How far a vertex's weights may sum from 1 before it is reported (it is renormalised either way).
@@ -105,8 +106,8 @@ pub(crate) fn read(
     let mut joints = vec![0u16; count * per_vertex];
     let mut weights = vec![0.0f64; count * per_vertex];
     for (s, &(j, w)) in sets.iter().enumerate() {
-        let jv = read_set(input, j, count, &format!("JOINTS_{s}"), at, budget, joints_ok)?;
-        let wv = read_set(input, w, count, &format!("WEIGHTS_{s}"), at, budget, weights_ok)?;
+        let jv = read_per_vertex(input, j, count, &format!("JOINTS_{s}"), at, budget, &JOINTS)?;
+        let wv = read_per_vertex(input, w, count, &format!("WEIGHTS_{s}"), at, budget, &WEIGHTS)?;
         for v in 0..count {
             for c in 0..4 {
                 let k = v * per_vertex + 4 * s + c;
@@ -168,43 +169,16 @@ fn joints_ok(v: &Values) -> bool {
     !v.normalized && matches!(v.component_type, ComponentType::U8 | ComponentType::U16)
 }
 
-fn weights_ok(v: &Values) -> bool {
-    match v.component_type {
-        ComponentType::F32 => true,
-        ComponentType::U8 | ComponentType::U16 => v.normalized,
-        _ => false,
-    }
-}
+/// JOINTS_n: VEC4 of UNSIGNED_BYTE or UNSIGNED_SHORT, not normalized.
+const JOINTS: Expected = Expected {
+    components: &[4],
+    types: joints_ok,
+    description: "VEC4 of UNSIGNED_BYTE or UNSIGNED_SHORT (not normalized)",
+};
 
-fn read_set(
-    input: &MeshInput,
-    index: usize,
-    count: usize,
-    what: &str,
-    at: &str,
-    budget: &mut MemoryBudget,
-    allowed: fn(&Values) -> bool,
-) -> Result<Values, Problem> {
-    let values = accessor::read(input.root, input.buffers, index, budget)?;
-    if values.components != 4 || !allowed(&values) {
-        let types = if what.starts_with("JOINTS") {
-            "UNSIGNED_BYTE or UNSIGNED_SHORT (not normalized)"
-        } else {
-            "FLOAT, or normalized UNSIGNED_BYTE or UNSIGNED_SHORT"
-        };
-        return Err(Problem::data(
-            format!("accessors[{index}]"),
-            format!("{what} must be VEC4 of {types}"),
-        ));
-    }
-    if values.count() != count {
-        return Err(Problem::data(
-            at,
-            format!(
-                "{what} (accessors[{index}]) has {} elements but POSITION has {count}",
-                values.count()
-            ),
-        ));
-    }
-    Ok(values)
-}
+/// WEIGHTS_n: VEC4 of FLOAT, or of normalized UNSIGNED_BYTE or UNSIGNED_SHORT.
+const WEIGHTS: Expected = Expected {
+    components: &[4],
+    types: float_or_unsigned_normalized,
+    description: "VEC4 of FLOAT, or of normalized UNSIGNED_BYTE or UNSIGNED_SHORT",
+};

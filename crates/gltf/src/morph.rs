@@ -8,9 +8,9 @@ use glam::DVec3;
 use glint_motion::deform::{MAX_MORPH_TARGETS, MorphTarget};
 use gltf::json::accessor::ComponentType;
 
-use crate::accessor;
 use crate::budget::MemoryBudget;
 use crate::error::{Problem, WarningKind, Warnings};
+use crate::attribute::{Expected, read_per_vertex};
 use crate::mesh::MeshInput;
 
 /// Reads the morph targets of a primitive with `count` vertices (none when it has none). `has_normals`: the
@@ -45,9 +45,9 @@ pub(crate) fn read_targets(
                 .map(|i| read_displacements(input, i, count, what, &at, budget))
                 .transpose()
         };
-        let positions = read(target.positions.map(|i| i.value()), "POSITION", budget)?;
-        let mut normals = read(target.normals.map(|i| i.value()), "NORMAL", budget)?;
-        let tangents = read(target.tangents.map(|i| i.value()), "TANGENT", budget)?;
+        let positions = read(target.positions.map(|i| i.value()), "morph target POSITION", budget)?;
+        let mut normals = read(target.normals.map(|i| i.value()), "morph target NORMAL", budget)?;
+        let tangents = read(target.tangents.map(|i| i.value()), "morph target TANGENT", budget)?;
         if normals.is_some() && !has_normals {
             warnings.push(
                 WarningKind::Repaired,
@@ -73,6 +73,16 @@ pub(crate) fn read_targets(
     Ok(out)
 }
 
+/// A morph target's displacements: VEC3 of FLOAT, or of normalized BYTE or SHORT.
+const DISPLACEMENTS: Expected = Expected {
+    components: &[3],
+    types: |v| {
+        v.component_type == ComponentType::F32
+            || (v.normalized && matches!(v.component_type, ComponentType::I8 | ComponentType::I16))
+    },
+    description: "VEC3 of FLOAT, or of normalized BYTE or SHORT",
+};
+
 fn read_displacements(
     input: &MeshInput,
     index: usize,
@@ -81,30 +91,7 @@ fn read_displacements(
     at: &str,
     budget: &mut MemoryBudget,
 ) -> Result<Vec<DVec3>, Problem> {
-    let values = accessor::read(input.root, input.buffers, index, budget)?;
-    let type_ok = values.component_type == ComponentType::F32
-        || (values.normalized && matches!(values.component_type, ComponentType::I8 | ComponentType::I16));
-    if values.components != 3 || !type_ok {
-        return Err(Problem::data(
-            format!("accessors[{index}]"),
-            format!("morph target {what} must be VEC3 of FLOAT, or of normalized BYTE or SHORT"),
-        ));
-    }
-    if values.count() != count {
-        return Err(Problem::data(
-            at,
-            format!(
-                "{what} (accessors[{index}]) has {} elements but the primitive's POSITION has {count}",
-                values.count()
-            ),
-        ));
-    }
-    if let Some(i) = values.data.iter().position(|v| !v.is_finite()) {
-        return Err(Problem::data(
-            at,
-            format!("{what} (accessors[{index}]) element {} is not finite", i / 3),
-        ));
-    }
+    let values = read_per_vertex(input, index, count, what, at, budget, &DISPLACEMENTS)?;
     budget.charge_elements(count as u64, 24, at)?;
     let out = values.elements::<3>().map(DVec3::from_array).collect();
     budget.refund(values.data.len() as u64 * 8);

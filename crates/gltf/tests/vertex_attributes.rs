@@ -156,7 +156,7 @@ fn bad_counts_types_and_values_are_errors_naming_the_accessor() {
             r#""componentType":5121,"count":3,"type":"VEC2""#,
             vec![0; 6],
             "TEXCOORD_0",
-            "must be FLOAT, or normalized UNSIGNED_BYTE or UNSIGNED_SHORT",
+            "must be VEC2 of FLOAT, or of normalized UNSIGNED_BYTE or UNSIGNED_SHORT",
         ),
         (
             "vec3-uv",
