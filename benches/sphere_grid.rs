@@ -61,7 +61,8 @@ fn sphere() -> Mesh {
         .triangles()
         .filter(|t| {
             let [a, b, c] = t.map(|i| positions[i as usize]);
-            (b - a).cross(c - a).length_squared() > 0.0
+            // The poles repeat per sector, up to rounding (sin π ≈ 1e-16): their triangles have no area.
+            (b - a).cross(c - a).length_squared() > 1e-12
         })
         .flatten()
         .collect();
