@@ -11,9 +11,9 @@ use gltf::json::mesh::Semantic;
 use gltf::json::validation::Checked;
 
 use crate::accessor::Values;
+use crate::attribute::{Expected, float_or_unsigned_normalized, read_per_vertex};
 use crate::budget::MemoryBudget;
 use crate::error::{Problem, WarningKind, Warnings};
-use crate::attribute::{Expected, float_or_unsigned_normalized, read_per_vertex};
 use crate::mesh::MeshInput;
 
 /// How far a vertex's weights may sum from 1 before it is reported (it is renormalised either way).

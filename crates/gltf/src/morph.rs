@@ -8,9 +8,9 @@ use glam::DVec3;
 use glint_motion::deform::{MAX_MORPH_TARGETS, MorphTarget};
 use gltf::json::accessor::ComponentType;
 
+use crate::attribute::{Expected, read_per_vertex};
 use crate::budget::MemoryBudget;
 use crate::error::{Problem, WarningKind, Warnings};
-use crate::attribute::{Expected, read_per_vertex};
 use crate::mesh::MeshInput;
 
 /// Reads the morph targets of a primitive with `count` vertices (none when it has none). `has_normals`: the

@@ -149,17 +149,7 @@ impl Channel {
 
     /// The value at time `t` (seconds); before the first key the first value, after the last the last value.
     pub fn sample(&self, t: f64) -> Sample {
-        let n = self.times.len();
-        // k: the last key at or before t (clamped), s in [0, 1] within [t_k, t_k+1].
-        let (k, s, dt) = if t <= self.times[0] || n == 1 {
-            (0, 0.0, 0.0)
-        } else if t >= self.times[n - 1] {
-            (n - 1, 0.0, 0.0)
-        } else {
-            let k = self.times.partition_point(|&key| key <= t) - 1;
-            let dt = self.times[k + 1] - self.times[k];
-            (k, (t - self.times[k]) / dt, dt)
-        };
+        let (k, s, dt) = key_span(&self.times, t);
         match &self.keys {
             Keys::Translation(v) => Sample::Translation(self.vector(v, k, s, dt)),
             Keys::Scale(v) => Sample::Scale(self.vector(v, k, s, dt)),
@@ -211,6 +201,22 @@ impl Channel {
 fn hermite(v0: DVec3, b0: DVec3, a1: DVec3, v1: DVec3, s: f64, dt: f64) -> DVec3 {
     let (s2, s3) = (s * s, s * s * s);
     (2.0 * s3 - 3.0 * s2 + 1.0) * v0 + dt * (s3 - 2.0 * s2 + s) * b0 + (-2.0 * s3 + 3.0 * s2) * v1 + dt * (s3 - s2) * a1
+}
+
+/// Where time `t` falls among the (non-empty, increasing) key times: `(k, s, dt)` with k the last key at or before
+/// t (clamped to the first and last), s ∈ [0, 1] the position within [t_k, t_k+1] and dt its length (0 and 0
+/// outside the keys).
+pub(super) fn key_span(times: &[f64], t: f64) -> (usize, f64, f64) {
+    let n = times.len();
+    if n <= 1 || t <= times[0] {
+        (0, 0.0, 0.0)
+    } else if t >= times[n - 1] {
+        (n - 1, 0.0, 0.0)
+    } else {
+        let k = times.partition_point(|&key| key <= t) - 1;
+        let dt = times[k + 1] - times[k];
+        (k, (t - times[k]) / dt, dt)
+    }
 }
 
 #[cfg(test)]

@@ -65,16 +65,7 @@ impl WeightsChannel {
     /// Writes the weights at time `t` (seconds) into `out` (its first `targets` entries; a shorter `out` gets
     /// the first `out.len()`); before the first key the first values, after the last the last values.
     pub fn sample(&self, t: f64, out: &mut [f64]) {
-        let n = self.times.len();
-        let (k, s, dt) = if t <= self.times[0] || n == 1 {
-            (0, 0.0, 0.0)
-        } else if t >= self.times[n - 1] {
-            (n - 1, 0.0, 0.0)
-        } else {
-            let k = self.times.partition_point(|&key| key <= t) - 1;
-            let dt = self.times[k + 1] - self.times[k];
-            (k, (t - self.times[k]) / dt, dt)
-        };
+        let (k, s, dt) = super::channel::key_span(&self.times, t);
         let m = self.targets;
         let v = &self.values;
         for (i, w) in out.iter_mut().enumerate().take(m) {
