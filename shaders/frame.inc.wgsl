@@ -128,16 +128,19 @@ fn vertex_lit(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>, obj
     return VertexLit(clamp_colour(tinted(lit, tint)), vec3<f32>(0.0));
 }
 
-// A vertex-lit fragment (flat, Gouraud): the side's colour parts, modulated by the texture at uv, the secondary part
-// added after it, then the alpha mask.
-fn vertex_lit_fragment(m: Material, uv: vec2<f32>, front: bool, front_lit: VertexLit, back_lit: VertexLit) -> vec4<f32> {
-    let tex = texel(m, uv);
-    var lit = front_lit;
-    if !front {
-        lit = back_lit;
-    }
-    let colour = clamp_colour(vec4<f32>(tex.rgb * lit.colour.rgb + lit.secondary, tex.a * lit.colour.a));
-    return masked(m, colour);
+// A vertex-lit fragment's colour (flat, Gouraud) from the lit colour parts of the side it shows: where TEXTURED, the
+// texture at uv modulates the colour and the secondary part is added after it; where MASKED, the alpha mask. The
+// object record `instance` and `uv` are read only by those.
+fn vertex_lit_colour(lit: VertexLit, instance: u32, uv: vec2<f32>) -> vec4<f32> {
+    var colour = lit.colour;
+#if TEXTURED
+    let tex = texel(objects[instance].material, uv);
+    colour = clamp_colour(vec4<f32>(tex.rgb * lit.colour.rgb + lit.secondary, tex.a * lit.colour.a));
+#endif
+#if MASKED
+    colour = masked(objects[instance].material, colour);
+#endif
+    return colour;
 }
 
 // A surface's colour parts on each side: the front lit with `normal`, the back with `-normal` when the material is

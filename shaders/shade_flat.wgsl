@@ -1,7 +1,9 @@
 // Flat shading: one colour per triangle, lit at its centroid with its face normal and the mean of its corners'
-// vertex colours. Drawn unindexed, three vertices per triangle. Where the object is cached (light_cache.wgsl, which
-// lights each triangle once, and only when the object, its material or the lights changed), every vertex reads the
-// triangle's colour from the cache and the fragments only apply the texture; otherwise, as follows.
+// vertex colours. Drawn unindexed, three vertices per triangle. Where the object is cached (CACHED;
+// light_cache.wgsl, which lights each triangle once, and only when the object, its material or the lights changed),
+// every vertex reads the triangle's colour from the cache and the fragments only apply the texture; otherwise (LIT),
+// as follows. Composed per variant (glint_render::variant): a draw whose objects are all cached, or none, carries
+// only that path's outputs; a mixed one picks per object.
 //
 // Which vertex flat interpolation takes its outputs from (the provoking vertex) depends on the backend — the first
 // on Vulkan, Metal and D3D12, the last on OpenGL — so nothing here depends on it: every vertex fetches its whole
@@ -17,39 +19,84 @@
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
+#if TEXTURED
+    @location(3) uv: vec2<f32>,
+#endif
+#if TEXTURED || MASKED || LIT
+    @location(4) @interpolate(flat, either) instance: u32,
+#endif
+#if LIT
     // The triangle's eye-space centroid, face normal (not normalised) and mean vertex colour.
     @location(0) @interpolate(flat, either) centroid: vec3<f32>,
     @location(1) @interpolate(flat, either) face_normal: vec3<f32>,
+#if TINTED
     @location(2) @interpolate(flat, either) tint: vec4<f32>,
-    @location(3) uv: vec2<f32>,
-    @location(4) @interpolate(flat, either) instance: u32,
-    // Where the object is cached (light_cache.wgsl): the triangle's colour parts from the cache, the same on its
-    // three vertices.
+#endif
+#endif
+#if CACHED
+#if LIT
     @location(5) @interpolate(flat, either) cached: u32,
+#endif
+    // The triangle's colour parts from the cache, the same on its three vertices.
     @location(6) @interpolate(flat, either) front_colour: vec4<f32>,
+#if TEXTURED
     @location(7) @interpolate(flat, either) front_secondary: vec3<f32>,
+#endif
+#if TWO_SIDED
     @location(8) @interpolate(flat, either) back_colour: vec4<f32>,
+#if TEXTURED
     @location(9) @interpolate(flat, either) back_secondary: vec3<f32>,
+#endif
+#endif
+#endif
 }
 
 @vertex
 fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance: u32) -> VertexOut {
     let object = objects[instance];
     var out: VertexOut;
-    let first = vertex - vertex % 3u;
     let corner = to_eye(object, vertex_position(indices[vertex]));
     out.clip = frame.projection * vec4<f32>(corner, 1.0);
+#if TEXTURED
     out.uv = vertex_uv(object, indices[vertex]);
+#endif
+#if TEXTURED || MASKED || LIT
     out.instance = instance;
+#endif
+#if CACHED
+#if LIT
     out.cached = object.cache.z;
-    if object.cache.z != 0u {
-        let sides = cached_sides(object, vertex / 3u);
-        out.front_colour = sides.front.colour;
-        out.front_secondary = sides.front.secondary;
-        out.back_colour = sides.back.colour;
-        out.back_secondary = sides.back.secondary;
-        return out;
+    if object.cache.z == 0u {
+        return lit_triangle(out, object, vertex);
     }
+#endif
+#if TWO_SIDED
+    let sides = cached_sides(object, vertex / 3u);
+#else
+    let front = unpack_lit(lit_cache[object.cache.x + vertex / 3u]);
+    let sides = SideColours(front, front);
+#endif
+    out.front_colour = sides.front.colour;
+#if TEXTURED
+    out.front_secondary = sides.front.secondary;
+#endif
+#if TWO_SIDED
+    out.back_colour = sides.back.colour;
+#if TEXTURED
+    out.back_secondary = sides.back.secondary;
+#endif
+#endif
+    return out;
+#else
+    return lit_triangle(out, object, vertex);
+#endif
+}
+
+#if LIT
+// What the fragments of the triangle of `vertex` need to light it: its centroid, face normal and mean tint.
+fn lit_triangle(partial: VertexOut, object: Object, vertex: u32) -> VertexOut {
+    var out = partial;
+    let first = vertex - vertex % 3u;
     let ia = indices[first];
     let ib = indices[first + 1u];
     let ic = indices[first + 2u];
@@ -57,25 +104,72 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
     let b = vertex_position(ib);
     let c = vertex_position(ic);
     out.centroid = to_eye(object, (a + b + c) / 3.0);
+#if TINTED
     out.tint = (vertex_tint(object, ia) + vertex_tint(object, ib) + vertex_tint(object, ic)) / 3.0;
+#endif
     // Right-hand rule on the counter-clockwise front face; the normal matrix maps it to the eye-space face normal.
     out.face_normal = object.normal_matrix * cross(b - a, c - a);
     return out;
 }
 
-@fragment
-fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+// The triangle lit here, on the side shown: back faces of a two-sided material are lit with the flipped normal
+// (shade_sides' rule, for the side shown).
+fn lit_here(in: VertexOut, front: bool) -> VertexLit {
     let material = objects[in.instance].material;
-    if in.cached != 0u {
-        let front_lit = VertexLit(in.front_colour, in.front_secondary);
-        let back_lit = VertexLit(in.back_colour, in.back_secondary);
-        return vertex_lit_fragment(material, in.uv, front, front_lit, back_lit);
-    }
-    // Back faces of a two-sided material are lit with the flipped normal (shade_sides' rule, for the side shown).
     var normal = in.face_normal;
     if is_two_sided(material) && !front {
         normal = -normal;
     }
-    let lit = vertex_lit(in.centroid, normal, material, in.tint, in.instance);
-    return vertex_lit_fragment(material, in.uv, true, lit, lit);
+    var tint = vec4<f32>(1.0);
+#if TINTED
+    tint = in.tint;
+#endif
+    return vertex_lit(in.centroid, normal, material, tint, in.instance);
+}
+#endif
+
+#if CACHED
+// The triangle's cached colour parts on the side shown.
+fn from_cache(in: VertexOut, front: bool) -> VertexLit {
+    var lit = VertexLit(in.front_colour, vec3<f32>(0.0));
+#if TEXTURED
+    lit.secondary = in.front_secondary;
+#endif
+#if TWO_SIDED
+    if !front {
+        lit.colour = in.back_colour;
+#if TEXTURED
+        lit.secondary = in.back_secondary;
+#endif
+    }
+#endif
+    return lit;
+}
+#endif
+
+@fragment
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    var lit: VertexLit;
+#if CACHED
+#if LIT
+    if in.cached != 0u {
+        lit = from_cache(in, front);
+    } else {
+        lit = lit_here(in, front);
+    }
+#else
+    lit = from_cache(in, front);
+#endif
+#else
+    lit = lit_here(in, front);
+#endif
+    var instance = 0u;
+    var uv = vec2<f32>(0.0);
+#if TEXTURED || MASKED || LIT
+    instance = in.instance;
+#endif
+#if TEXTURED
+    uv = in.uv;
+#endif
+    return vertex_lit_colour(lit, instance, uv);
 }

@@ -113,8 +113,22 @@ fn exactly_the_lists_a_change_touches_are_rebuilt() {
         "a light moved: every list depends on it"
     );
     let m = app.world().get::<Material>(spheres[4]).copied().unwrap();
-    app.world_mut().entity_mut(spheres[4]).insert(m.with_faces(true, true));
+    let dimmer = Material::new(
+        m.ambient(),
+        (m.diffuse().truncate() * 0.5).extend(m.diffuse().w),
+        m.specular(),
+        m.shininess(),
+        m.specular_model(),
+    )
+    .unwrap();
+    app.world_mut().entity_mut(spheres[4]).insert(dimmer);
     assert_eq!(frame(&mut app).light_lists_rebuilt, 1, "one material changed");
+    // Two-sided lighting is a shader variant (glint_render::variant): the object moves to another draw, and the
+    // new plan builds every list again.
+    app.world_mut()
+        .entity_mut(spheres[4])
+        .insert(dimmer.with_faces(true, true));
+    assert_eq!(frame(&mut app).light_lists_rebuilt, 6, "one object changed draws");
     app.world_mut().get_mut::<Transform>(camera).unwrap().translation.x += 0.3;
     assert_eq!(
         frame(&mut app).light_lists_rebuilt,

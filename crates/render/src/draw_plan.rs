@@ -10,6 +10,7 @@ use glint_scene::{BaseColourTexture, Material, MeshHandle, Meshes, ShadingMode, 
 use crate::RenderError;
 use crate::gpu_types::{ObjectData, flags};
 use crate::pipelines::{Pass, PipelineKey};
+use crate::variant::{Lighting, Variant};
 
 /// One draw call: instances `first..first + count` of the object buffer, one pipeline, one mesh, one texture.
 /// The key's `samples` is 1 here; the renderer sets the target's.
@@ -38,6 +39,7 @@ struct Placement {
     mirrored: bool,
     mode: ShadingMode,
     model: glint_scene::SpecularModel,
+    variant: Variant,
 }
 
 /// The object records and the draws of one frame.
@@ -58,7 +60,24 @@ pub struct DrawPlan {
     opaque_draws: usize,
 }
 
+/// The shader variant of a drawable. A vertex-lit mode's lighting is `Either` here; the renderer narrows it per
+/// draw and frame to what the lighting cache holds.
+fn variant(d: &Drawable) -> Variant {
+    Variant {
+        textured: d.texture.is_some(),
+        tinted: d.flags & flags::VERTEX_COLOURS != 0,
+        two_sided: d.material.two_sided(),
+        masked: matches!(d.material.alpha_mode(), glint_scene::AlphaMode::Mask { .. }),
+        lighting: if d.mode == ShadingMode::Phong {
+            Lighting::Lit
+        } else {
+            Lighting::Either
+        },
+    }
+}
+
 fn placement(d: &Drawable, mirrored: bool, slot: u32) -> Placement {
+    let variant = variant(d);
     let key = (!is_translucent(d.material)).then_some(PipelineKey {
         mode: d.mode,
         mirrored,
@@ -66,6 +85,7 @@ fn placement(d: &Drawable, mirrored: bool, slot: u32) -> Placement {
         pass: Pass::Opaque,
         samples: 1,
         model: d.material.specular_model(),
+        variant,
     });
     Placement {
         slot,
@@ -75,6 +95,7 @@ fn placement(d: &Drawable, mirrored: bool, slot: u32) -> Placement {
         mirrored,
         mode: d.mode,
         model: d.material.specular_model(),
+        variant,
     }
 }
 
@@ -199,6 +220,7 @@ impl DrawPlan {
                 pass,
                 samples: 1,
                 model: p.model,
+                variant: p.variant,
             };
             self.draws.push(Draw {
                 key,

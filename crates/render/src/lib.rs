@@ -20,6 +20,7 @@ mod renderer;
 pub mod shader;
 mod target;
 mod texture_store;
+pub mod variant;
 mod window_target;
 
 pub use context::{

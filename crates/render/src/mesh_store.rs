@@ -25,6 +25,9 @@ pub struct GpuMeshChunk {
     pub bind_group: wgpu::BindGroup,
     /// The indices, also bound as the index buffer for the indexed (Gouraud, Phong) draws.
     pub indices: wgpu::Buffer,
+    /// Positions, normals, texture coordinates and colours: the buffers of the storage bindings, also bound as the
+    /// indexed draws' vertex buffers (one upload for every mode).
+    pub vertex_buffers: [wgpu::Buffer; 4],
     /// Number of indices (three per triangle).
     pub index_count: u32,
     /// Bytes of its buffers.
@@ -117,13 +120,13 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh) ->
             usage,
         })
     };
-    let storage = wgpu::BufferUsages::STORAGE;
+    let storage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::VERTEX;
     let positions = buffer("positions", bytemuck::cast_slice(mesh.positions()), storage);
     let normals = buffer("normals", bytemuck::cast_slice(mesh.normals()), storage);
     let indices = buffer(
         "indices",
         bytemuck::cast_slice(mesh.indices()),
-        storage | wgpu::BufferUsages::INDEX,
+        wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::INDEX,
     );
     let uvs = buffer(
         "texture coordinates",
@@ -169,5 +172,6 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh) ->
         bind_group,
         indices,
         index_count: mesh.indices().len() as u32,
+        vertex_buffers: [positions, normals, uvs, colours],
     }
 }

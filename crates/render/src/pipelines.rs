@@ -1,9 +1,11 @@
-//! The bind group layouts and the render pipelines: one per shading mode and winding.
+//! The bind group layouts and the render pipelines: one per shading mode, winding, culling, pass, reflection model
+//! and shader variant (`variant`).
 
 use std::collections::HashMap;
 
 use glint_scene::{ShadingMode, SpecularModel};
 
+use crate::variant::{Lighting, Variant};
 use crate::{RenderError, shader};
 
 /// The depth buffer's format.
@@ -35,6 +37,36 @@ pub struct PipelineKey {
     pub samples: u32,
     /// The objects' reflection model: each pipeline's shader is composed for one.
     pub model: SpecularModel,
+    /// What the objects use (texture, vertex colours, sides, mask) and where their colours come from.
+    pub variant: Variant,
+}
+
+impl PipelineKey {
+    /// Whether the draw reads its vertices from vertex buffers and an index buffer (Gouraud, Phong) rather than
+    /// pulling them from storage buffers by triangle (flat, which needs a triangle's three corners in each vertex).
+    pub fn indexed(&self) -> bool {
+        self.mode != ShadingMode::Flat
+    }
+}
+
+/// The vertex buffers of an indexed draw: slot 0 positions, 1 normals, 2 texture coordinates (textured only),
+/// 3 vertex colours (tinted only); the same buffers the storage bindings read.
+fn vertex_buffers(variant: Variant) -> [Option<wgpu::VertexBufferLayout<'static>>; 4] {
+    const POSITION: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0 => Float32x3];
+    const NORMAL: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![1 => Float32x3];
+    const UV: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![2 => Float32x2];
+    const COLOUR: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![3 => Float32x4];
+    let layout = |stride: u64, attributes: &'static [wgpu::VertexAttribute]| wgpu::VertexBufferLayout {
+        array_stride: stride,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes,
+    };
+    [
+        Some(layout(12, &POSITION)),
+        Some(layout(12, &NORMAL)),
+        variant.textured.then(|| layout(8, &UV)),
+        variant.tinted.then(|| layout(16, &COLOUR)),
+    ]
 }
 
 /// Layouts and pipelines for one colour format.
@@ -46,8 +78,8 @@ pub struct Pipelines {
     /// Group 2: the base-colour texture and its sampler.
     pub texture_layout: wgpu::BindGroupLayout,
     pipelines: HashMap<(PipelineKey, wgpu::TextureFormat), wgpu::RenderPipeline>,
-    /// Shader modules by shading mode and reflection model, compiled on first use.
-    modules: HashMap<(ShadingMode, SpecularModel), wgpu::ShaderModule>,
+    /// Shader modules by shading mode, reflection model and variant, compiled on first use.
+    modules: HashMap<(ShadingMode, SpecularModel, Variant), wgpu::ShaderModule>,
     layout: wgpu::PipelineLayout,
 }
 
@@ -72,14 +104,15 @@ fn shader_name(mode: ShadingMode) -> &'static str {
     }
 }
 
-/// The shader module of `mode` composed for reflection model `model`.
+/// The shader module of `mode` composed for reflection model `model` and `variant`.
 fn compile_module(
     device: &wgpu::Device,
     mode: ShadingMode,
     model: SpecularModel,
+    variant: Variant,
 ) -> Result<wgpu::ShaderModule, RenderError> {
     let name = shader_name(mode);
-    let text = shader::compose_for(name, model)?;
+    let text = shader::compose_variant(name, model, &variant.defines())?;
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(name),
@@ -87,7 +120,7 @@ fn compile_module(
     });
     if let Some(e) = pollster::block_on(scope.pop()) {
         return Err(RenderError::Shader {
-            name: format!("{name} for reflection model {model}"),
+            name: format!("{name} for reflection model {model}, {variant:?}"),
             reason: e.to_string(),
         });
     }
@@ -156,12 +189,28 @@ impl Pipelines {
             bind_group_layouts: &[Some(&frame_layout), Some(&mesh_layout), Some(&texture_layout)],
             immediate_size: 0,
         });
-        // The built-in default's three modules now, so that a device that cannot compile them fails here.
+        // The fullest variant of each mode for the built-in default now, so that a device that cannot compile the
+        // shaders fails here.
         let mut modules = HashMap::new();
+        let fullest = Variant {
+            textured: true,
+            tinted: true,
+            two_sided: true,
+            masked: true,
+            lighting: Lighting::Either,
+        };
         for mode in ShadingMode::ALL {
+            let variant = Variant {
+                lighting: if mode == ShadingMode::Phong {
+                    Lighting::Lit
+                } else {
+                    Lighting::Either
+                },
+                ..fullest
+            };
             modules.insert(
-                (mode, SpecularModel::Phong),
-                compile_module(device, mode, SpecularModel::Phong)?,
+                (mode, SpecularModel::Phong, variant),
+                compile_module(device, mode, SpecularModel::Phong, variant)?,
             );
         }
         Ok(Self {
@@ -182,8 +231,10 @@ impl Pipelines {
         format: wgpu::TextureFormat,
     ) -> Result<&wgpu::RenderPipeline, RenderError> {
         if !self.pipelines.contains_key(&(key, format)) {
-            if let std::collections::hash_map::Entry::Vacant(entry) = self.modules.entry((key.mode, key.model)) {
-                entry.insert(compile_module(device, key.mode, key.model)?);
+            if let std::collections::hash_map::Entry::Vacant(entry) =
+                self.modules.entry((key.mode, key.model, key.variant))
+            {
+                entry.insert(compile_module(device, key.mode, key.model, key.variant)?);
             }
             let pipeline = self.create(device, key, format)?;
             self.pipelines.insert((key, format), pipeline);
@@ -197,7 +248,9 @@ impl Pipelines {
         key: PipelineKey,
         format: wgpu::TextureFormat,
     ) -> Result<wgpu::RenderPipeline, RenderError> {
-        let module = &self.modules[&(key.mode, key.model)];
+        let module = &self.modules[&(key.mode, key.model, key.variant)];
+        let indexed_buffers = vertex_buffers(key.variant);
+        let buffers: &[Option<wgpu::VertexBufferLayout>] = if key.indexed() { &indexed_buffers } else { &[] };
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(shader_name(key.mode)),
@@ -206,7 +259,7 @@ impl Pipelines {
                 module,
                 entry_point: Some("vs_main"),
                 compilation_options: Default::default(),
-                buffers: &[],
+                buffers,
             },
             primitive: wgpu::PrimitiveState {
                 topology: wgpu::PrimitiveTopology::TriangleList,

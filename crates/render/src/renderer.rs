@@ -7,7 +7,7 @@ use bevy_ecs::{
     world::{World, WorldId},
 };
 use glint_motion::{EyeLights, ModelViews, TranslucentShells, ViewMatrices};
-use glint_scene::{Camera, GlobalAmbient, Meshes, ShadingMode, Textures};
+use glint_scene::{Camera, GlobalAmbient, Meshes, Textures};
 use image::RgbaImage;
 
 use crate::draw_plan::DrawPlan;
@@ -21,6 +21,7 @@ use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::texture_store::TextureStore;
+use crate::variant::{Lighting, Variant};
 use crate::{AdapterPreference, ContextOptions, GpuContext, GpuMemory, RenderError, limits};
 
 /// Storage buffers the vertex stage binds: lights, objects, light lists, the lighting cache, and a mesh's positions,
@@ -387,7 +388,16 @@ impl Renderer {
             },
         );
         let (format, samples) = (into.format, into.samples);
-        let key = |draw: &crate::draw_plan::Draw| crate::pipelines::PipelineKey { samples, ..draw.key };
+        // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say.
+        let objects = &plan.objects;
+        let key = |draw: &crate::draw_plan::Draw| {
+            let mut key = crate::pipelines::PipelineKey { samples, ..draw.key };
+            if key.variant.lighting != Lighting::Lit {
+                let range = draw.first as usize..(draw.first + draw.count) as usize;
+                key.variant.lighting = Variant::lighting_of(objects[range].iter().map(|o| o.cache[2] != 0));
+            }
+            key
+        };
         for draw in &plan.draws {
             self.pipelines.get(device, key(draw), format)?;
         }
@@ -460,11 +470,17 @@ impl Renderer {
                 pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
                 for chunk in &mesh.chunks {
                     pass.set_bind_group(1, &chunk.bind_group, &[]);
-                    if draw.key.mode == ShadingMode::Flat {
-                        pass.draw(0..chunk.index_count, instances.clone());
-                    } else {
+                    if draw.key.indexed() {
+                        let used = [true, true, draw.key.variant.textured, draw.key.variant.tinted];
+                        for (slot, buffer) in chunk.vertex_buffers.iter().enumerate() {
+                            if used[slot] {
+                                pass.set_vertex_buffer(slot as u32, buffer.slice(..));
+                            }
+                        }
                         pass.set_index_buffer(chunk.indices.slice(..), wgpu::IndexFormat::Uint32);
                         pass.draw_indexed(0..chunk.index_count, 0, instances.clone());
+                    } else {
+                        pass.draw(0..chunk.index_count, instances.clone());
                     }
                 }
             }

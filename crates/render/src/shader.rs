@@ -1,7 +1,11 @@
 //! The WGSL sources and the one `#include` expander that composes them.
 //!
 //! A line of the form `#include "name.inc.wgsl"` is replaced by that file's text, once per shader (a second
-//! include of the same file is dropped), recursively. Nothing else is rewritten.
+//! include of the same file is dropped), recursively. Lines between `#if NAME` (`#if !NAME`, `#if A || B`) and the matching
+//! `#else` / `#endif` are kept only where NAME is (is not, either is) one of the composition's defines: the draw shaders are
+//! composed per [`crate::variant::Variant`], so that a pipeline carries no vertex output and runs no branch its
+//! objects do not need (`TEXTURED`, `TINTED`, `TWO_SIDED`, `MASKED`, and `CACHED` / `LIT` for where the colours
+//! of a vertex-lit mode come from). Nothing else is rewritten.
 //!
 //! Besides the files under `shaders/`, three kinds of name resolve to the registered reflection models
 //! (`glint_scene::reflection`): `reflection.inc.wgsl` is their fixed interface, `model/NAME.wgsl` is model NAME's
@@ -118,24 +122,39 @@ pub fn compose(name: &str) -> Result<String, RenderError> {
 
 /// The fully expanded text of shader `name`, with the first `models_count` registered reflection models.
 pub fn compose_with_models(name: &str, models_count: usize) -> Result<String, RenderError> {
-    expand_all(name, Models::First(models_count))
+    expand_all(name, Models::First(models_count), &EVERY_DEFINE)
 }
+
+/// Every define the draw shaders test: composing with all of them keeps every line (the fullest variant).
+pub const EVERY_DEFINE: [&str; 6] = ["TEXTURED", "TINTED", "TWO_SIDED", "MASKED", "CACHED", "LIT"];
 
 /// The fully expanded text of shader `name` for materials of reflection model `model` alone.
 pub fn compose_for(name: &str, model: glint_scene::SpecularModel) -> Result<String, RenderError> {
-    expand_all(name, Models::One(model))
+    compose_variant(name, model, &[])
 }
 
-fn expand_all(name: &str, models: Models) -> Result<String, RenderError> {
+/// The fully expanded text of shader `name` for reflection model `model`, with the `#if` blocks of `defines` kept.
+pub fn compose_variant(name: &str, model: glint_scene::SpecularModel, defines: &[&str]) -> Result<String, RenderError> {
+    expand_all(name, Models::One(model), defines)
+}
+
+fn expand_all(name: &str, models: Models, defines: &[&str]) -> Result<String, RenderError> {
     let mut out = String::new();
     let mut included = Vec::new();
-    expand(name, models, &mut out, &mut included, 0)?;
+    expand(name, models, defines, &mut out, &mut included, 0)?;
     Ok(out)
+}
+
+/// One open `#if`: whether its lines are kept, and whether the enclosing block's are.
+struct Conditional {
+    kept: bool,
+    outer: bool,
 }
 
 fn expand(
     name: &str,
     models: Models,
+    defines: &[&str],
     out: &mut String,
     included: &mut Vec<String>,
     depth: usize,
@@ -148,18 +167,46 @@ fn expand(
         return Err(error("includes nest more than 8 deep".into()));
     }
     let text = source(name, models).ok_or_else(|| error("no such shader".into()))?;
+    let mut open: Vec<Conditional> = Vec::new();
     for (line_no, line) in text.lines().enumerate() {
-        if let Some(rest) = line.trim().strip_prefix("#include") {
+        let keeping = open.last().is_none_or(|c| c.kept);
+        let trimmed = line.trim();
+        if let Some(rest) = trimmed.strip_prefix("#if ") {
+            // `#if A || !B`: any of the terms holds.
+            let holds = rest.split("||").any(|term| {
+                let term = term.trim();
+                match term.strip_prefix('!') {
+                    Some(d) => !defines.contains(&d.trim()),
+                    None => defines.contains(&term),
+                }
+            });
+            open.push(Conditional {
+                kept: keeping && holds,
+                outer: keeping,
+            });
+        } else if trimmed == "#else" {
+            let c = open
+                .last_mut()
+                .ok_or_else(|| error(format!("line {}: #else without #if", line_no + 1)))?;
+            c.kept = c.outer && !c.kept;
+        } else if trimmed == "#endif" {
+            open.pop()
+                .ok_or_else(|| error(format!("line {}: #endif without #if", line_no + 1)))?;
+        } else if !keeping {
+        } else if let Some(rest) = trimmed.strip_prefix("#include") {
             let target = rest.trim().strip_prefix('"').and_then(|r| r.strip_suffix('"'));
             let target = target.ok_or_else(|| error(format!("line {}: malformed #include", line_no + 1)))?;
             if !included.iter().any(|i| i == target) {
                 included.push(target.to_string());
-                expand(target, models, out, included, depth + 1)?;
+                expand(target, models, defines, out, included, depth + 1)?;
             }
         } else {
             out.push_str(line);
             out.push('\n');
         }
+    }
+    if !open.is_empty() {
+        return Err(error(format!("{} #if without #endif", open.len())));
     }
     Ok(())
 }
@@ -181,19 +228,66 @@ mod tests {
         }
     }
 
+    fn validate(text: &str, what: &str) {
+        let module =
+            naga::front::wgsl::parse_str(text).unwrap_or_else(|e| panic!("{what}: {}", e.emit_to_string(text)));
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{what}: {e:?}"));
+    }
+
+    /// Every variant a draw can ask for: each feature on and off, and the lightings its mode may have.
+    fn variants(name: &str) -> Vec<crate::variant::Variant> {
+        use crate::variant::{Lighting, Variant};
+        let lightings: &[Lighting] = match name {
+            "shade_phong.wgsl" => &[Lighting::Lit],
+            "light_cache.wgsl" => return Vec::new(),
+            _ => &[Lighting::Lit, Lighting::Cached, Lighting::Either],
+        };
+        let mut all = Vec::new();
+        for bits in 0..16u32 {
+            for &lighting in lightings {
+                all.push(Variant {
+                    textured: bits & 1 != 0,
+                    tinted: bits & 2 != 0,
+                    two_sided: bits & 4 != 0,
+                    masked: bits & 8 != 0,
+                    lighting,
+                });
+            }
+        }
+        all
+    }
+
     #[test]
     fn every_entry_shader_composes_for_each_built_in_model_alone() {
         for name in ENTRY_SHADERS {
             for model in glint_scene::SpecularModel::BUILT_IN {
                 let text = compose_for(name, model).unwrap();
                 assert!(!text.contains("switch model"), "{name} {model}: no dispatch");
-                let module = naga::front::wgsl::parse_str(&text)
-                    .unwrap_or_else(|e| panic!("{name} {model}: {}", e.emit_to_string(&text)));
-                naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-                    .validate(&module)
-                    .unwrap_or_else(|e| panic!("{name} {model}: {e:?}"));
+                if name == "light_cache.wgsl" {
+                    validate(&text, &format!("{name} {model}"));
+                }
+                for variant in variants(name) {
+                    let text = compose_variant(name, model, &variant.defines()).unwrap();
+                    validate(&text, &format!("{name} {model} {variant:?}"));
+                }
             }
         }
+    }
+
+    #[test]
+    fn conditional_blocks_keep_only_their_defines_lines() {
+        let text = compose_variant("shade_gouraud.wgsl", glint_scene::SpecularModel::Phong, &["CACHED"]).unwrap();
+        assert!(!text.contains("#if") && !text.contains("#endif"));
+        assert!(!text.contains("back_colour"), "one-sided: no back side");
+        assert!(!text.contains("out.uv"), "untextured: no texture coordinates");
+        assert!(
+            !text.contains("sides = lit_sides"),
+            "cached only: no lighting in the vertex stage"
+        );
+        let full = compose_variant("shade_gouraud.wgsl", glint_scene::SpecularModel::Phong, &EVERY_DEFINE).unwrap();
+        assert!(full.contains("back_colour") && full.contains("out.uv") && full.contains("sides = lit_sides"));
     }
 
     #[test]

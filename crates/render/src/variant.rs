@@ -1,0 +1,95 @@
+//! Shader variants: each draw's pipeline is composed for what its objects use, so that a vertex carries only the
+//! outputs its fragments read and a shader runs no branch its objects do not take.
+//!
+//! Measured on lavapipe (the sphere grid of `../shared/bench-scenes.md` at 64×64, static, one light, where the frame
+//! is all vertices and triangle set-up; before and after alternating in one run): the one shader with every output
+//! (texture coordinates, vertex colour, the back side's colours) and a per-object branch between cached and in-draw
+//! lighting cost 2.4–2.8× the variant with only what the scene uses in Gouraud (10,000 spheres: 1,328–1,396 ms
+//! against 501–549), 1.6–2.3× in flat and 1.2–1.5× in Phong, together with reading positions and normals as vertex
+//! buffers instead of from storage buffers. gallivm executes both sides of a branch it cannot prove uniform, so a
+//! cached draw paid for the lighting code it skipped. `report/sphere_grid.md` has the whole table.
+
+/// Where a vertex-lit draw's colours come from this frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Lighting {
+    /// Lit in the draw: every Phong draw, and vertex-lit draws none of whose objects is cached this frame.
+    Lit,
+    /// Read from the lighting cache (`light_cache`): every object of the draw is cached.
+    Cached,
+    /// Some objects cached and some not: the shader picks per object.
+    Either,
+}
+
+/// What a draw's objects need from its shader. Every object of a draw has the same variant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Variant {
+    /// A base-colour texture: texture coordinates per vertex, a sample per fragment, the secondary colour kept
+    /// apart to be added after it.
+    pub textured: bool,
+    /// Vertex colours tint the lighting.
+    pub tinted: bool,
+    /// The material lights back faces with the flipped normal: vertex-lit modes carry both sides' colours.
+    pub two_sided: bool,
+    /// An alpha mask: fragments under the cut-off are discarded.
+    pub masked: bool,
+    /// Where the colours come from.
+    pub lighting: Lighting,
+}
+
+impl Variant {
+    /// The shader defines (`shader::compose_variant`) of this variant.
+    pub fn defines(&self) -> Vec<&'static str> {
+        let mut defines = Vec::with_capacity(6);
+        for (on, name) in [
+            (self.textured, "TEXTURED"),
+            (self.tinted, "TINTED"),
+            (self.two_sided, "TWO_SIDED"),
+            (self.masked, "MASKED"),
+            (self.lighting != Lighting::Lit, "CACHED"),
+            (self.lighting != Lighting::Cached, "LIT"),
+        ] {
+            if on {
+                defines.push(name);
+            }
+        }
+        defines
+    }
+
+    /// The lighting of a vertex-lit draw whose objects' cache flags are `cached`: all, none or some.
+    pub fn lighting_of(cached: impl Iterator<Item = bool>) -> Lighting {
+        let (mut any, mut all) = (false, true);
+        for c in cached {
+            any |= c;
+            all &= c;
+        }
+        match (any, all) {
+            (true, true) => Lighting::Cached,
+            (false, _) => Lighting::Lit,
+            (true, false) => Lighting::Either,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_lighting_follows_the_objects_cache_flags() {
+        assert_eq!(Variant::lighting_of([true, true].into_iter()), Lighting::Cached);
+        assert_eq!(Variant::lighting_of([false, false].into_iter()), Lighting::Lit);
+        assert_eq!(Variant::lighting_of([true, false].into_iter()), Lighting::Either);
+    }
+
+    #[test]
+    fn defines_name_each_feature() {
+        let v = Variant {
+            textured: true,
+            tinted: false,
+            two_sided: true,
+            masked: false,
+            lighting: Lighting::Either,
+        };
+        assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "LIT"]);
+    }
+}
