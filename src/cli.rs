@@ -22,7 +22,7 @@ enum Command {
     /// range to numbered PNGs, and print each path written.
     Render(RenderArgs),
     /// Describe a glTF file: scenes, nodes, meshes, materials, cameras, lights, animations, bounds, and what glint
-    /// does not support in it.
+    /// does not support in it; or, for a scene file (.ron), what error-bounded detail chose for its primitives.
     Inspect(InspectArgs),
     /// Measure frame time against error for every shading mode, tessellation and specular model, and write
     /// speed_vs_error.md, .csv and .png; then what unused features cost and the precision far from the origin,
@@ -64,7 +64,7 @@ struct ViewArgs {
 
 #[derive(Debug, clap::Args)]
 struct InspectArgs {
-    /// The .gltf or .glb file.
+    /// The .gltf or .glb file, or a .ron scene file.
     model: PathBuf,
 }
 

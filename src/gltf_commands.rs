@@ -66,8 +66,15 @@ pub fn render(job: GltfRender) -> anyhow::Result<()> {
     crate::frames::render_frames(&mut app, view.camera, job.renderer, (frames, job.fps), &out, &stem)
 }
 
-/// Prints what a file holds and what glint does not support in it.
+/// Prints what a file holds and what glint does not support in it; for a scene file (.ron), what error-bounded
+/// detail chose for its analytic primitives.
 pub fn inspect(path: &Path) -> anyhow::Result<()> {
+    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("ron")) {
+        let scene = glint::scene::SceneFile::load(path)?;
+        let (mut app, _) = glint::scene_app(&scene)?;
+        print!("{}", glint::detail_summary::detail_summary(app.world_mut()));
+        return Ok(());
+    }
     let scene = GltfScene::load(path)?;
     print!("{}", scene.inspect());
     Ok(())

@@ -10,8 +10,11 @@ extern crate self as glint;
 
 pub mod animation_file;
 pub mod backend;
+pub mod detail_probe;
+pub mod detail_summary;
 pub mod gltf_view;
 pub mod model_check;
+pub mod model_error;
 pub mod models;
 pub mod naive_f32;
 pub mod output;

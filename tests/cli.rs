@@ -279,3 +279,25 @@ fn info_lists_the_adapters_of_each_backend_and_which_one_auto_picks() {
         "info prints nothing on stderr"
     );
 }
+
+#[test]
+fn inspect_of_a_scene_file_shows_what_error_bounded_detail_chose() {
+    let dir = TempDir(tempfile::tempdir().unwrap());
+    let scene = dir.join("detail.ron");
+    std::fs::write(
+        &scene,
+        r#"Scene(image: (width: 64, height: 64), nodes: [
+            (camera: (fov_y_degrees: 45.0, near: 0.1, far: 50.0, detail: MaxError(0.0039)), transform: (translation: (0.0, 0.0, 6.0))),
+            (mesh: Sphere(sectors: 16, stacks: 8), shading: Phong),
+            (mesh: Sphere(sectors: 16, stacks: 8), shading: Flat, transform: (translation: (2.0, 0.0, 0.0))),
+            (light: (position: (0.0, 4.0, 4.0, 1.0))),
+        ])"#,
+    )
+    .unwrap();
+    let output = glint().arg("inspect").arg(&scene).output().unwrap();
+    assert_success(&output, "glint inspect");
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(text.contains("camera: detail MaxError(0.0039): 1/255"), "{text}");
+    assert!(text.contains("bound NOT met"), "flat at 1/255 cannot be met: {text}");
+    assert!(text.contains("2 primitives") && text.contains("1 unmet"), "{text}");
+}

@@ -51,6 +51,7 @@ fn quick_report_writes_finite_rows_a_pareto_front_and_error_that_falls_with_tess
     assert!(plot.width() > 600 && plot.height() > 300);
     check_scene_costs_and_precision(&dir);
     check_texture_filtering(&dir);
+    check_error_bounded_detail(&dir);
     let markdown = std::fs::read_to_string(dir.join("speed_vs_error.md")).unwrap();
     assert!(markdown.contains("p99 ≤ 2/255 on the sphere"), "{markdown}");
 
@@ -147,4 +148,33 @@ fn check_texture_filtering(dir: &std::path::Path) {
         trilinear[4] <= 6.0 && nearest[4] <= 1.0,
         "GPU against its reference: {text}"
     );
+}
+
+/// Each `MaxError` row whose bound every primitive meets measures within it, and a looser bound draws no more
+/// triangles than a tighter one.
+fn check_error_bounded_detail(dir: &std::path::Path) {
+    let text = std::fs::read_to_string(dir.join("error_bounded_detail.md")).unwrap();
+    // The quick report measures Phong only.
+    let section = text
+        .split("## ")
+        .find(|s| s.starts_with("phong"))
+        .unwrap_or_else(|| panic!("no phong section: {text}"));
+    let mut triangles = Vec::new();
+    for steps in [1.0, 2.0, 4.0] {
+        let prefix = format!("| MaxError({steps}/255) |");
+        let line = section
+            .lines()
+            .find(|l| l.starts_with(&prefix))
+            .unwrap_or_else(|| panic!("no row {prefix:?}: {section}"));
+        let cells: Vec<f64> = line.split('|').skip(2).filter_map(|c| c.trim().parse().ok()).collect();
+        let [count, ms, max, _p99, unmet] = cells[..] else {
+            panic!("{line}")
+        };
+        assert!(ms.is_finite() && ms > 0.0, "{line}");
+        if unmet == 0.0 {
+            assert!(max <= steps, "{line}");
+        }
+        triangles.push(count);
+    }
+    assert!(triangles.windows(2).all(|w| w[0] >= w[1]), "{triangles:?}");
 }

@@ -2,9 +2,11 @@
 //! lights, every shading mode × tessellation × specular model (Phong, Blinn-Phong, Blinn-Phong matched) is timed on the GPU and compared with the exact
 //! reference; the results go to `speed_vs_error.md` (tables and findings), `.csv` and `.png` (the plot). The costs of
 //! unused features and the precision far from the origin go to `scene_costs_and_precision.md`, texture filtering's
-//! speed and error to `texture_filtering.md`.
+//! speed and error to `texture_filtering.md`, error-bounded detail against fixed tessellations to
+//! `error_bounded_detail.md`.
 
 mod analysis;
+mod detail;
 mod features;
 mod glyphs;
 mod measure;
@@ -220,6 +222,15 @@ pub fn run(options: &ReportOptions) -> anyhow::Result<Vec<PathBuf>> {
     let filtering = texturing::texturing_markdown(&mut renderer, size, frames, samples)?;
     let filtering_md = options.out_dir.join("texture_filtering.md");
     write::write_file(&filtering_md, filtering.as_bytes())?;
+    progress_note("error-bounded detail");
+    let detail = detail::detail_markdown(
+        &mut renderer,
+        if options.quick { 128 } else { 256 },
+        frames,
+        options.quick,
+    )?;
+    let detail_md = options.out_dir.join("error_bounded_detail.md");
+    write::write_file(&detail_md, detail.as_bytes())?;
     print_bounds();
-    Ok(vec![md, csv, png, scene_md, filtering_md])
+    Ok(vec![md, csv, png, scene_md, filtering_md, detail_md])
 }

@@ -5,6 +5,7 @@
 
 pub mod animation;
 pub mod deform;
+pub mod detail;
 mod eye_space;
 mod plugin;
 mod procedural;
@@ -15,6 +16,7 @@ mod translucency;
 
 pub use animation::{AnimationClip, AnimationPlayer, Repeat};
 pub use deform::{Deformable, MorphWeights, RestPose, Skin, deform_meshes};
+pub use detail::{ChosenDetail, DetailMeshes, DetailStats, choose_detail_levels};
 pub use eye_space::{
     EyeLights, MeshBounds, ModelViews, ObjectView, ViewMatrices, collect_eye_lights, compute_model_views,
     compute_view_matrices, frustum_planes, in_view, normal_matrix,
@@ -29,7 +31,7 @@ pub use translucency::{Shell, ShellSide, TranslucentShells, is_translucent, sort
 /// The types most programs need.
 pub mod prelude {
     pub use crate::{
-        AnimationClip, AnimationPlayer, Bob, Deformable, EyeLights, ModelViews, MorphWeights, MotionPlugin,
-        MotionSystems, Orbit, Repeat, SceneTime, Spin, TimeStep, ViewMatrices,
+        AnimationClip, AnimationPlayer, Bob, ChosenDetail, Deformable, DetailStats, EyeLights, ModelViews,
+        MorphWeights, MotionPlugin, MotionSystems, Orbit, Repeat, SceneTime, Spin, TimeStep, ViewMatrices,
     };
 }

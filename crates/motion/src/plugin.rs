@@ -5,13 +5,15 @@ use bevy_ecs::schedule::IntoScheduleConfigs;
 use glint_scene::{Camera, Transform};
 
 use crate::{
-    EyeLights, ModelViews, MotionSystems, SceneTime, TransformTreeState, TranslucentShells, ViewMatrices,
-    advance_scene_time, animation, apply_procedural_motion, collect_eye_lights, compute_model_views,
-    compute_view_matrices, deform_meshes, mark_dirty_trees, propagate_transforms, sort_translucent_shells,
+    DetailMeshes, DetailStats, EyeLights, ModelViews, MotionSystems, SceneTime, TransformTreeState, TranslucentShells,
+    ViewMatrices, advance_scene_time, animation, apply_procedural_motion, choose_detail_levels, collect_eye_lights,
+    compute_model_views, compute_view_matrices, deform_meshes, mark_dirty_trees, propagate_transforms,
+    sort_translucent_shells,
 };
 
-/// Adds the scene clock (`First`), animation and procedural motion, propagation and the per-camera eye-space
-/// systems to `PostUpdate`, ordered `Animate → Propagate → Deform → EyeSpace`, and makes every `Camera` carry its derived components.
+/// Adds the scene clock (`First`), animation and procedural motion, propagation, error-bounded detail and the
+/// per-camera eye-space systems to `PostUpdate`, ordered `Animate → Propagate → Deform → Detail → EyeSpace`, and
+/// makes every `Camera` carry its derived components.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct MotionPlugin;
 
@@ -28,11 +30,14 @@ impl Plugin for MotionPlugin {
                     MotionSystems::Animate,
                     MotionSystems::Propagate,
                     MotionSystems::Deform,
+                    MotionSystems::Detail,
                     MotionSystems::EyeSpace,
                 )
                     .chain(),
             )
             .init_resource::<SceneTime>()
+            .init_resource::<DetailMeshes>()
+            .init_resource::<DetailStats>()
             .add_systems(First, advance_scene_time)
             .add_systems(
                 PostUpdate,
@@ -47,6 +52,7 @@ impl Plugin for MotionPlugin {
                     .in_set(MotionSystems::Propagate),
             )
             .add_systems(PostUpdate, deform_meshes.in_set(MotionSystems::Deform))
+            .add_systems(PostUpdate, choose_detail_levels.in_set(MotionSystems::Detail))
             .add_systems(
                 PostUpdate,
                 (

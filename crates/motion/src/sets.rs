@@ -12,6 +12,9 @@ pub enum MotionSystems {
     /// Skinned and morphed meshes whose pose changed are deformed into new meshes (`crate::deform`): after
     /// `Propagate` (joints' world transforms are final) and before `EyeSpace` (which sees the new `MeshHandle`).
     Deform,
+    /// Error-bounded detail picks analytic primitives' tessellations (`crate::detail`): after `Propagate` (world
+    /// transforms are final) and before `EyeSpace` (which sees the new `MeshHandle`).
+    Detail,
     /// Per camera: view matrix, model-view and normal matrices, eye-space lights.
     EyeSpace,
 }

@@ -6,6 +6,7 @@ use glam::{DMat4, DVec4};
 use thiserror::Error;
 
 use crate::OutputEncoding;
+use crate::detail::{Detail, DetailError};
 
 /// A bad camera parameter.
 #[derive(Debug, Error, PartialEq)]
@@ -43,6 +44,9 @@ pub enum CameraError {
         /// Half the view volume's height, scene units.
         ymag: f64,
     },
+    /// A detail setting that is not valid (a `MaxError` bound that is not finite and positive).
+    #[error(transparent)]
+    Detail(#[from] DetailError),
 }
 
 /// How a camera projects eye space onto its image.
@@ -98,6 +102,7 @@ pub struct Camera {
     background: DVec4,
     viewer: Viewer,
     msaa: u32,
+    detail: Detail,
 }
 
 impl Camera {
@@ -162,6 +167,7 @@ impl Camera {
             background: DVec4::new(0.0, 0.0, 0.0, 1.0),
             viewer,
             msaa: 1,
+            detail: Detail::Fixed,
         }
     }
 
@@ -177,6 +183,20 @@ impl Camera {
             return Err(CameraError::Msaa(samples));
         }
         Ok(Self { msaa: samples, ..self })
+    }
+
+    /// This camera choosing analytic primitives' tessellation by `detail` (default [`Detail::Fixed`]: meshes as
+    /// given); a `MaxError` bound must be finite and > 0.
+    pub fn with_detail(self, detail: Detail) -> Result<Self, CameraError> {
+        Ok(Self {
+            detail: detail.checked()?,
+            ..self
+        })
+    }
+
+    /// How this camera picks analytic primitives' tessellation.
+    pub fn detail(&self) -> Detail {
+        self.detail
     }
 
     /// Samples per pixel: 1 or 4.

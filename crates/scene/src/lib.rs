@@ -4,6 +4,7 @@
 //! renderers in `glint_render` (GPU) and `glint_reference` (CPU, f64).
 
 pub mod camera;
+pub mod detail;
 pub mod encoding;
 pub mod light;
 pub mod light_model;
@@ -18,6 +19,7 @@ pub mod texture;
 pub mod transform;
 
 pub use camera::{Camera, CameraError, Projection, Viewer};
+pub use detail::{AnalyticPrimitive, Detail, DetailError, PrimitiveShape, Tessellation};
 pub use encoding::OutputEncoding;
 pub use light::{Attenuation, GlobalAmbient, Light, LightError, Spot};
 pub use light_model::{EyeLight, LitColour, SurfacePoint, shade, shade_parts};
@@ -34,7 +36,8 @@ pub use transform::{GlobalTransform, Transform, TransformError};
 pub mod prelude {
     pub use crate::reflection::{self, Reflected, ReflectionInput, ReflectionModel};
     pub use crate::{
-        Attenuation, Camera, GlobalAmbient, GlobalTransform, Light, Material, Mesh, MeshHandle, Meshes, OutputEncoding,
-        ScenePlugin, ShadingMode, SpecularModel, Spot, Texture, Textures, Transform, Viewer,
+        AnalyticPrimitive, Attenuation, Camera, Detail, GlobalAmbient, GlobalTransform, Light, Material, Mesh,
+        MeshHandle, Meshes, OutputEncoding, ScenePlugin, ShadingMode, SpecularModel, Spot, Texture, Textures,
+        Transform, Viewer,
     };
 }

@@ -1,6 +1,6 @@
 //! The inspector edits the world live through the scene crate's constructors: choosing "Flat" changes the object's
 //! `ShadingMode` and the viewport; the shininess slider changes the `Material`; a negative shininess is refused
-//! with the reason shown and the material left as it was.
+//! with the reason shown and the material left as it was; editing a camera keeps its error-bounded detail setting.
 
 mod common;
 
@@ -112,4 +112,30 @@ fn the_light_editor_writes_valid_attenuation_and_refuses_a_negative_one() {
         .get::<glint_scene::Light>(lamp)
         .map(|l| l.is_enabled());
     assert_eq!(off, Some(false), "switched off");
+}
+
+#[test]
+fn editing_a_camera_keeps_its_detail_setting() {
+    let mut app = default_scene_app();
+    let camera = named(&mut app, "camera");
+    let bounded = glint_scene::Detail::max_error(2.0 / 255.0).unwrap();
+    let with_detail = app
+        .world()
+        .get::<glint_scene::Camera>(camera)
+        .unwrap()
+        .with_detail(bounded)
+        .unwrap();
+    app.world_mut().entity_mut(camera).insert(with_detail);
+    let mut h = harness(app, 1000.0, 700.0);
+    h.get_by_label("camera").click();
+    h.run();
+    h.get_by_role_and_label(egui::Role::Slider, "Field of view °")
+        .set_value_accesskit(40.0);
+    h.run();
+    let after = *h.state().world().get::<glint_scene::Camera>(camera).unwrap();
+    assert!(
+        (after.fov_y().unwrap().to_degrees() - 40.0).abs() < 1e-9,
+        "the edit was made"
+    );
+    assert_eq!(after.detail(), bounded, "and the detail setting kept");
 }

@@ -19,6 +19,35 @@ fn check_segments(primitive: &'static str, name: &str, value: u32, min: u32) -> 
     Ok(())
 }
 
+/// Why [`uv_sphere`] would refuse these parameters, if it would.
+pub(crate) fn check_sphere(sectors: u32, stacks: u32) -> Result<(), MeshError> {
+    check_segments("uv_sphere", "sectors", sectors, 3)?;
+    check_segments("uv_sphere", "stacks", stacks, 2)
+}
+
+/// Why [`torus`] would refuse these parameters, if it would.
+pub(crate) fn check_torus(major: f64, minor: f64, major_segments: u32, minor_segments: u32) -> Result<(), MeshError> {
+    if !(minor > 0.0 && major > minor && major.is_finite()) {
+        return Err(MeshError::Parameters {
+            primitive: "torus",
+            reason: format!("radii must satisfy 0 < minor < major (got major {major}, minor {minor})"),
+        });
+    }
+    check_segments("torus", "major_segments", major_segments, 3)?;
+    check_segments("torus", "minor_segments", minor_segments, 3)
+}
+
+/// Why [`plane`] would refuse these parameters, if it would.
+pub(crate) fn check_plane(size: f64, subdivisions: u32) -> Result<(), MeshError> {
+    if !(size > 0.0 && size.is_finite()) {
+        return Err(MeshError::Parameters {
+            primitive: "plane",
+            reason: format!("size {size} must be > 0"),
+        });
+    }
+    check_segments("plane", "subdivisions", subdivisions, 1)
+}
+
 /// Builds a mesh from a (rows + 1) × (cols + 1) grid of vertices, two counter-clockwise triangles per cell, where
 /// `vertex(i, j)` gives position and normal for row i and column j (rows run down the front face, columns right).
 /// Texture coordinates span the grid: u = j/cols, v = i/rows.
@@ -56,8 +85,7 @@ fn grid(rows: u32, cols: u32, vertex: impl Fn(u32, u32) -> (DVec3, DVec3)) -> Me
 /// from +X, v from the north pole (v = 0) to the south pole. Triangles at the poles have zero area (the pole is
 /// repeated per sector) and draw nothing.
 pub fn uv_sphere(sectors: u32, stacks: u32) -> Result<Mesh, MeshError> {
-    check_segments("uv_sphere", "sectors", sectors, 3)?;
-    check_segments("uv_sphere", "stacks", stacks, 2)?;
+    check_sphere(sectors, stacks)?;
     Ok(grid(stacks, sectors, |i, j| {
         let theta = PI * f64::from(i) / f64::from(stacks);
         let phi = TAU * f64::from(j) / f64::from(sectors);
@@ -70,14 +98,7 @@ pub fn uv_sphere(sectors: u32, stacks: u32) -> Result<Mesh, MeshError> {
 /// `major_segments` around the ring and `minor_segments` around the tube. Normals are analytic: from the nearest
 /// point of the ring's centre circle to the surface point.
 pub fn torus(major: f64, minor: f64, major_segments: u32, minor_segments: u32) -> Result<Mesh, MeshError> {
-    if !(minor > 0.0 && major > minor && major.is_finite()) {
-        return Err(MeshError::Parameters {
-            primitive: "torus",
-            reason: format!("radii must satisfy 0 < minor < major (got major {major}, minor {minor})"),
-        });
-    }
-    check_segments("torus", "major_segments", major_segments, 3)?;
-    check_segments("torus", "minor_segments", minor_segments, 3)?;
+    check_torus(major, minor, major_segments, minor_segments)?;
     Ok(grid(minor_segments, major_segments, |i, j| {
         // Rows run around the tube starting at its top (towards +Y, then outward), columns around the ring.
         let psi = TAU * f64::from(i) / f64::from(minor_segments);
@@ -92,13 +113,7 @@ pub fn torus(major: f64, minor: f64, major_segments: u32, minor_segments: u32) -
 /// coordinates run from (0, 0) at (−x, −z) to (1, 1) at (+x, +z), the image upright when seen from above with −Z
 /// up.
 pub fn plane(size: f64, subdivisions: u32) -> Result<Mesh, MeshError> {
-    if !(size > 0.0 && size.is_finite()) {
-        return Err(MeshError::Parameters {
-            primitive: "plane",
-            reason: format!("size {size} must be > 0"),
-        });
-    }
-    check_segments("plane", "subdivisions", subdivisions, 1)?;
+    check_plane(size, subdivisions)?;
     let s = f64::from(subdivisions);
     Ok(grid(subdivisions, subdivisions, |i, j| {
         let p = DVec3::new(f64::from(j) / s - 0.5, 0.0, f64::from(i) / s - 0.5) * size;

@@ -271,6 +271,24 @@ pub enum MeshDesc {
 }
 
 impl MeshDesc {
+    /// The [`AnalyticPrimitive`](crate::AnalyticPrimitive) a `Sphere`, `Torus` or `Plane` mesh is (error-bounded
+    /// detail may draw it at another tessellation); `None` for the cube, a glTF mesh, or parameters the primitive
+    /// refuses.
+    pub fn analytic_primitive(&self) -> Option<crate::AnalyticPrimitive> {
+        use crate::AnalyticPrimitive as P;
+        match *self {
+            Self::Sphere { sectors, stacks } => P::sphere(sectors, stacks).ok(),
+            Self::Torus {
+                major,
+                minor,
+                major_segments,
+                minor_segments,
+            } => P::torus(major, minor, major_segments, minor_segments).ok(),
+            Self::Plane { size, subdivisions } => P::plane(size, subdivisions).ok(),
+            Self::Cube | Self::Gltf { .. } => None,
+        }
+    }
+
     /// The vertices the primitive will have (its (rows + 1) × (cols + 1) grid; 24 for the cube), known before it
     /// is built; `None` for a glTF mesh, which the importer's budget bounds.
     pub fn vertex_count(&self) -> Option<u64> {
@@ -516,7 +534,7 @@ impl TryFrom<RawLight> for LightDesc {
 
 /// A perspective camera; its pose is the node's transform (looking along local −Z), its image size the scene's.
 ///
-/// Two are equal when what the format says of a camera is (its projection, clip planes, viewer and MSAA): its
+/// Two are equal when what the format says of a camera is (its projection, clip planes, viewer, MSAA and detail): its
 /// image size, background and encoding are the scene's, set when it is spawned.
 #[derive(Debug, Clone, Copy, Deserialize)]
 #[serde(try_from = "RawCamera")]
@@ -524,7 +542,7 @@ pub struct CameraDesc(pub crate::Camera);
 
 impl PartialEq for CameraDesc {
     fn eq(&self, other: &Self) -> bool {
-        let key = |c: &crate::Camera| (c.kind(), c.near(), c.far(), c.viewer(), c.msaa());
+        let key = |c: &crate::Camera| (c.kind(), c.near(), c.far(), c.viewer(), c.msaa(), c.detail());
         key(&self.0) == key(&other.0)
     }
 }
@@ -540,6 +558,9 @@ pub(super) struct RawCamera {
     pub(super) viewer: crate::Viewer,
     #[serde(default = "one", skip_serializing_if = "is_one")]
     pub(super) msaa: u32,
+    /// How analytic primitives' tessellation is chosen (`Fixed`, or `MaxError(bound)` in colour units).
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub(super) detail: crate::Detail,
 }
 
 fn one() -> u32 {
@@ -555,6 +576,7 @@ impl TryFrom<RawCamera> for CameraDesc {
     fn try_from(c: RawCamera) -> Result<Self, String> {
         crate::Camera::perspective(radians(c.fov_y_degrees), c.near, c.far, 1, 1)
             .and_then(|camera| camera.with_msaa(c.msaa))
+            .and_then(|camera| camera.with_detail(c.detail))
             .map(|camera| Self(camera.with_viewer(c.viewer)))
             .map_err(|e| format!("camera: {e}"))
     }

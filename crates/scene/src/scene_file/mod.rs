@@ -367,6 +367,9 @@ impl SceneFile {
         if let Some(mesh) = &node.mesh {
             let material = node.material.map(|m| m.0).unwrap_or_default();
             entity.insert((handles.meshes[&format!("{mesh:?}")], material, node.shading));
+            if let Some(primitive) = mesh.analytic_primitive() {
+                entity.insert(primitive);
+            }
             if let Some(texture) = &node.texture {
                 entity.insert(BaseColourTexture {
                     texture: handles.textures[&format!("{:?}", texture.image)],

@@ -204,6 +204,7 @@ impl TryFrom<CameraDesc> for RawCamera {
             far: c.far(),
             viewer: c.viewer(),
             msaa: c.msaa(),
+            detail: c.detail(),
         })
     }
 }

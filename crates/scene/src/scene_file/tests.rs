@@ -261,3 +261,52 @@ fn a_file_over_the_size_cap_is_refused_before_it_is_read() {
         .to_string();
     assert!(error.contains(&budget::MAX_SCENE_FILE_BYTES.to_string()), "{error}");
 }
+
+#[test]
+fn camera_detail_parses_round_trips_and_marks_the_analytic_primitives() {
+    let text = r#"Scene(nodes: [
+        (camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0, detail: MaxError(0.0039))),
+        (mesh: Sphere(sectors: 16, stacks: 8)),
+        (mesh: Torus(major: 1.0, minor: 0.3, major_segments: 24, minor_segments: 12)),
+        (mesh: Plane(size: 2.0, subdivisions: 4)),
+        (mesh: Cube),
+    ])"#;
+    let scene = SceneFile::parse(text, Path::new("detail.ron")).unwrap();
+    let mut world = World::new();
+    let spawned = scene.spawn(&mut world).unwrap();
+    let camera = world.get::<Camera>(spawned.cameras[0]).unwrap();
+    assert_eq!(camera.detail(), crate::Detail::MaxError(0.0039));
+    let primitives: Vec<crate::AnalyticPrimitive> = world
+        .query::<&crate::AnalyticPrimitive>()
+        .iter(&world)
+        .copied()
+        .collect();
+    assert_eq!(primitives.len(), 3, "sphere, torus and plane; not the cube");
+    let torus = crate::AnalyticPrimitive::torus(1.0, 0.3, 24, 12).unwrap();
+    assert!(primitives.contains(&torus));
+    let written = scene.to_ron().unwrap();
+    assert!(written.contains("detail: MaxError(0.0039)"), "{written}");
+    let read_back = SceneFile::parse(&written, Path::new("detail.ron")).unwrap();
+    assert_eq!(read_back.desc(), scene.desc());
+    let fixed = SceneFile::parse(&text.replace(", detail: MaxError(0.0039)", ""), Path::new("f.ron")).unwrap();
+    assert_ne!(fixed.desc(), scene.desc(), "the detail setting is part of the camera");
+    assert!(
+        !fixed.to_ron().unwrap().contains("detail"),
+        "Fixed, the default, is left out"
+    );
+}
+
+#[test]
+fn a_bad_detail_bound_is_refused_with_its_line() {
+    for bad in ["0.0", "-0.01", "NaN", "inf"] {
+        let text = format!(
+            "Scene(nodes: [\n (mesh: Cube),\n (camera: (fov_y_degrees: 45.0, near: 0.1, far: 10.0, detail: MaxError({bad}))),\n])"
+        );
+        let (line, message) = parse_error(&text);
+        assert_eq!(line, 3, "{bad}: {message}");
+        assert!(
+            message.contains("MaxError") && message.contains("finite and > 0"),
+            "{bad}: {message}"
+        );
+    }
+}

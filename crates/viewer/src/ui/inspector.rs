@@ -154,7 +154,8 @@ fn camera_section(ui: &mut egui::Ui, world: &mut World, entity: Entity) {
                     let c = c
                         .with_encoding(camera.encoding())
                         .with_viewer(camera.viewer())
-                        .with_msaa(camera.msaa());
+                        .with_msaa(camera.msaa())
+                        .and_then(|c| c.with_detail(camera.detail()));
                     match c {
                         Ok(c) => write(world, entity, c),
                         Err(e) => refuse(world, "camera", e),

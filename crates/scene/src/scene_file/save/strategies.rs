@@ -223,20 +223,26 @@ fn light() -> BoxedStrategy<LightDesc> {
 fn camera() -> BoxedStrategy<CameraDesc> {
     let viewer = prop_oneof![Just(Viewer::Local), Just(Viewer::Infinite)];
     let msaa = prop_oneof![Just(1u32), Just(4)];
+    let detail = prop_oneof![
+        Just(crate::Detail::Fixed),
+        within(0.0, f64::MAX).prop_map(crate::Detail::MaxError)
+    ];
     (
         within(0.0, 180.0),
         within(0.0, f64::MAX),
         within(0.0, f64::MAX),
         viewer,
         msaa,
+        detail,
     )
-        .prop_filter_map("a valid camera", |(fov_y_degrees, a, b, viewer, msaa)| {
+        .prop_filter_map("a valid camera", |(fov_y_degrees, a, b, viewer, msaa, detail)| {
             CameraDesc::try_from(RawCamera {
                 fov_y_degrees,
                 near: a.min(b),
                 far: a.max(b),
                 viewer,
                 msaa,
+                detail,
             })
             .ok()
         })
