@@ -36,7 +36,7 @@ struct Object {
 // Packed xyz triples, one per vertex.
 @group(1) @binding(0) var<storage, read> positions: array<f32>;
 @group(1) @binding(1) var<storage, read> normals: array<f32>;
-// Triangle-list indices (read by the flat mode, which draws unindexed).
+// Triangle-list indices (read by the flat mode for a triangle's corners, and by the cache pass).
 @group(1) @binding(2) var<storage, read> indices: array<u32>;
 // Packed uv pairs, one per vertex (a placeholder unless the object is textured).
 @group(1) @binding(3) var<storage, read> uvs: array<f32>;

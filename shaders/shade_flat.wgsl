@@ -1,19 +1,18 @@
 // Flat shading: one colour per triangle, lit at its centroid with its face normal and the mean of its corners'
-// vertex colours. Drawn unindexed, three vertices per triangle. Where the object is cached (CACHED;
-// light_cache.wgsl, which lights each triangle once, and only when the object, its material or the lights changed),
-// every vertex reads the triangle's colour from the cache and the fragments only apply the texture; otherwise (LIT),
-// as follows. Composed per variant (glint_render::variant): a draw whose objects are all cached, or none, carries
-// only that path's outputs; a mixed one picks per object.
+// vertex colours. Drawn indexed over the mesh's flat layout (glint_render::flat_layout): each triangle's provoking
+// vertex — the one whose flat outputs the rasteriser gives the whole triangle, first on Vulkan, Metal and D3D12,
+// last on OpenGL — is a layout vertex of its own that names the triangle, and the layout is built for the device's
+// convention. So a vertex works for the one triangle it provokes: about one vertex invocation per triangle, where
+// drawing unindexed took three.
 //
-// Which vertex flat interpolation takes its outputs from (the provoking vertex) depends on the backend — the first
-// on Vulkan, Metal and D3D12, the last on OpenGL — so nothing here depends on it: every vertex fetches its whole
-// triangle and outputs the same centroid, face normal and tint (the same inputs through the same instructions), and
-// `@interpolate(flat, either)` may take any of them. The lighting is done in the fragment stage from those flat
-// inputs, so every fragment of a triangle computes the same colour; only the side it shows is lit. Lighting each
-// triangle in its first vertex alone is wrong on OpenGL, and lighting it in all three vertices costs 1.1–1.5× that
-// on lavapipe; lighting the fragments costs what Phong shading costs, less than either wherever triangles are small
-// and lights many (report/render_benchmark.md). The texture coordinates are interpolated: a texture varies across
-// the triangle, modulating its one lit colour.
+// Where the object is cached (CACHED; light_cache.wgsl, which lights each triangle once, and only when the object,
+// its material or the lights changed), the vertex reads its triangle's colour from the cache and the fragments only
+// apply the texture. Otherwise (LIT), the vertex passes on its triangle's centroid, face normal and mean tint and the
+// fragments light it from those flat inputs, so every fragment of a triangle computes the same colour; only the
+// side it shows is lit. Lighting the fragments costs what Phong shading costs: less than lighting every triangle
+// wherever triangles are small (report/render_benchmark.md). Composed per variant (glint_render::variant): a draw
+// whose objects are all cached, or none, carries only that path's outputs; a mixed one picks per object. The
+// texture coordinates are interpolated: a texture varies across the triangle, modulating its one lit colour.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 
@@ -51,14 +50,22 @@ struct VertexOut {
 #endif
 }
 
+// A layout vertex: its position, the mesh vertex it is at and the triangle it provokes.
+struct VertexIn {
+    @location(0) position: vec3<f32>,
+    @location(1) at: vec2<u32>,
+}
+
 @vertex
-fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance: u32) -> VertexOut {
+fn vs_main(vertex: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
     let object = objects[instance];
+    let source = vertex.at.x;
+    let triangle = vertex.at.y;
     var out: VertexOut;
-    let corner = to_eye(object, vertex_position(indices[vertex]));
+    let corner = to_eye(object, vertex.position);
     out.clip = frame.projection * vec4<f32>(corner, 1.0);
 #if TEXTURED
-    out.uv = vertex_uv(object, indices[vertex]);
+    out.uv = vertex_uv(object, source);
 #endif
 #if TEXTURED || MASKED || LIT
     out.instance = instance;
@@ -67,13 +74,13 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
 #if LIT
     out.cached = object.cache.z;
     if object.cache.z == 0u {
-        return lit_triangle(out, object, vertex);
+        return lit_triangle(out, object, triangle);
     }
 #endif
 #if TWO_SIDED
-    let sides = cached_sides(object, vertex / 3u);
+    let sides = cached_sides(object, triangle);
 #else
-    let front = unpack_lit(lit_cache[object.cache.x + vertex / 3u]);
+    let front = unpack_lit(lit_cache[object.cache.x + triangle]);
     let sides = SideColours(front, front);
 #endif
     out.front_colour = sides.front.colour;
@@ -88,15 +95,15 @@ fn vs_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance
 #endif
     return out;
 #else
-    return lit_triangle(out, object, vertex);
+    return lit_triangle(out, object, triangle);
 #endif
 }
 
 #if LIT
-// What the fragments of the triangle of `vertex` need to light it: its centroid, face normal and mean tint.
-fn lit_triangle(partial: VertexOut, object: Object, vertex: u32) -> VertexOut {
+// What the fragments of `triangle` need to light it: its centroid, face normal and mean tint.
+fn lit_triangle(partial: VertexOut, object: Object, triangle: u32) -> VertexOut {
     var out = partial;
-    let first = vertex - vertex % 3u;
+    let first = 3u * triangle;
     let ia = indices[first];
     let ib = indices[first + 1u];
     let ic = indices[first + 2u];

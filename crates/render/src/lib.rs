@@ -4,6 +4,7 @@
 mod context;
 mod draw_plan;
 mod error;
+mod flat_layout;
 mod frame_stats;
 mod gpu_buffers;
 mod gpu_memory;

@@ -17,7 +17,9 @@ fn largest_vertex_stride(mesh: &Mesh) -> u64 {
 pub fn largest_binding(mesh: &Mesh) -> u64 {
     let indices = 4 * mesh.indices().len() as u64;
     let vertices = largest_vertex_stride(mesh) * mesh.positions().len() as u64;
-    indices.max(vertices)
+    // The positions binding also holds the flat layout's added vertices: at most one per triangle.
+    let positions = 12 * (mesh.positions().len() + mesh.triangle_count()) as u64;
+    indices.max(vertices).max(positions)
 }
 
 /// The mesh cut into chunks whose every binding is at most `max_binding` bytes ([`Mesh::split_into_parts`]), or
@@ -26,8 +28,10 @@ pub fn split(mesh: &Mesh, max_binding: u64) -> Option<Vec<Mesh>> {
     if largest_binding(mesh) <= max_binding {
         return None;
     }
-    let max_vertices = (max_binding / largest_vertex_stride(mesh)) as usize;
-    let max_triangles = (max_binding / 12) as usize;
+    // Half the limit each, so that the positions binding (vertices plus the flat layout's added ones, at most one
+    // per triangle) fits too.
+    let max_vertices = (max_binding / largest_vertex_stride(mesh) / 2) as usize;
+    let max_triangles = (max_binding / 24) as usize;
     Some(mesh.split_into_parts(max_vertices, max_triangles))
 }
 

@@ -8,6 +8,8 @@ use bevy_ecs::world::WorldId;
 use glint_scene::{Mesh, MeshHandle, Meshes};
 use wgpu::util::DeviceExt;
 
+use crate::flat_layout::{FlatLayout, Provoking};
+
 /// One uploaded mesh: one chunk, or several where it exceeds the storage-binding limit.
 pub struct GpuMesh {
     /// The chunks, drawn in order with the same instances.
@@ -26,8 +28,11 @@ pub struct GpuMeshChunk {
     /// The indices, also bound as the index buffer for the indexed (Gouraud, Phong) draws.
     pub indices: wgpu::Buffer,
     /// Positions, normals, texture coordinates and colours: the buffers of the storage bindings, also bound as the
-    /// indexed draws' vertex buffers (one upload for every mode).
+    /// Gouraud and Phong draws' vertex buffers (one upload for every mode).
     pub vertex_buffers: [wgpu::Buffer; 4],
+    /// The flat draw's index buffer and second vertex buffer (`flat_layout`): per layout vertex, the mesh vertex
+    /// it is at and the triangle it provokes (its positions are in `vertex_buffers[0]`, after the mesh's own).
+    pub flat: [wgpu::Buffer; 2],
     /// Number of indices (three per triangle).
     pub index_count: u32,
     /// Bytes of its buffers.
@@ -83,17 +88,21 @@ impl MeshStore {
         handle: MeshHandle,
         mesh: &Mesh,
         max_binding: u64,
+        provoking: Provoking,
     ) {
         self.meshes.entry(handle).or_insert_with(|| {
             let chunks = match crate::mesh_chunks::split(mesh, max_binding) {
-                None => vec![upload(device, layout, mesh)],
+                None => vec![upload(device, layout, mesh, provoking)],
                 Some(parts) => {
                     tracing::debug!(
                         chunks = parts.len(),
                         max_binding,
                         "mesh split over the storage-binding limit"
                     );
-                    parts.iter().map(|part| upload(device, layout, part)).collect()
+                    parts
+                        .iter()
+                        .map(|part| upload(device, layout, part, provoking))
+                        .collect()
                 }
             };
             let (centre, radius) = mesh.bounding_sphere();
@@ -112,7 +121,7 @@ impl MeshStore {
 }
 
 /// Uploads one mesh (or chunk) that fits every binding.
-fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh) -> GpuMeshChunk {
+fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh, provoking: Provoking) -> GpuMeshChunk {
     let buffer = |label: &str, contents: &[u8], usage: wgpu::BufferUsages| {
         device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(label),
@@ -121,7 +130,16 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh) ->
         })
     };
     let storage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::VERTEX;
-    let positions = buffer("positions", bytemuck::cast_slice(mesh.positions()), storage);
+    // The flat layout's added vertices (copies of mesh vertices) get their positions after the mesh's, so that the
+    // flat draw reads positions as a vertex buffer too; the other modes never index past the mesh's own.
+    let flat = FlatLayout::new(mesh.indices(), mesh.positions().len(), provoking);
+    let mut all_positions = mesh.positions().to_vec();
+    all_positions.extend(
+        flat.vertices[mesh.positions().len()..]
+            .iter()
+            .map(|&[v, _]| mesh.positions()[v as usize]),
+    );
+    let positions = buffer("positions", bytemuck::cast_slice(&all_positions), storage);
     let normals = buffer("normals", bytemuck::cast_slice(mesh.normals()), storage);
     let indices = buffer(
         "indices",
@@ -138,6 +156,18 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh) ->
         bytemuck::cast_slice(mesh.colours().unwrap_or_default()),
         storage,
     );
+    let flat = [
+        buffer(
+            "flat indices",
+            bytemuck::cast_slice(&flat.indices),
+            wgpu::BufferUsages::INDEX,
+        ),
+        buffer(
+            "flat vertices",
+            bytemuck::cast_slice(&flat.vertices),
+            wgpu::BufferUsages::VERTEX,
+        ),
+    ];
     let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("glint mesh"),
         layout,
@@ -165,7 +195,7 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh) ->
         ],
     });
     GpuMeshChunk {
-        bytes: [&positions, &normals, &indices, &uvs, &colours]
+        bytes: [&positions, &normals, &indices, &uvs, &colours, &flat[0], &flat[1]]
             .iter()
             .map(|b| b.size())
             .sum(),
@@ -173,5 +203,6 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh) ->
         indices,
         index_count: mesh.indices().len() as u32,
         vertex_buffers: [positions, normals, uvs, colours],
+        flat,
     }
 }

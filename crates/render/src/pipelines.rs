@@ -41,27 +41,25 @@ pub struct PipelineKey {
     pub variant: Variant,
 }
 
-impl PipelineKey {
-    /// Whether the draw reads its vertices from vertex buffers and an index buffer (Gouraud, Phong) rather than
-    /// pulling them from storage buffers by triangle (flat, which needs a triangle's three corners in each vertex).
-    pub fn indexed(&self) -> bool {
-        self.mode != ShadingMode::Flat
-    }
-}
-
-/// The vertex buffers of an indexed draw: slot 0 positions, 1 normals, 2 texture coordinates (textured only),
-/// 3 vertex colours (tinted only); the same buffers the storage bindings read.
-fn vertex_buffers(variant: Variant) -> [Option<wgpu::VertexBufferLayout<'static>>; 4] {
+/// The vertex buffers of a draw. Gouraud and Phong: slot 0 positions, 1 normals, 2 texture coordinates (textured
+/// only), 3 vertex colours (tinted only); the same buffers the storage bindings read. Flat: slot 0 positions (with the
+/// flat layout's added vertices after the mesh's), 1 the mesh's flat layout (`flat_layout`): per layout vertex the
+/// mesh vertex and the triangle it provokes; the shader pulls the rest.
+fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::VertexBufferLayout<'static>>> {
     const POSITION: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0 => Float32x3];
     const NORMAL: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![1 => Float32x3];
     const UV: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![2 => Float32x2];
     const COLOUR: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![3 => Float32x4];
+    const FLAT: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![1 => Uint32x2];
     let layout = |stride: u64, attributes: &'static [wgpu::VertexAttribute]| wgpu::VertexBufferLayout {
         array_stride: stride,
         step_mode: wgpu::VertexStepMode::Vertex,
         attributes,
     };
-    [
+    if mode == ShadingMode::Flat {
+        return vec![Some(layout(12, &POSITION)), Some(layout(8, &FLAT))];
+    }
+    vec![
         Some(layout(12, &POSITION)),
         Some(layout(12, &NORMAL)),
         variant.textured.then(|| layout(8, &UV)),
@@ -249,8 +247,7 @@ impl Pipelines {
         format: wgpu::TextureFormat,
     ) -> Result<wgpu::RenderPipeline, RenderError> {
         let module = &self.modules[&(key.mode, key.model, key.variant)];
-        let indexed_buffers = vertex_buffers(key.variant);
-        let buffers: &[Option<wgpu::VertexBufferLayout>] = if key.indexed() { &indexed_buffers } else { &[] };
+        let buffers = vertex_buffers(key.mode, key.variant);
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(shader_name(key.mode)),
@@ -259,7 +256,7 @@ impl Pipelines {
                 module,
                 entry_point: Some("vs_main"),
                 compilation_options: Default::default(),
-                buffers,
+                buffers: &buffers,
             },
             primitive: wgpu::PrimitiveState {
                 topology: wgpu::PrimitiveTopology::TriangleList,

@@ -7,10 +7,11 @@ use bevy_ecs::{
     world::{World, WorldId},
 };
 use glint_motion::{EyeLights, ModelViews, TranslucentShells, ViewMatrices};
-use glint_scene::{Camera, GlobalAmbient, Meshes, Textures};
+use glint_scene::{Camera, GlobalAmbient, Meshes, ShadingMode, Textures};
 use image::RgbaImage;
 
 use crate::draw_plan::DrawPlan;
+use crate::flat_layout::Provoking;
 use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{CacheBinding, FrameBindings, ObjectUpload};
 use crate::gpu_timer::PassTimer;
@@ -292,10 +293,17 @@ impl Renderer {
         if let Some(store) = world.get_resource::<Meshes>() {
             self.meshes.sweep(store);
             let max_binding = limits::max_binding(&device_limits);
+            let provoking = Provoking::of(self.context.adapter.get_info().backend);
             for &handle in &plan.meshes {
                 let mesh = store.get(handle).expect("the plan checked every mesh");
-                self.meshes
-                    .ensure(device, &self.pipelines.mesh_layout, handle, mesh, max_binding);
+                self.meshes.ensure(
+                    device,
+                    &self.pipelines.mesh_layout,
+                    handle,
+                    mesh,
+                    max_binding,
+                    provoking,
+                );
             }
         }
         self.textures.use_world(world.id());
@@ -470,7 +478,11 @@ impl Renderer {
                 pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
                 for chunk in &mesh.chunks {
                     pass.set_bind_group(1, &chunk.bind_group, &[]);
-                    if draw.key.indexed() {
+                    if draw.key.mode == ShadingMode::Flat {
+                        pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
+                        pass.set_vertex_buffer(1, chunk.flat[1].slice(..));
+                        pass.set_index_buffer(chunk.flat[0].slice(..), wgpu::IndexFormat::Uint32);
+                    } else {
                         let used = [true, true, draw.key.variant.textured, draw.key.variant.tinted];
                         for (slot, buffer) in chunk.vertex_buffers.iter().enumerate() {
                             if used[slot] {
@@ -478,10 +490,8 @@ impl Renderer {
                             }
                         }
                         pass.set_index_buffer(chunk.indices.slice(..), wgpu::IndexFormat::Uint32);
-                        pass.draw_indexed(0..chunk.index_count, 0, instances.clone());
-                    } else {
-                        pass.draw(0..chunk.index_count, instances.clone());
                     }
+                    pass.draw_indexed(0..chunk.index_count, 0, instances.clone());
                 }
             }
         }
