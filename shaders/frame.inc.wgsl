@@ -1,5 +1,6 @@
 // What every shading mode binds: the frame (projection, global ambient, lights), the objects, and the mesh's
-// vertex data, read from storage buffers by index.
+// vertex data as storage buffers (read by the flat mode and the cache pass; Gouraud and Phong take positions and
+// normals from the same buffers bound as vertex buffers).
 
 // Mirrors glint_render::gpu_types::FrameUniform.
 struct Frame {

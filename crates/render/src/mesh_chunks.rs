@@ -1,6 +1,6 @@
 //! Splitting a mesh whose vertex arrays exceed the adapter's largest storage-buffer binding into chunks that fit.
 //!
-//! The shaders read vertices from storage buffers by index, and a binding may be no larger than
+//! The flat mode and the cache pass read vertices from storage buffers by index, and a binding may be no larger than
 //! `max_storage_buffer_binding_size` (128 MiB on lavapipe). A mesh over it is cut by
 //! [`Mesh::split_into_parts`] into runs of whole triangles, each with its own copy of the vertices it uses, so the
 //! chunks draw exactly the triangles of the whole: the same pixels, one draw per chunk.
