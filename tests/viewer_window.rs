@@ -63,30 +63,24 @@ fn hue(c: [u8; 3], i: usize) -> bool {
     c[i] > 60 && c[i] > c[a].saturating_add(30) && c[i] > c[b].saturating_add(30)
 }
 
-#[test]
-fn glint_view_shows_the_default_scene_and_its_panels_and_a_click_selects() {
-    if std::env::var_os("DISPLAY").is_none() {
-        println!("skipped: no X display; run under xvfb-run to open the viewer's window");
-        return;
-    }
-    for needed in ["xdotool", "import"] {
-        if !tool(needed) {
-            println!("skipped: {needed} is not installed (apt-get install xdotool imagemagick)");
-            return;
-        }
-    }
+/// Opens `glint view` with `extra` arguments, waits for its window and its first drawn frame (the green torus),
+/// and checks that the three objects show. Returns the viewer (killed on drop), its window id, the first frame,
+/// the folder of the screenshots and when it started.
+fn open_viewer(extra: &[&str]) -> (Viewer, String, image::RgbaImage, tempfile::TempDir, Instant) {
     let size = format!("{}x{}", SIZE.0, SIZE.1);
     let child = Command::new(env!("CARGO_BIN_EXE_glint"))
         .args(["view", "--size", &size])
+        .args(extra)
         .env("NODEVICE_SELECT", "1")
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
         .expect("glint view starts");
-    let _viewer = Viewer(child);
+    let pid = child.id().to_string();
+    let viewer = Viewer(child);
     let started = Instant::now();
     let window = loop {
-        if let Some(id) = run("xdotool", &["search", "--name", "the default scene"])
+        if let Some(id) = run("xdotool", &["search", "--pid", &pid, "--name", "the default scene"])
             && let Some(first) = id.lines().next()
         {
             break first.to_string();
@@ -115,6 +109,34 @@ fn glint_view_shows_the_default_scene_and_its_panels_and_a_click_selects() {
     );
     println!("object pixels: red sphere {red}, green torus {green}, blue cube {blue}");
     assert!(green > 2000 && red + blue > 200, "the objects show");
+    (viewer, window, shot, dir, started)
+}
+
+/// One viewer window at a time: the screenshots are of the screen, where another test's window would cover it.
+static ONE_WINDOW: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Whether the window test can run here, saying why not.
+fn can_open_windows() -> bool {
+    if std::env::var_os("DISPLAY").is_none() {
+        println!("skipped: no X display; run under xvfb-run to open the viewer's window");
+        return false;
+    }
+    for needed in ["xdotool", "import"] {
+        if !tool(needed) {
+            println!("skipped: {needed} is not installed (apt-get install xdotool imagemagick)");
+            return false;
+        }
+    }
+    true
+}
+
+#[test]
+fn glint_view_shows_the_default_scene_and_its_panels_and_a_click_selects() {
+    if !can_open_windows() {
+        return;
+    }
+    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let (_viewer, window, shot, dir, started) = open_viewer(&[]);
     // egui's dark panels: the left strip (the tree) is mostly panel grey, with lighter text on it.
     let tree = (0, 40, 100, SIZE.1 - 40);
     let panel = count(&shot, tree, |c| c.iter().all(|&v| (20..=40).contains(&v)));
@@ -165,4 +187,25 @@ fn glint_view_shows_the_default_scene_and_its_panels_and_a_click_selects() {
         std::thread::sleep(Duration::from_millis(300));
     };
     println!("inspector text pixels: {before} before the click, {selected} after");
+}
+
+/// The same window on wgpu's OpenGL backend, which presents only from an instance connected to the window's
+/// display (`GpuContext::open_for_display`): without it the viewer stopped at start ("the adapter cannot draw to
+/// it").
+#[test]
+fn glint_view_draws_its_window_on_the_opengl_backend_too() {
+    if !can_open_windows() {
+        return;
+    }
+    let _one = ONE_WINDOW.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let required = std::env::var("GLINT_REQUIRE_BACKENDS").unwrap_or_default();
+    if glint::render::adapters(glint::render::BackendChoice::Gl).is_empty() {
+        assert!(
+            !required.contains("gl"),
+            "GLINT_REQUIRE_BACKENDS names gl but there is no OpenGL adapter"
+        );
+        println!("skipped: no OpenGL adapter");
+        return;
+    }
+    let _drawn = open_viewer(&["--backend", "gl"]);
 }

@@ -110,7 +110,7 @@ pub fn adapters(choice: BackendChoice) -> Vec<AdapterSummary> {
         .candidates()
         .into_iter()
         .flat_map(|backends| {
-            let instance = instance(backends);
+            let instance = instance(backends, None);
             pollster::block_on(instance.enumerate_adapters(backends))
                 .iter()
                 .map(AdapterSummary::of)
@@ -133,11 +133,16 @@ pub fn choice_rule(options: &ContextOptions) -> String {
     format!("{backends}; among its adapters, {kind}")
 }
 
-fn instance(backends: wgpu::Backends) -> wgpu::Instance {
-    wgpu::Instance::new(wgpu::InstanceDescriptor {
-        backends,
-        ..wgpu::InstanceDescriptor::new_without_display_handle()
-    })
+/// A window system's display connection (winit's `OwnedDisplayHandle`), handed to every instance a context is
+/// selected from: wgpu's OpenGL backend can present to a window only from an instance made with it.
+type Display<'a> = &'a dyn Fn() -> Box<dyn wgpu::wgt::WgpuHasDisplayHandle>;
+
+fn instance(backends: wgpu::Backends, display: Option<Display>) -> wgpu::Instance {
+    let descriptor = match display {
+        Some(display) => wgpu::InstanceDescriptor::new_with_display_handle(display()),
+        None => wgpu::InstanceDescriptor::new_without_display_handle(),
+    };
+    wgpu::Instance::new(wgpu::InstanceDescriptor { backends, ..descriptor })
 }
 
 /// An open GPU device: what every renderer and target is created from.
@@ -179,7 +184,22 @@ impl GpuContext {
     /// Opens a device as `options` say. wgpu's uncaptured errors are logged, not panicked on; operations check
     /// error scopes.
     pub fn open(options: &ContextOptions) -> Result<Self, RenderError> {
-        let (instance, adapter) = select(options)?;
+        Self::open_inner(options, None)
+    }
+
+    /// Opens a device as `options` say, on an instance connected to `display` (winit's
+    /// `event_loop.owned_display_handle()`), for drawing into windows of that display: what the OpenGL backend
+    /// needs to present (Vulkan presents either way).
+    pub fn open_for_display<D>(options: &ContextOptions, display: D) -> Result<Self, RenderError>
+    where
+        D: wgpu::wgt::WgpuHasDisplayHandle + Clone,
+    {
+        let boxed = move || Box::new(display.clone()) as Box<dyn wgpu::wgt::WgpuHasDisplayHandle>;
+        Self::open_inner(options, Some(&boxed))
+    }
+
+    fn open_inner(options: &ContextOptions, display: Option<Display>) -> Result<Self, RenderError> {
+        let (instance, adapter) = select(options, display)?;
         let info = adapter.get_info();
         tracing::info!(adapter = %info.name, backend = ?info.backend, kind = ?info.device_type, "GPU adapter");
         let (device, queue, lost) = request_device(&adapter, options.limits.as_ref())?;
@@ -228,9 +248,9 @@ impl GpuContext {
 
 /// The instance and adapter `options` choose: the first backend in the choice's order that has an adapter, and
 /// its best-ranked adapter.
-fn select(options: &ContextOptions) -> Result<(wgpu::Instance, wgpu::Adapter), RenderError> {
+fn select(options: &ContextOptions, display: Option<Display>) -> Result<(wgpu::Instance, wgpu::Adapter), RenderError> {
     for backends in options.backend.candidates() {
-        let instance = instance(backends);
+        let instance = instance(backends, display);
         let best = pollster::block_on(instance.enumerate_adapters(backends))
             .into_iter()
             .min_by_key(|a| rank(&a.get_info(), options.preference));
@@ -246,7 +266,7 @@ fn select(options: &ContextOptions) -> Result<(wgpu::Instance, wgpu::Adapter), R
 
 /// The adapter [`GpuContext::open`] would open with `options`, without opening a device on it.
 pub fn chosen_adapter(options: &ContextOptions) -> Result<AdapterSummary, RenderError> {
-    select(options).map(|(_, adapter)| AdapterSummary::of(&adapter))
+    select(options, None).map(|(_, adapter)| AdapterSummary::of(&adapter))
 }
 
 /// A device and queue on `adapter` with `limits` (else all the adapter offers), and the flag its lost callback sets.

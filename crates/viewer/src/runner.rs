@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use bevy_app::{App, AppExit, PluginsState};
 use bevy_ecs::resource::Resource;
-use glint_render::{ContextOptions, Presented, Renderer, WindowTarget};
+use glint_render::{ContextOptions, GpuContext, Presented, Renderer, WindowTarget};
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
 use winit::event::WindowEvent;
@@ -115,12 +115,18 @@ impl ViewerLoop {
                 .create_window(attributes)
                 .map_err(|e| format!("window: {e}"))?,
         );
-        let renderer = Renderer::open(ContextOptions {
-            backend: self.options.backend,
-            preference: self.options.adapter,
-            ..ContextOptions::default()
-        })
+        // The instance is connected to the event loop's display: wgpu's OpenGL backend presents only from such an
+        // instance (without it the GL adapter "cannot draw to" the window).
+        let context = GpuContext::open_for_display(
+            &ContextOptions {
+                backend: self.options.backend,
+                preference: self.options.adapter,
+                ..ContextOptions::default()
+            },
+            event_loop.owned_display_handle(),
+        )
         .map_err(|e| e.to_string())?;
+        let renderer = Renderer::with_context(context).map_err(|e| e.to_string())?;
         let surface = renderer
             .context()
             .instance
