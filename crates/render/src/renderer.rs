@@ -61,6 +61,8 @@ pub struct Renderer {
     light_lists: LightLists,
     /// Cached per-vertex and per-triangle lighting.
     light_cache: LightCache,
+    /// The device's provoking-vertex convention, which the meshes' flat layouts are built for.
+    provoking: Provoking,
 }
 
 /// A draw plan kept between frames, valid for one camera of one world.
@@ -107,6 +109,7 @@ impl Renderer {
         let timer = PassTimer::new(&context.device, &context.queue);
         let textures = TextureStore::new(&context.device, &context.queue, &pipelines.texture_layout);
         let light_cache = LightCache::new(&context.device, &context.adapter, &pipelines.mesh_layout)?;
+        let provoking = Provoking::of(context.adapter.get_info().backend);
         Ok(Self {
             context,
             pipelines,
@@ -121,6 +124,7 @@ impl Renderer {
             image_budget: limits::IMAGE_MEMORY_BUDGET,
             light_lists: LightLists::default(),
             light_cache,
+            provoking,
         })
     }
 
@@ -293,7 +297,6 @@ impl Renderer {
         if let Some(store) = world.get_resource::<Meshes>() {
             self.meshes.sweep(store);
             let max_binding = limits::max_binding(&device_limits);
-            let provoking = Provoking::of(self.context.adapter.get_info().backend);
             for &handle in &plan.meshes {
                 let mesh = store.get(handle).expect("the plan checked every mesh");
                 self.meshes.ensure(
@@ -302,7 +305,7 @@ impl Renderer {
                     handle,
                     mesh,
                     max_binding,
-                    provoking,
+                    self.provoking,
                 );
             }
         }
