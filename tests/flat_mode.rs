@@ -1,4 +1,6 @@
-//! Flat shading gives every pixel of a triangle one colour.
+//! Flat shading gives every pixel of a triangle one colour, in the frame an object is lit in its draw and in the
+//! frames it is read from the lighting cache; cached draws of many instances match the reference whether the device
+//! reads each triangle's colour by primitive index or from a flat layout's provoking vertex.
 
 mod common;
 
@@ -22,8 +24,17 @@ fn every_pixel_of_a_flat_shaded_triangle_has_one_colour() {
     );
     app.world_mut()
         .spawn((Light::point(), Transform::from_xyz(1.0, 1.0, 2.0)));
-    app.update();
-    let (image, reference) = render_both(&mut renderer, &app, camera);
+    // The first frame lights the sphere in its draw, the second reads it from the cache.
+    for frame in ["lit in the draw", "cached"] {
+        app.update();
+        let (image, reference) = render_both(&mut renderer, &app, camera);
+        println!("{frame}:");
+        one_colour_per_triangle(&image, &reference);
+    }
+}
+
+/// Every triangle's interior pixels have one colour, and neighbouring triangles mostly differ.
+fn one_colour_per_triangle(image: &image::RgbaImage, reference: &glint_reference::ReferenceImage) {
     // Pixels on an edge may belong to either neighbour: judge each triangle by its interior.
     let mask = Mask::triangle_interiors(&reference, 1);
     let mut colours: HashMap<u32, Vec<[u8; 4]>> = HashMap::new();
@@ -58,4 +69,55 @@ fn every_pixel_of_a_flat_shaded_triangle_has_one_colour() {
     );
 }
 
-on_each_backend!(every_pixel_of_a_flat_shaded_triangle_has_one_colour,);
+/// Six flat tori of one mesh, in two draws (four one-sided, two two-sided: back faces kept and lit with the
+/// flipped normal), rendered until they are cached, on a renderer of the device's features and on one without
+/// `PRIMITIVE_INDEX`: every frame matches the f64 reference over the triangles' interiors, and both devices draw
+/// the same cached picture. Each instance counts its triangles from 0, so an instance reading another's entries
+/// would show.
+fn cached_flat_instances_match_the_reference_with_and_without_primitive_index() {
+    let renderers = [gpu(), gpu_without(glint_render::wgpu::Features::PRIMITIVE_INDEX)];
+    assert!(!renderers[1].flat_per_primitive());
+    if !renderers[0].flat_per_primitive() {
+        println!("this device has no PRIMITIVE_INDEX: both renderers draw cached flat over the flat layout");
+    }
+    let mut pictures = Vec::new();
+    for mut renderer in renderers {
+        let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.3, 4.5));
+        let mesh = app
+            .world_mut()
+            .resource_mut::<Meshes>()
+            .add(primitives::torus(0.5, 0.2, 10, 6).unwrap());
+        let one_sided = shiny(SpecularModel::BlinnPhong, 20.0);
+        let two_sided = one_sided.with_faces(false, true);
+        for i in 0..6 {
+            let (x, y) = ((i % 3) as f64 - 1.0, 0.5 - (i / 3) as f64);
+            let at = Transform::from_xyz(x * 1.1, y, 0.0)
+                .with_rotation(glam::DQuat::from_rotation_x(0.5 + 0.3 * i as f64))
+                .with_scale(DVec3::splat(0.8));
+            let material = if i % 3 == 1 { two_sided } else { one_sided };
+            app.world_mut().spawn((mesh.clone(), at, material, ShadingMode::Flat));
+        }
+        app.world_mut()
+            .spawn((Light::point(), Transform::from_xyz(1.0, 2.0, 4.0)));
+        let mut last = None;
+        for frame in ["lit in the draw", "cached", "static"] {
+            app.update();
+            let (image, reference) = render_both(&mut renderer, &app, camera);
+            let mask = Mask::triangle_interiors(&reference, 1);
+            let label = format!("per primitive {}, {frame}", renderer.flat_per_primitive());
+            let diff = compare(&label, &image, &reference, &mask);
+            assert!(diff.pixels > 2000 && diff.max <= 1.0, "{label}: {diff}");
+            last = Some(image);
+        }
+        pictures.push(last.unwrap());
+    }
+    assert!(
+        pictures[0] == pictures[1],
+        "the cached frames differ between the per-primitive and the layout draws"
+    );
+}
+
+on_each_backend!(
+    every_pixel_of_a_flat_shaded_triangle_has_one_colour,
+    cached_flat_instances_match_the_reference_with_and_without_primitive_index,
+);

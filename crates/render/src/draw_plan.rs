@@ -73,6 +73,7 @@ fn variant(d: &Drawable) -> Variant {
         } else {
             Lighting::Either
         },
+        per_primitive: false,
     }
 }
 

@@ -44,7 +44,8 @@ pub struct PipelineKey {
 /// The vertex buffers of a draw. Gouraud and Phong: slot 0 positions, 1 normals, 2 texture coordinates (textured
 /// only), 3 vertex colours (tinted only); the same buffers the storage bindings read. Flat: slot 0 positions (with the
 /// flat layout's added vertices after the mesh's), 1 the mesh's flat layout (`flat_layout`): per layout vertex the
-/// mesh vertex and the triangle it provokes; the shader pulls the rest.
+/// mesh vertex and the triangle it provokes; the shader pulls the rest. Flat drawn per primitive
+/// (`Variant::per_primitive`): slot 0 positions, over the mesh's own indices.
 fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::VertexBufferLayout<'static>>> {
     const POSITION: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0 => Float32x3];
     const NORMAL: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![1 => Float32x3];
@@ -56,6 +57,9 @@ fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::Verte
         step_mode: wgpu::VertexStepMode::Vertex,
         attributes,
     };
+    if variant.per_primitive {
+        return vec![Some(layout(12, &POSITION))];
+    }
     if mode == ShadingMode::Flat {
         return vec![Some(layout(12, &POSITION)), Some(layout(8, &FLAT))];
     }
@@ -145,7 +149,7 @@ impl Pipelines {
                 storage(1, both),
                 storage(2, both),
                 storage(3, both),
-                storage(4, wgpu::ShaderStages::VERTEX),
+                storage(4, both),
             ],
         });
         // The cache pass (light_cache) reads meshes too.
@@ -196,6 +200,7 @@ impl Pipelines {
             two_sided: true,
             masked: true,
             lighting: Lighting::Either,
+            per_primitive: false,
         };
         for mode in ShadingMode::ALL {
             let variant = Variant {

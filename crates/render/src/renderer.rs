@@ -63,6 +63,9 @@ pub struct Renderer {
     light_cache: LightCache,
     /// The device's provoking-vertex convention, which the meshes' flat layouts are built for.
     provoking: Provoking,
+    /// The device has `primitive_index`: flat draws whose objects are all cached run over the meshes' own vertices
+    /// (`Variant::per_primitive`).
+    primitive_index: bool,
 }
 
 /// A draw plan kept between frames, valid for one camera of one world.
@@ -110,6 +113,7 @@ impl Renderer {
         let textures = TextureStore::new(&context.device, &context.queue, &pipelines.texture_layout);
         let light_cache = LightCache::new(&context.device, &context.adapter, &pipelines.mesh_layout)?;
         let provoking = Provoking::of(context.adapter.get_info().backend);
+        let primitive_index = context.device.features().contains(wgpu::Features::PRIMITIVE_INDEX);
         Ok(Self {
             context,
             pipelines,
@@ -125,6 +129,7 @@ impl Renderer {
             light_lists: LightLists::default(),
             light_cache,
             provoking,
+            primitive_index,
         })
     }
 
@@ -176,6 +181,12 @@ impl Renderer {
     /// What the last frame cost.
     pub fn last_stats(&self) -> FrameStats {
         self.stats
+    }
+
+    /// Whether flat draws whose objects are all cached read each triangle's colour by primitive index, over the
+    /// meshes' own vertices (the device has `PRIMITIVE_INDEX`), rather than from a flat layout's provoking vertex.
+    pub fn flat_per_primitive(&self) -> bool {
+        self.primitive_index
     }
 
     /// Renders what `camera` sees, from the state the motion systems derived (run the app's systems first),
@@ -400,12 +411,16 @@ impl Renderer {
         );
         let (format, samples) = (into.format, into.samples);
         // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say.
+        // A flat draw whose objects are all cached reads them per primitive where the device can.
         let objects = &plan.objects;
+        let primitive_index = self.primitive_index;
         let key = |draw: &crate::draw_plan::Draw| {
             let mut key = crate::pipelines::PipelineKey { samples, ..draw.key };
             if key.variant.lighting != Lighting::Lit {
                 let range = draw.first as usize..(draw.first + draw.count) as usize;
                 key.variant.lighting = Variant::lighting_of(objects[range].iter().map(|o| o.cache[2] != 0));
+                key.variant.per_primitive =
+                    primitive_index && key.mode == ShadingMode::Flat && key.variant.lighting == Lighting::Cached;
             }
             key
         };
@@ -471,7 +486,8 @@ impl Renderer {
                     .all(|w| w[0].key.pass == Pass::Opaque || w[1].key.pass != Pass::Opaque)
             );
             for draw in &plan.draws {
-                let pipeline = self.pipelines.get(device, key(draw), format)?;
+                let key = key(draw);
+                let pipeline = self.pipelines.get(device, key, format)?;
                 let mesh = self
                     .meshes
                     .get(draw.mesh)
@@ -481,12 +497,15 @@ impl Renderer {
                 pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
                 for chunk in &mesh.chunks {
                     pass.set_bind_group(1, &chunk.bind_group, &[]);
-                    if draw.key.mode == ShadingMode::Flat {
+                    if key.variant.per_primitive {
+                        pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
+                        pass.set_index_buffer(chunk.indices.slice(..), wgpu::IndexFormat::Uint32);
+                    } else if key.mode == ShadingMode::Flat {
                         pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
                         pass.set_vertex_buffer(1, chunk.flat[1].slice(..));
                         pass.set_index_buffer(chunk.flat[0].slice(..), wgpu::IndexFormat::Uint32);
                     } else {
-                        let used = [true, true, draw.key.variant.textured, draw.key.variant.tinted];
+                        let used = [true, true, key.variant.textured, key.variant.tinted];
                         for (slot, buffer) in chunk.vertex_buffers.iter().enumerate() {
                             if used[slot] {
                                 pass.set_vertex_buffer(slot as u32, buffer.slice(..));

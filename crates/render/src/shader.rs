@@ -222,18 +222,24 @@ mod tests {
             assert!(!text.contains("#include"), "{name}");
             let module =
                 naga::front::wgsl::parse_str(&text).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&text)));
-            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-                .validate(&module)
-                .unwrap_or_else(|e| panic!("{name}: {e:?}"));
+            naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::PRIMITIVE_INDEX,
+            )
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{name}: {e:?}"));
         }
     }
 
     fn validate(text: &str, what: &str) {
         let module =
             naga::front::wgsl::parse_str(text).unwrap_or_else(|e| panic!("{what}: {}", e.emit_to_string(text)));
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-            .validate(&module)
-            .unwrap_or_else(|e| panic!("{what}: {e:?}"));
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::PRIMITIVE_INDEX,
+        )
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{what}: {e:?}"));
     }
 
     /// Every variant a draw can ask for: each feature on and off, and the lightings its mode may have.
@@ -247,13 +253,21 @@ mod tests {
         let mut all = Vec::new();
         for bits in 0..16u32 {
             for &lighting in lightings {
-                all.push(Variant {
+                let variant = Variant {
                     textured: bits & 1 != 0,
                     tinted: bits & 2 != 0,
                     two_sided: bits & 4 != 0,
                     masked: bits & 8 != 0,
                     lighting,
-                });
+                    per_primitive: false,
+                };
+                all.push(variant);
+                if name == "shade_flat.wgsl" && lighting == Lighting::Cached {
+                    all.push(Variant {
+                        per_primitive: true,
+                        ..variant
+                    });
+                }
             }
         }
         all

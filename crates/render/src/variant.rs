@@ -34,12 +34,16 @@ pub struct Variant {
     pub masked: bool,
     /// Where the colours come from.
     pub lighting: Lighting,
+    /// Flat, every object cached, on a device with `primitive_index`: drawn over the mesh's own vertices, each
+    /// fragment reading its triangle's colour by primitive index (`shade_flat.wgsl`) instead of a flat layout's
+    /// provoking vertex carrying it.
+    pub per_primitive: bool,
 }
 
 impl Variant {
     /// The shader defines (`shader::compose_variant`) of this variant.
     pub fn defines(&self) -> Vec<&'static str> {
-        let mut defines = Vec::with_capacity(6);
+        let mut defines = Vec::with_capacity(7);
         for (on, name) in [
             (self.textured, "TEXTURED"),
             (self.tinted, "TINTED"),
@@ -47,6 +51,7 @@ impl Variant {
             (self.masked, "MASKED"),
             (self.lighting != Lighting::Lit, "CACHED"),
             (self.lighting != Lighting::Cached, "LIT"),
+            (self.per_primitive, "PER_PRIMITIVE"),
         ] {
             if on {
                 defines.push(name);
@@ -89,7 +94,14 @@ mod tests {
             two_sided: true,
             masked: false,
             lighting: Lighting::Either,
+            per_primitive: false,
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "LIT"]);
+        let v = Variant {
+            lighting: Lighting::Cached,
+            per_primitive: true,
+            ..v
+        };
+        assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "PER_PRIMITIVE"]);
     }
 }
