@@ -10,7 +10,7 @@
 //! `GLINT_GRID="n=1000 size=64x64 mode=phong,gouraud"`. Prints one Markdown row per case, with Bevy's figure (the
 //! lower of the page's range) and the ratio. `GLINT_GRID_NO_PRIMITIVE_INDEX=1` opens the device without
 //! `PRIMITIVE_INDEX`, as on a GPU that lacks it (cached flat draws then go over the flat layout), to compare the
-//! two flat paths in one build.
+//! two flat paths in one build; `GLINT_GRID_NO_CULLING=1` turns triangle culling off (`Renderer::set_triangle_culling`).
 
 use std::time::{Duration, Instant};
 
@@ -177,7 +177,12 @@ fn main() {
         ..Default::default()
     };
     let mut renderer = Renderer::open(options).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
-    eprintln!("flat per primitive: {}", renderer.flat_per_primitive());
+    let culling = std::env::var_os("GLINT_GRID_NO_CULLING").is_none();
+    renderer.set_triangle_culling(culling);
+    eprintln!(
+        "flat per primitive: {}, triangle culling: {culling}",
+        renderer.flat_per_primitive()
+    );
     eprintln!("adapter: {}", renderer.context().describe());
     println!("| N × M | image | motion | mode | glint ms | frames | Bevy ms | glint / Bevy |");
     println!("|---|---|---|---|---|---|---|---|");

@@ -19,6 +19,9 @@
 // triangle's colour from the cache by its primitive index, which the rasteriser gives every fragment of a triangle
 // under either provoking-vertex convention, counting from 0 in each instance. A vertex then only transforms its
 // position: one vertex invocation per mesh vertex (561 for the benchmark sphere, against 964 layout vertices).
+//
+// CULLED (glint_render::triangle_culling): a draw that held still is drawn from a list of only the layout triangles
+// that can colour a pixel, as one instance; each index names the object record and the layout vertex.
 #if PER_PRIMITIVE
 enable primitive_index;
 #endif
@@ -102,8 +105,27 @@ struct VertexIn {
     @location(1) at: vec2<u32>,
 }
 
+#if CULLED
+// The flat layout's vertices (the second vertex buffer of an unculled draw), for a culled draw
+// (glint_render::triangle_culling): its index buffer holds, per kept triangle corner, the object record r and the
+// layout vertex v as r * V + v, V being the positions binding's vertex count (the layout's).
+@group(1) @binding(5) var<storage, read> flat_layout: array<vec2<u32>>;
+
+@vertex
+fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
+    let count = arrayLength(&positions) / 3u;
+    let v = index % count;
+    return layout_vertex(VertexIn(vertex_position(v), flat_layout[v]), index / count);
+}
+#else
 @vertex
 fn vs_main(vertex: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
+    return layout_vertex(vertex, instance);
+}
+#endif
+
+// A layout vertex for the object record `instance`.
+fn layout_vertex(vertex: VertexIn, instance: u32) -> VertexOut {
     let object = objects[instance];
     let source = vertex.at.x;
     let triangle = vertex.at.y;

@@ -6,17 +6,7 @@
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 
-// The mesh's vertex buffers (the same buffers as the storage bindings of frame.inc.wgsl).
-struct VertexIn {
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-#if TEXTURED
-    @location(2) uv: vec2<f32>,
-#endif
-#if TINTED
-    @location(3) colour: vec4<f32>,
-#endif
-}
+#include "mesh_vertex.inc.wgsl"
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
@@ -62,8 +52,21 @@ fn cached(object: Object, index: u32) -> SideColours {
 #endif
 }
 
+#if CULLED
+@vertex
+fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
+    let at = culled_corner(index);
+    return shade_vertex(pulled_vertex(at.y, at.x), at.y, at.x);
+}
+#else
 @vertex
 fn vs_main(vertex: VertexIn, @builtin(vertex_index) index: u32, @builtin(instance_index) instance: u32) -> VertexOut {
+    return shade_vertex(vertex, index, instance);
+}
+#endif
+
+// Vertex `index` of the mesh for the object record `instance`.
+fn shade_vertex(vertex: VertexIn, index: u32, instance: u32) -> VertexOut {
     let object = objects[instance];
     let eye = to_eye(object, vertex.position);
     var out: VertexOut;

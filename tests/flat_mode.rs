@@ -36,7 +36,7 @@ fn every_pixel_of_a_flat_shaded_triangle_has_one_colour() {
 /// Every triangle's interior pixels have one colour, and neighbouring triangles mostly differ.
 fn one_colour_per_triangle(image: &image::RgbaImage, reference: &glint_reference::ReferenceImage) {
     // Pixels on an edge may belong to either neighbour: judge each triangle by its interior.
-    let mask = Mask::triangle_interiors(&reference, 1);
+    let mask = Mask::triangle_interiors(reference, 1);
     let mut colours: HashMap<u32, Vec<[u8; 4]>> = HashMap::new();
     for (x, y, pixel) in image.enumerate_pixels() {
         if mask.contains(x, y) {
@@ -95,7 +95,7 @@ fn cached_flat_instances_match_the_reference_with_and_without_primitive_index() 
                 .with_rotation(glam::DQuat::from_rotation_x(0.5 + 0.3 * i as f64))
                 .with_scale(DVec3::splat(0.8));
             let material = if i % 3 == 1 { two_sided } else { one_sided };
-            app.world_mut().spawn((mesh.clone(), at, material, ShadingMode::Flat));
+            app.world_mut().spawn((mesh, at, material, ShadingMode::Flat));
         }
         app.world_mut()
             .spawn((Light::point(), Transform::from_xyz(1.0, 2.0, 4.0)));

@@ -74,6 +74,7 @@ fn variant(d: &Drawable) -> Variant {
             Lighting::Either
         },
         per_primitive: false,
+        culled: false,
     }
 }
 

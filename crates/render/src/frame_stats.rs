@@ -35,6 +35,13 @@ pub struct FrameStats {
     /// by the cache pass: those whose record changed, or all cached ones when a light, the global ambient or the
     /// viewer changed; none in a static frame.
     pub objects_lit: usize,
+    /// Draws drawn from a culled triangle list (`glint_render::triangle_culling`): draws that held still since the
+    /// last frame, with only the triangles that can colour a pixel.
+    pub culled_draws: usize,
+    /// Triangles those draws left out.
+    pub triangles_culled: u64,
+    /// Draws whose culled list was made this frame (the first frame they held still).
+    pub cull_lists_made: usize,
 }
 
 impl FrameStats {

@@ -21,6 +21,7 @@ mod renderer;
 pub mod shader;
 mod target;
 mod texture_store;
+mod triangle_culling;
 pub mod variant;
 mod window_target;
 

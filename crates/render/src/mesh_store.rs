@@ -9,6 +9,7 @@ use glint_scene::{Mesh, MeshHandle, Meshes};
 use wgpu::util::DeviceExt;
 
 use crate::flat_layout::{FlatLayout, Provoking};
+use crate::triangle_culling::CullMesh;
 
 /// One uploaded mesh: one chunk, or several where it exceeds the storage-binding limit.
 pub struct GpuMesh {
@@ -18,6 +19,11 @@ pub struct GpuMesh {
     pub bounds: (glam::DVec3, f64),
     /// Vertices and triangles of the whole mesh (what the lighting cache keeps an entry for).
     pub counts: (u32, u32),
+    /// What triangle culling (`triangle_culling`) reads of a mesh in one chunk; `None` for a split mesh.
+    pub cull: Option<CullMesh>,
+    /// Which upload this is, unique in the store's life: a handle of another world, or uploaded again, is
+    /// another mesh.
+    pub upload: u64,
 }
 
 /// A part of a mesh that fits every binding: its own vertex arrays and indices.
@@ -47,6 +53,8 @@ pub struct MeshStore {
     world: Option<WorldId>,
     /// `Meshes::released` when the store last swept itself.
     released_seen: u64,
+    /// Meshes uploaded so far (the next `GpuMesh::upload`).
+    uploads: u64,
 }
 
 /// A storage buffer may not be empty: pad an empty slice to one element.
@@ -90,9 +98,16 @@ impl MeshStore {
         max_binding: u64,
         provoking: Provoking,
     ) {
+        let uploads = &mut self.uploads;
         self.meshes.entry(handle).or_insert_with(|| {
+            *uploads += 1;
+            let mut cull = None;
             let chunks = match crate::mesh_chunks::split(mesh, max_binding) {
-                None => vec![upload(device, layout, mesh, provoking)],
+                None => {
+                    let (chunk, kept) = upload(device, layout, mesh, provoking);
+                    cull = Some(kept);
+                    vec![chunk]
+                }
                 Some(parts) => {
                     tracing::debug!(
                         chunks = parts.len(),
@@ -101,7 +116,7 @@ impl MeshStore {
                     );
                     parts
                         .iter()
-                        .map(|part| upload(device, layout, part, provoking))
+                        .map(|part| upload(device, layout, part, provoking).0)
                         .collect()
                 }
             };
@@ -110,6 +125,8 @@ impl MeshStore {
                 chunks,
                 bounds: (centre.as_dvec3(), f64::from(radius)),
                 counts: (mesh.positions().len() as u32, mesh.triangle_count() as u32),
+                cull,
+                upload: *uploads,
             }
         });
     }
@@ -120,8 +137,13 @@ impl MeshStore {
     }
 }
 
-/// Uploads one mesh (or chunk) that fits every binding.
-fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh, provoking: Provoking) -> GpuMeshChunk {
+/// Uploads one mesh (or chunk) that fits every binding; returns it with what culling its triangles reads.
+fn upload(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    mesh: &Mesh,
+    provoking: Provoking,
+) -> (GpuMeshChunk, CullMesh) {
     let buffer = |label: &str, contents: &[u8], usage: wgpu::BufferUsages| {
         device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(label),
@@ -156,17 +178,14 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh, pr
         bytemuck::cast_slice(mesh.colours().unwrap_or_default()),
         storage,
     );
+    let layout_indices = flat.indices.clone();
     let flat = [
         buffer(
             "flat indices",
             bytemuck::cast_slice(&flat.indices),
             wgpu::BufferUsages::INDEX,
         ),
-        buffer(
-            "flat vertices",
-            bytemuck::cast_slice(&flat.vertices),
-            wgpu::BufferUsages::VERTEX,
-        ),
+        buffer("flat vertices", bytemuck::cast_slice(&flat.vertices), storage),
     ];
     let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("glint mesh"),
@@ -192,9 +211,19 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh, pr
                 binding: 4,
                 resource: colours.as_entire_binding(),
             },
+            wgpu::BindGroupEntry {
+                binding: 5,
+                resource: flat[1].as_entire_binding(),
+            },
         ],
     });
-    GpuMeshChunk {
+    let cull = CullMesh {
+        positions: all_positions.clone(),
+        mesh_vertices: mesh.positions().len(),
+        indices: mesh.indices().to_vec(),
+        flat_indices: layout_indices,
+    };
+    let chunk = GpuMeshChunk {
         bytes: [&positions, &normals, &indices, &uvs, &colours, &flat[0], &flat[1]]
             .iter()
             .map(|b| b.size())
@@ -204,5 +233,6 @@ fn upload(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh, pr
         index_count: mesh.indices().len() as u32,
         vertex_buffers: [positions, normals, uvs, colours],
         flat,
-    }
+    };
+    (chunk, cull)
 }

@@ -45,7 +45,8 @@ pub struct PipelineKey {
 /// only), 3 vertex colours (tinted only); the same buffers the storage bindings read. Flat: slot 0 positions (with the
 /// flat layout's added vertices after the mesh's), 1 the mesh's flat layout (`flat_layout`): per layout vertex the
 /// mesh vertex and the triangle it provokes; the shader pulls the rest. Flat drawn per primitive
-/// (`Variant::per_primitive`): slot 0 positions, over the mesh's own indices.
+/// (`Variant::per_primitive`): slot 0 positions, over the mesh's own indices. A culled draw (`Variant::culled`): none;
+/// the shader pulls every attribute from the storage bindings.
 fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::VertexBufferLayout<'static>>> {
     const POSITION: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0 => Float32x3];
     const NORMAL: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![1 => Float32x3];
@@ -57,6 +58,9 @@ fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::Verte
         step_mode: wgpu::VertexStepMode::Vertex,
         attributes,
     };
+    if variant.culled {
+        return Vec::new();
+    }
     if variant.per_primitive {
         return vec![Some(layout(12, &POSITION))];
     }
@@ -75,7 +79,8 @@ fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::Verte
 pub struct Pipelines {
     /// Group 0: frame uniform, lights, objects, the objects' light lists, the cached lighting.
     pub frame_layout: wgpu::BindGroupLayout,
-    /// Group 1: a mesh's positions, normals, indices, texture coordinates and colours (also the cache pass's).
+    /// Group 1: a mesh's positions, normals, indices, texture coordinates, colours and flat layout (also the cache
+    /// pass's).
     pub mesh_layout: wgpu::BindGroupLayout,
     /// Group 2: the base-colour texture and its sampler.
     pub texture_layout: wgpu::BindGroupLayout,
@@ -162,6 +167,7 @@ impl Pipelines {
                 storage(2, vertex),
                 storage(3, vertex),
                 storage(4, vertex),
+                storage(5, vertex),
             ],
         });
         let fragment = wgpu::ShaderStages::FRAGMENT;
@@ -201,6 +207,7 @@ impl Pipelines {
             masked: true,
             lighting: Lighting::Either,
             per_primitive: false,
+            culled: false,
         };
         for mode in ShadingMode::ALL {
             let variant = Variant {

@@ -22,12 +22,13 @@ use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::texture_store::TextureStore;
+use crate::triangle_culling::TriangleCulling;
 use crate::variant::{Lighting, Variant};
 use crate::{AdapterPreference, ContextOptions, GpuContext, GpuMemory, RenderError, limits};
 
 /// Storage buffers the vertex stage binds: lights, objects, light lists, the lighting cache, and a mesh's positions,
-/// normals, indices, texture coordinates and colours.
-pub const STORAGE_BUFFERS_PER_STAGE: u32 = 9;
+/// normals, indices, texture coordinates, colours and flat layout.
+pub const STORAGE_BUFFERS_PER_STAGE: u32 = 10;
 
 /// Which object records a frame uploads.
 enum Upload {
@@ -61,6 +62,8 @@ pub struct Renderer {
     light_lists: LightLists,
     /// Cached per-vertex and per-triangle lighting.
     light_cache: LightCache,
+    /// The culled index lists of draws that hold still.
+    culling: TriangleCulling,
     /// The device's provoking-vertex convention, which the meshes' flat layouts are built for.
     provoking: Provoking,
     /// The device has `primitive_index`: flat draws whose objects are all cached run over the meshes' own vertices
@@ -112,6 +115,7 @@ impl Renderer {
         let timer = PassTimer::new(&context.device, &context.queue);
         let textures = TextureStore::new(&context.device, &context.queue, &pipelines.texture_layout);
         let light_cache = LightCache::new(&context.device, &context.adapter, &pipelines.mesh_layout)?;
+        let culling = TriangleCulling::new(&context.device);
         let provoking = Provoking::of(context.adapter.get_info().backend);
         let primitive_index = context.device.features().contains(wgpu::Features::PRIMITIVE_INDEX);
         Ok(Self {
@@ -128,6 +132,7 @@ impl Renderer {
             image_budget: limits::IMAGE_MEMORY_BUDGET,
             light_lists: LightLists::default(),
             light_cache,
+            culling,
             provoking,
             primitive_index,
         })
@@ -139,7 +144,7 @@ impl Renderer {
         GpuMemory {
             meshes: self.meshes.bytes(),
             textures: self.textures.bytes(),
-            frame_buffers: self.bindings.bytes() + self.light_cache.bytes(),
+            frame_buffers: self.bindings.bytes() + self.light_cache.bytes() + self.culling.bytes(),
             target: self.target.as_ref().map_or(0, ImageTarget::gpu_bytes),
         }
     }
@@ -181,6 +186,12 @@ impl Renderer {
     /// What the last frame cost.
     pub fn last_stats(&self) -> FrameStats {
         self.stats
+    }
+
+    /// Turns triangle culling for draws that hold still on (the default) or off (every draw sends all its
+    /// triangles, as a moving one does). The picture is the same either way; this is for comparing the two.
+    pub fn set_triangle_culling(&mut self, enabled: bool) {
+        self.culling.set_enabled(enabled);
     }
 
     /// Whether flat draws whose objects are all cached read each triangle's colour by primitive index, over the
@@ -411,21 +422,36 @@ impl Renderer {
         );
         let (format, samples) = (into.format, into.samples);
         // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say.
-        // A flat draw whose objects are all cached reads them per primitive where the device can.
+        // A flat draw whose objects are all cached reads them per primitive where the device can, unless it is
+        // drawn from a culled list (whose primitives are not the mesh's).
+        let viewport = into.viewport.map_or(into.size, |[_, _, w, h]| [w, h]);
+        let cull_stats = self.culling.prepare(
+            device,
+            &self.context.queue,
+            &plan,
+            &self.meshes,
+            frame.projection,
+            viewport,
+            samples,
+        );
         let objects = &plan.objects;
         let primitive_index = self.primitive_index;
-        let key = |draw: &crate::draw_plan::Draw| {
+        let culling = &self.culling;
+        let key = |index: usize, draw: &crate::draw_plan::Draw| {
             let mut key = crate::pipelines::PipelineKey { samples, ..draw.key };
+            key.variant.culled = culling.list(index).is_some();
             if key.variant.lighting != Lighting::Lit {
                 let range = draw.first as usize..(draw.first + draw.count) as usize;
                 key.variant.lighting = Variant::lighting_of(objects[range].iter().map(|o| o.cache[2] != 0));
-                key.variant.per_primitive =
-                    primitive_index && key.mode == ShadingMode::Flat && key.variant.lighting == Lighting::Cached;
+                key.variant.per_primitive = primitive_index
+                    && !key.variant.culled
+                    && key.mode == ShadingMode::Flat
+                    && key.variant.lighting == Lighting::Cached;
             }
             key
         };
-        for draw in &plan.draws {
-            self.pipelines.get(device, key(draw), format)?;
+        for (index, draw) in plan.draws.iter().enumerate() {
+            self.pipelines.get(device, key(index, draw), format)?;
         }
         let uploaded = Instant::now();
 
@@ -485,8 +511,8 @@ impl Renderer {
                     .windows(2)
                     .all(|w| w[0].key.pass == Pass::Opaque || w[1].key.pass != Pass::Opaque)
             );
-            for draw in &plan.draws {
-                let key = key(draw);
+            for (index, draw) in plan.draws.iter().enumerate() {
+                let key = key(index, draw);
                 let pipeline = self.pipelines.get(device, key, format)?;
                 let mesh = self
                     .meshes
@@ -495,6 +521,15 @@ impl Renderer {
                 let instances = draw.first..draw.first + draw.count;
                 pass.set_pipeline(pipeline);
                 pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
+                if let Some(list) = culling.list(index) {
+                    // One chunk; each index names its object record (module triangle_culling).
+                    if !list.is_empty() {
+                        pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);
+                        pass.set_index_buffer(culling.buffer().slice(..), wgpu::IndexFormat::Uint32);
+                        pass.draw_indexed(list, 0, 0..1);
+                    }
+                    continue;
+                }
                 for chunk in &mesh.chunks {
                     pass.set_bind_group(1, &chunk.bind_group, &[]);
                     if key.variant.per_primitive {
@@ -546,6 +581,9 @@ impl Renderer {
             light_lists_rebuilt,
             lights_skipped,
             objects_lit,
+            culled_draws: cull_stats.draws,
+            triangles_culled: cull_stats.triangles_left_out,
+            cull_lists_made: cull_stats.lists_made,
         };
         self.cached = Some(CachedPlan {
             world: world.id(),
@@ -613,6 +651,8 @@ pub(crate) struct FrameViews<'a> {
     pub format: wgpu::TextureFormat,
     /// Samples per pixel.
     pub samples: u32,
+    /// The attachments' width and height in pixels.
+    pub size: [u32; 2],
     /// The rectangle drawn into (x, y, width, height in pixels; `None`: all of it). Outside it the pass only
     /// clears.
     pub viewport: Option<[u32; 4]>,

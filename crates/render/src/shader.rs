@@ -30,6 +30,10 @@ pub const SOURCES: &[(&str, &str)] = &[
         include_str!("../../../shaders/light_model.inc.wgsl"),
     ),
     ("frame.inc.wgsl", include_str!("../../../shaders/frame.inc.wgsl")),
+    (
+        "mesh_vertex.inc.wgsl",
+        include_str!("../../../shaders/mesh_vertex.inc.wgsl"),
+    ),
     ("shade_flat.wgsl", include_str!("../../../shaders/shade_flat.wgsl")),
     (
         "shade_gouraud.wgsl",
@@ -260,8 +264,13 @@ mod tests {
                     masked: bits & 8 != 0,
                     lighting,
                     per_primitive: false,
+                    culled: false,
                 };
                 all.push(variant);
+                all.push(Variant {
+                    culled: true,
+                    ..variant
+                });
                 if name == "shade_flat.wgsl" && lighting == Lighting::Cached {
                     all.push(Variant {
                         per_primitive: true,

@@ -104,6 +104,7 @@ impl Attachments {
             depth: &self.depth,
             format: self.format,
             samples: self.samples,
+            size: [self.width, self.height],
             viewport: None,
         }
     }

@@ -38,12 +38,15 @@ pub struct Variant {
     /// fragment reading its triangle's colour by primitive index (`shade_flat.wgsl`) instead of a flat layout's
     /// provoking vertex carrying it.
     pub per_primitive: bool,
+    /// Drawn from the draw's culled index list (`triangle_culling`): one instance, each index naming an object
+    /// record and a vertex, the vertex pulled from the storage bindings.
+    pub culled: bool,
 }
 
 impl Variant {
     /// The shader defines (`shader::compose_variant`) of this variant.
     pub fn defines(&self) -> Vec<&'static str> {
-        let mut defines = Vec::with_capacity(7);
+        let mut defines = Vec::with_capacity(8);
         for (on, name) in [
             (self.textured, "TEXTURED"),
             (self.tinted, "TINTED"),
@@ -52,6 +55,7 @@ impl Variant {
             (self.lighting != Lighting::Lit, "CACHED"),
             (self.lighting != Lighting::Cached, "LIT"),
             (self.per_primitive, "PER_PRIMITIVE"),
+            (self.culled, "CULLED"),
         ] {
             if on {
                 defines.push(name);
@@ -95,13 +99,18 @@ mod tests {
             masked: false,
             lighting: Lighting::Either,
             per_primitive: false,
+            culled: false,
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "LIT"]);
         let v = Variant {
             lighting: Lighting::Cached,
             per_primitive: true,
+            culled: true,
             ..v
         };
-        assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "PER_PRIMITIVE"]);
+        assert_eq!(
+            v.defines(),
+            ["TEXTURED", "TWO_SIDED", "CACHED", "PER_PRIMITIVE", "CULLED"]
+        );
     }
 }

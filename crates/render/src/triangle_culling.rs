@@ -1,0 +1,371 @@
+//! Triangle culling for draws that hold still: once a draw's objects, the projection and the viewport have not
+//! changed for a frame, the CPU works out which of its triangles can colour a pixel at all, and from then on the
+//! draw sends only those to the GPU, until something it depends on changes.
+//!
+//! A triangle is left out when it cannot cover a sample: its screen bounding box, widened by [`MARGIN`], holds no
+//! pixel centre inside the viewport; or all its corners lie beyond the far plane or in front of the near plane; or
+//! it faces away from the camera by more than the margin allows and the draw culls back faces. Any triangle with a
+//! corner at or behind the eye plane (w ≤ 0) or a non-finite corner is kept. So the picture is the same as the
+//! unculled draw's: a left-out triangle would have produced no fragment. The margin (1/16 pixel) is twice the
+//! largest vertex snapping a conformant rasteriser may do (4 sub-pixel bits), and covers the f32 rounding between
+//! this module's transform and the vertex shader's.
+//!
+//! Why: on a CPU rasteriser (lavapipe) a frame of many small objects costs what its triangles cost, covered or not:
+//! the benchmark's 10,000 spheres of 960 triangles cover about nine pixels each at 64×64, and the draw module
+//! transforms and sets up 9.6 million triangles for them. The culled draw sends a few percent of them. The lists
+//! are made on the CPU the first frame a draw holds still (about 10 ns per triangle, once), not every frame: a
+//! draw whose objects move is drawn whole, as before, so moving scenes pay nothing for it.
+//!
+//! A culled draw is one instance: each index names an object record and a vertex as `r · V + v`, V being the
+//! vertex count of the mesh's positions binding (with the flat layout's added vertices), and the vertex shader pulls
+//! the vertex from the storage bindings (`shaders/mesh_vertex.inc.wgsl`). Flat draws cull the flat layout's
+//! triangles, so that each kept triangle still has its own provoking vertex. Left to the whole draw: translucent
+//! passes (their order matters), multisampled targets (coverage is per sample), meshes split into chunks, and draws
+//! whose `records · V` would not fit a `u32`.
+
+use std::ops::Range;
+
+use glam::{Mat4, Vec2, Vec4, Vec4Swizzles};
+use glint_scene::{MeshHandle, ShadingMode};
+
+use crate::draw_plan::{Draw, DrawPlan};
+use crate::gpu_buffers::GrowBuffer;
+use crate::mesh_store::MeshStore;
+use crate::pipelines::Pass;
+
+/// How far (pixels) a triangle's bounding box is widened, and its area allowed past zero, before it is left out.
+pub const MARGIN: f32 = 1.0 / 16.0;
+
+/// What the CPU keeps of a mesh to cull its triangles: the positions binding's vertices (the mesh's, then the flat
+/// layout's added ones) and the two index lists.
+pub struct CullMesh {
+    /// Positions, as bound (flat layout's added vertices after the mesh's).
+    pub positions: Vec<glam::Vec3>,
+    /// How many of them are the mesh's own (all the mesh's triangle list names).
+    pub mesh_vertices: usize,
+    /// The mesh's triangle list.
+    pub indices: Vec<u32>,
+    /// The flat layout's triangle list (`flat_layout`).
+    pub flat_indices: Vec<u32>,
+}
+
+/// What a draw's list depends on; a draw holds still while this stays the same.
+#[derive(PartialEq)]
+struct Inputs {
+    /// The mesh's handle and upload (`GpuMesh::upload`: another world's handle is another mesh).
+    mesh: (MeshHandle, u64),
+    mode: ShadingMode,
+    mirrored: bool,
+    cull_back_faces: bool,
+    first: u32,
+    projection: [[f32; 4]; 4],
+    viewport: [u32; 2],
+    model_views: Vec<[[f32; 4]; 4]>,
+}
+
+struct DrawState {
+    inputs: Inputs,
+    /// The kept corners once made (the draw held still for a frame).
+    list: Option<Vec<u32>>,
+}
+
+/// The culled lists of the plan's draws, and the index buffer they are drawn from.
+pub struct TriangleCulling {
+    /// Per draw of the plan, by position.
+    draws: Vec<Option<DrawState>>,
+    /// Per draw, its range in `buffer` (`None`: drawn whole).
+    ranges: Vec<Option<Range<u32>>>,
+    buffer: GrowBuffer,
+    /// Scratch: one object's clip-space vertices.
+    clip: Vec<Vec4>,
+    /// Off: every draw is drawn whole.
+    enabled: bool,
+}
+
+/// What one frame's culling did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct CullStats {
+    /// Draws drawn from a culled list.
+    pub draws: usize,
+    /// Triangles of those draws left out.
+    pub triangles_left_out: u64,
+    /// Draws whose list was made this frame.
+    pub lists_made: usize,
+}
+
+impl TriangleCulling {
+    /// No lists yet.
+    pub fn new(device: &wgpu::Device) -> Self {
+        Self {
+            draws: Vec::new(),
+            ranges: Vec::new(),
+            buffer: GrowBuffer::new(device, "glint culled indices", wgpu::BufferUsages::INDEX),
+            clip: Vec::new(),
+            enabled: true,
+        }
+    }
+
+    /// Turns culling on or off (off: every draw drawn whole, the lists dropped).
+    pub fn set_enabled(&mut self, enabled: bool) {
+        self.enabled = enabled;
+    }
+
+    /// Brings the lists up to date with this frame's plan: a draw whose inputs changed is drawn whole and
+    /// remembered; one that held still since last frame gets its list (made now if it has none).
+    #[allow(clippy::too_many_arguments)]
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        plan: &DrawPlan,
+        meshes: &MeshStore,
+        projection: [[f32; 4]; 4],
+        viewport: [u32; 2],
+        samples: u32,
+    ) -> CullStats {
+        let mut stats = CullStats::default();
+        self.draws.resize_with(plan.draws.len(), || None);
+        let mut changed = self.ranges.len() != plan.draws.len();
+        for (i, draw) in plan.draws.iter().enumerate() {
+            let upload = meshes.get(draw.mesh).map_or(0, |m| m.upload);
+            let mesh = meshes.get(draw.mesh).and_then(|m| m.cull.as_ref());
+            let eligible = self.enabled
+                && draw.key.pass == Pass::Opaque
+                && samples == 1
+                && mesh.is_some_and(|m| {
+                    u64::from(draw.first + draw.count) * m.positions.len() as u64 <= u64::from(u32::MAX)
+                });
+            let (Some(mesh), true) = (mesh, eligible) else {
+                changed |= self.draws[i].take().is_some_and(|s| s.list.is_some());
+                continue;
+            };
+            let still = self.draws[i]
+                .as_ref()
+                .is_some_and(|s| s.inputs.matches(draw, upload, plan, projection, viewport));
+            if !still {
+                changed |= self.draws[i].take().is_some_and(|s| s.list.is_some());
+                self.draws[i] = Some(DrawState {
+                    inputs: Inputs::of(draw, upload, plan, projection, viewport),
+                    list: None,
+                });
+                continue;
+            }
+            let state = self.draws[i].as_mut().expect("held still");
+            if state.list.is_none() {
+                let flat = draw.key.mode == ShadingMode::Flat;
+                let back = (draw.key.cull_back_faces).then_some(draw.key.mirrored);
+                let mut list = Vec::new();
+                let projection = Mat4::from_cols_array_2d(&projection);
+                for (k, model_view) in state.inputs.model_views.iter().enumerate() {
+                    let record = draw.first + k as u32;
+                    cull_object(
+                        mesh,
+                        flat,
+                        projection,
+                        Mat4::from_cols_array_2d(model_view),
+                        viewport,
+                        back,
+                        record * mesh.positions.len() as u32,
+                        &mut self.clip,
+                        &mut list,
+                    );
+                }
+                state.list = Some(list);
+                stats.lists_made += 1;
+                changed = true;
+            }
+        }
+        if changed {
+            let mut all = Vec::new();
+            self.ranges = self
+                .draws
+                .iter()
+                .map(|s| {
+                    s.as_ref().and_then(|s| s.list.as_ref()).map(|list| {
+                        let start = all.len() as u32;
+                        all.extend_from_slice(list);
+                        start..all.len() as u32
+                    })
+                })
+                .collect();
+            self.buffer.write(device, queue, bytemuck::cast_slice(&all));
+        }
+        for (draw, range) in plan.draws.iter().zip(&self.ranges) {
+            if let Some(range) = range {
+                let triangles = meshes.get(draw.mesh).map_or(0, |m| u64::from(m.counts.1)) * u64::from(draw.count);
+                stats.draws += 1;
+                stats.triangles_left_out += triangles.saturating_sub(u64::from(range.len() as u32 / 3));
+            }
+        }
+        stats
+    }
+
+    /// Draw `index`'s culled list in [`Self::buffer`] (indices), or `None` where it is drawn whole this frame.
+    pub fn list(&self, index: usize) -> Option<Range<u32>> {
+        self.ranges.get(index).cloned().flatten()
+    }
+
+    /// The index buffer of every list.
+    pub fn buffer(&self) -> &wgpu::Buffer {
+        self.buffer.buffer()
+    }
+
+    /// Bytes on the GPU.
+    pub fn bytes(&self) -> u64 {
+        self.buffer.buffer().size()
+    }
+}
+
+impl Inputs {
+    fn of(draw: &Draw, upload: u64, plan: &DrawPlan, projection: [[f32; 4]; 4], viewport: [u32; 2]) -> Self {
+        Self {
+            mesh: (draw.mesh, upload),
+            mode: draw.key.mode,
+            mirrored: draw.key.mirrored,
+            cull_back_faces: draw.key.cull_back_faces,
+            first: draw.first,
+            projection,
+            viewport,
+            model_views: records(draw, plan).map(|o| o.model_view).collect(),
+        }
+    }
+
+    fn matches(
+        &self,
+        draw: &Draw,
+        upload: u64,
+        plan: &DrawPlan,
+        projection: [[f32; 4]; 4],
+        viewport: [u32; 2],
+    ) -> bool {
+        self.mesh == (draw.mesh, upload)
+            && self.mode == draw.key.mode
+            && self.mirrored == draw.key.mirrored
+            && self.cull_back_faces == draw.key.cull_back_faces
+            && self.first == draw.first
+            && self.model_views.len() == draw.count as usize
+            && self.projection == projection
+            && self.viewport == viewport
+            && records(draw, plan)
+                .zip(&self.model_views)
+                .all(|(o, m)| &o.model_view == m)
+    }
+}
+
+fn records<'a>(draw: &Draw, plan: &'a DrawPlan) -> impl Iterator<Item = &'a crate::gpu_types::ObjectData> {
+    plan.objects[draw.first as usize..(draw.first + draw.count) as usize].iter()
+}
+
+/// Appends to `out` the corners (`base + vertex`) of the triangles of one object that can cover a pixel centre of
+/// a `viewport`-sized target; `back` is `Some(mirrored)` where back faces are culled.
+#[allow(clippy::too_many_arguments)]
+fn cull_object(
+    mesh: &CullMesh,
+    flat: bool,
+    projection: Mat4,
+    model_view: Mat4,
+    viewport: [u32; 2],
+    back: Option<bool>,
+    base: u32,
+    clip: &mut Vec<Vec4>,
+    out: &mut Vec<u32>,
+) {
+    // As the vertex shader does: to eye space, then projected.
+    let used = if flat { mesh.positions.len() } else { mesh.mesh_vertices };
+    clip.clear();
+    clip.extend(
+        mesh.positions[..used]
+            .iter()
+            .map(|p| projection * (model_view * p.extend(1.0)).xyz().extend(1.0)),
+    );
+    let size = Vec2::new(viewport[0] as f32, viewport[1] as f32);
+    let indices = if flat { &mesh.flat_indices } else { &mesh.indices };
+    for t in indices.chunks_exact(3) {
+        let corners = [clip[t[0] as usize], clip[t[1] as usize], clip[t[2] as usize]];
+        if may_cover_a_sample(corners, size, back) {
+            out.extend(t.iter().map(|&v| base + v));
+        }
+    }
+}
+
+/// Whether a triangle with clip-space `corners` may colour a pixel centre of a `size` viewport (see the module's
+/// rule). `back`: `Some(mirrored)` where back faces are culled.
+fn may_cover_a_sample(corners: [Vec4; 3], size: Vec2, back: Option<bool>) -> bool {
+    if !corners.iter().all(|c| c.is_finite() && c.w > 0.0) {
+        return true;
+    }
+    if corners.iter().all(|c| c.z > c.w) || corners.iter().all(|c| c.z < 0.0) {
+        return false;
+    }
+    // Pixels with y up; the pixel centres are at k + 0.5 either way up.
+    let [a, b, c] = corners.map(|c| (c.xy() / c.w * 0.5 + 0.5) * size);
+    let lo = (a.min(b).min(c) - MARGIN).max(Vec2::ZERO);
+    let hi = (a.max(b).max(c) + MARGIN).min(size);
+    let first = (lo - 0.5).ceil();
+    let last = (hi - 0.5).floor();
+    if first.x > last.x || first.y > last.y {
+        return false;
+    }
+    if let Some(mirrored) = back {
+        let area = (b - a).perp_dot(c - a);
+        let front = if mirrored { area < 0.0 } else { area > 0.0 };
+        let perimeter = (b - a).length() + (c - b).length() + (a - c).length();
+        if !front && area.abs() > 2.0 * MARGIN * perimeter {
+            return false;
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn px(x: f32, y: f32) -> Vec4 {
+        // A corner at pixel (x, y) of a 64×64 viewport, at w = 2.
+        Vec4::new((x / 64.0 * 2.0 - 1.0) * 2.0, (y / 64.0 * 2.0 - 1.0) * 2.0, 1.0, 2.0)
+    }
+
+    const SIZE: Vec2 = Vec2::splat(64.0);
+
+    #[test]
+    fn a_triangle_between_pixel_centres_is_left_out_and_one_over_a_centre_kept() {
+        let between = [px(10.6, 10.6), px(11.4, 10.6), px(10.6, 11.4)];
+        assert!(!may_cover_a_sample(between, SIZE, None));
+        let over = [px(10.4, 10.4), px(11.0, 10.4), px(10.4, 11.0)];
+        assert!(may_cover_a_sample(over, SIZE, None));
+        // Within the margin of a centre: kept.
+        let near = [px(10.53, 10.53), px(11.4, 10.53), px(10.53, 11.4)];
+        assert!(may_cover_a_sample(near, SIZE, None));
+    }
+
+    #[test]
+    fn back_faces_are_left_out_only_where_the_draw_culls_them() {
+        let ccw = [px(10.0, 10.0), px(20.0, 10.0), px(10.0, 20.0)];
+        let cw = [ccw[0], ccw[2], ccw[1]];
+        assert!(may_cover_a_sample(ccw, SIZE, Some(false)));
+        assert!(!may_cover_a_sample(cw, SIZE, Some(false)));
+        assert!(may_cover_a_sample(cw, SIZE, None));
+        assert!(
+            may_cover_a_sample(cw, SIZE, Some(true)),
+            "mirrored: clockwise is the front"
+        );
+        assert!(!may_cover_a_sample(ccw, SIZE, Some(true)));
+    }
+
+    #[test]
+    fn off_screen_beyond_far_and_behind_the_eye() {
+        let off = [px(-20.0, 10.0), px(-10.0, 10.0), px(-10.0, 20.0)];
+        assert!(!may_cover_a_sample(off, SIZE, None));
+        let mut far = [px(10.0, 10.0), px(20.0, 10.0), px(10.0, 20.0)];
+        for c in &mut far {
+            c.z = 2.5;
+        }
+        assert!(!may_cover_a_sample(far, SIZE, None));
+        let mut behind = [px(-20.0, 10.0), px(-10.0, 10.0), px(-10.0, 20.0)];
+        behind[0].w = -1.0;
+        assert!(may_cover_a_sample(behind, SIZE, None), "a corner behind the eye: kept");
+        let nan = [Vec4::NAN, px(20.0, 10.0), px(10.0, 20.0)];
+        assert!(may_cover_a_sample(nan, SIZE, None));
+    }
+}

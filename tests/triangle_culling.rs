@@ -1,0 +1,113 @@
+//! Triangle culling (`glint_render::triangle_culling`): a draw that held still for a frame is drawn from a list of
+//! only the triangles that can colour a pixel. The picture is the same as with culling off, in every frame and
+//! mode, with mirrored objects and back faces kept; a draw whose objects move, and every draw when the camera
+//! moves, is drawn whole that frame and culled again once it holds still (counts from `FrameStats`).
+
+mod common;
+
+use common::*;
+use glam::{DQuat, DVec3};
+use glint_render::Renderer;
+use glint_scene::mesh::primitives;
+use glint_scene::prelude::*;
+
+struct Scene {
+    app: bevy_app::App,
+    camera: bevy_ecs::entity::Entity,
+    mover: bevy_ecs::entity::Entity,
+}
+
+/// Rows of small spheres and tori in each shading mode (one draw per mode and kind), one row mirrored, one with
+/// back faces kept (two-sided), small enough on screen that most triangles cover no pixel centre.
+fn scene() -> Scene {
+    let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.4, 9.0));
+    let sphere = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(primitives::uv_sphere(24, 12).unwrap());
+    let torus = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(primitives::torus(0.5, 0.2, 16, 8).unwrap());
+    let one_sided = shiny(SpecularModel::BlinnPhong, 20.0);
+    let two_sided = one_sided.with_faces(false, true);
+    let mut mover = None;
+    for (row, mode) in ShadingMode::ALL.into_iter().enumerate() {
+        for i in 0..8 {
+            let (mesh, material, scale) = match i % 4 {
+                0 => (&sphere, one_sided, DVec3::splat(0.3)),
+                1 => (&torus, one_sided, DVec3::splat(0.35)),
+                2 => (&sphere, one_sided, DVec3::new(-0.3, 0.3, 0.3)),
+                _ => (&torus, two_sided, DVec3::splat(0.35)),
+            };
+            let at = Transform::from_xyz(i as f64 * 0.8 - 2.8, 1.0 - row as f64, 0.0)
+                .with_rotation(DQuat::from_rotation_x(0.3 + 0.4 * i as f64))
+                .with_scale(scale);
+            let entity = app.world_mut().spawn((*mesh, at, material, mode)).id();
+            if row == 0 && i == 0 {
+                mover = Some(entity);
+            }
+        }
+    }
+    app.world_mut()
+        .spawn((Light::point(), Transform::from_xyz(2.0, 2.0, 5.0)));
+    Scene {
+        app,
+        camera,
+        mover: mover.unwrap(),
+    }
+}
+
+/// Renders the frame with culling on and off, checks the pictures are the same, and returns the culled stats.
+fn frame(on: &mut Renderer, off: &mut Renderer, s: &mut Scene, what: &str) -> glint_render::FrameStats {
+    s.app.update();
+    let culled = on.render(s.app.world(), s.camera).unwrap();
+    let whole = off.render(s.app.world(), s.camera).unwrap();
+    let differing = culled.pixels().zip(whole.pixels()).filter(|(a, b)| a != b).count();
+    let stats = on.last_stats();
+    println!(
+        "{what}: {} culled draws of {}, {} triangles left out, {} lists made, {differing} pixels differ",
+        stats.culled_draws, stats.draws, stats.triangles_culled, stats.cull_lists_made
+    );
+    assert_eq!(differing, 0, "{what}: culling changed the picture");
+    assert_eq!(off.last_stats().culled_draws, 0);
+    stats
+}
+
+fn culled_draws_give_the_same_picture_and_follow_what_moves() {
+    let mut on = gpu();
+    let mut off = gpu();
+    off.set_triangle_culling(false);
+    let mut s = scene();
+    let first = frame(&mut on, &mut off, &mut s, "first frame");
+    assert_eq!(first.culled_draws, 0, "nothing has held still yet");
+    let still = frame(&mut on, &mut off, &mut s, "held still");
+    assert_eq!(still.culled_draws, still.draws, "every draw held still");
+    assert_eq!(still.cull_lists_made, still.draws);
+    assert!(still.triangles_culled > 0);
+    let again = frame(&mut on, &mut off, &mut s, "static");
+    assert_eq!(
+        (again.culled_draws, again.cull_lists_made),
+        (still.draws, 0),
+        "the lists are kept"
+    );
+    assert_eq!(again.triangles_culled, still.triangles_culled);
+
+    // One object moves: its draw is drawn whole, the others keep their lists; then it is culled again.
+    s.app.world_mut().get_mut::<Transform>(s.mover).unwrap().translation.y += 0.1;
+    let moved = frame(&mut on, &mut off, &mut s, "one object moved");
+    assert_eq!(moved.culled_draws, still.draws - 1);
+    assert_eq!(moved.cull_lists_made, 0);
+    let settled = frame(&mut on, &mut off, &mut s, "it held still");
+    assert_eq!((settled.culled_draws, settled.cull_lists_made), (still.draws, 1));
+
+    // The camera moves: every draw is drawn whole, then culled again.
+    *s.app.world_mut().get_mut::<Transform>(s.camera).unwrap() =
+        Transform::looking_at(DVec3::new(1.0, 0.0, 8.0), DVec3::ZERO, DVec3::Y).unwrap();
+    let turned = frame(&mut on, &mut off, &mut s, "camera moved");
+    assert_eq!(turned.culled_draws, 0);
+    let after = frame(&mut on, &mut off, &mut s, "camera held still");
+    assert_eq!((after.culled_draws, after.cull_lists_made), (still.draws, still.draws));
+}
+
+common::on_each_backend!(culled_draws_give_the_same_picture_and_follow_what_moves,);
