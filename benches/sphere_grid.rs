@@ -131,27 +131,51 @@ fn scene(case: &Case) -> (App, Entity) {
     (app, cam)
 }
 
-fn frame(app: &mut App, renderer: &mut Renderer, cam: Entity) -> Duration {
+fn frame(app: &mut App, renderer: &mut Renderer, cam: Entity, culling: &mut Culling) -> Duration {
     let start = Instant::now();
     app.update();
     renderer.render(app.world(), cam).expect("the frame renders");
-    start.elapsed()
+    let elapsed = start.elapsed();
+    let stats = renderer.last_stats();
+    if stats.cull_lists_made > 0 {
+        culling.making = culling.making.max(stats.upload);
+    }
+    culling.last = stats;
+    elapsed
+}
+
+/// What triangle culling did in a case: the longest upload step of a frame that made lists (where the lists are
+/// made), and the last frame's stats.
+#[derive(Default)]
+struct Culling {
+    making: Duration,
+    last: glint::render::FrameStats,
 }
 
 /// The median frame time of `case` in ms, and the number of frames it was taken over.
 fn measure(renderer: &mut Renderer, case: &Case) -> (f64, usize) {
     let (mut app, cam) = scene(case);
-    let first = frame(&mut app, renderer, cam);
+    let mut culling = Culling::default();
+    let first = frame(&mut app, renderer, cam, &mut culling);
     let (warm_up, timed) = if first * 40 > Duration::from_secs(60) {
         (0, 5)
     } else {
         (9, 30)
     };
     for _ in 0..warm_up {
-        frame(&mut app, renderer, cam);
+        frame(&mut app, renderer, cam, &mut culling);
     }
-    let mut times: Vec<Duration> = (0..timed).map(|_| frame(&mut app, renderer, cam)).collect();
+    let mut times: Vec<Duration> = (0..timed)
+        .map(|_| frame(&mut app, renderer, cam, &mut culling))
+        .collect();
     times.sort();
+    eprintln!(
+        "  culling: {} of {} draws culled in the last frame, {} triangles left out; upload of a list-making frame {:.1} ms",
+        culling.last.culled_draws,
+        culling.last.draws,
+        culling.last.triangles_culled,
+        culling.making.as_secs_f64() * 1e3
+    );
     (times[times.len() / 2].as_secs_f64() * 1e3, timed)
 }
 
