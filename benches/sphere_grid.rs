@@ -8,9 +8,7 @@
 //! about). `GLINT_GRID` picks cases: space-separated `key=v1,v2` filters over `n` (1000, 10000), `m` (1, 8, 64),
 //! `size` (1280x720, 64x64), `motion` (static, rotate) and `mode` (flat, gouraud, phong), e.g.
 //! `GLINT_GRID="n=1000 size=64x64 mode=phong,gouraud"`. Prints one Markdown row per case, with Bevy's figure (the
-//! lower of the page's range) and the ratio. `GLINT_GRID_NO_PRIMITIVE_INDEX=1` opens the device without
-//! `PRIMITIVE_INDEX`, as on a GPU that lacks it (cached flat draws then go over the flat layout), to compare the
-//! two flat paths in one build; `GLINT_GRID_NO_CULLING=1` turns triangle culling off (`Renderer::set_triangle_culling`).
+//! lower of the page's range) and the ratio. `GLINT_GRID_NO_CULLING=1` turns triangle culling off (`Renderer::set_triangle_culling`).
 
 use std::time::{Duration, Instant};
 
@@ -190,23 +188,11 @@ fn wanted(filters: &str, key: &str, value: &str) -> bool {
 
 fn main() {
     let filters = std::env::var("GLINT_GRID").unwrap_or_default();
-    let without_features = if std::env::var_os("GLINT_GRID_NO_PRIMITIVE_INDEX").is_some() {
-        glint::render::wgpu::Features::PRIMITIVE_INDEX
-    } else {
-        glint::render::wgpu::Features::empty()
-    };
-    let options = glint::render::ContextOptions {
-        preference: AdapterPreference::Cpu,
-        without_features,
-        ..Default::default()
-    };
-    let mut renderer = Renderer::open(options).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
+    let mut renderer =
+        Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
     let culling = std::env::var_os("GLINT_GRID_NO_CULLING").is_none();
     renderer.set_triangle_culling(culling);
-    eprintln!(
-        "flat per primitive: {}, triangle culling: {culling}",
-        renderer.flat_per_primitive()
-    );
+    eprintln!("triangle culling: {culling}");
     eprintln!("adapter: {}", renderer.context().describe());
     println!("| N × M | image | motion | mode | glint ms | frames | Bevy ms | glint / Bevy |");
     println!("|---|---|---|---|---|---|---|---|");

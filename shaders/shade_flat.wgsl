@@ -14,17 +14,8 @@
 // whose objects are all cached, or none, carries only that path's outputs; a mixed one picks per object. The
 // texture coordinates are interpolated: a texture varies across the triangle, modulating its one lit colour.
 //
-// PER_PRIMITIVE (a draw all of whose objects are cached, on a device with the primitive_index feature): no layout
-// at all. The draw runs over the mesh's own vertices and indices, as Gouraud's does, and each fragment reads its
-// triangle's colour from the cache by its primitive index, which the rasteriser gives every fragment of a triangle
-// under either provoking-vertex convention, counting from 0 in each instance. A vertex then only transforms its
-// position: one vertex invocation per mesh vertex (561 for the benchmark sphere, against 964 layout vertices).
-//
 // CULLED (glint_render::triangle_culling): a draw that held still is drawn from a list of only the layout triangles
 // that can colour a pixel, as one instance; each index names the object record and the layout vertex.
-#if PER_PRIMITIVE
-enable primitive_index;
-#endif
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 
@@ -44,10 +35,6 @@ struct VertexOut {
     @location(2) @interpolate(flat, either) tint: vec4<f32>,
 #endif
 #endif
-#if PER_PRIMITIVE
-    // The object's first cache entry and its back side's offset (0 for one side).
-    @location(5) @interpolate(flat, either) entries: vec2<u32>,
-#else
 #if CACHED
 #if LIT
     @location(5) @interpolate(flat, either) cached: u32,
@@ -64,41 +51,8 @@ struct VertexOut {
 #endif
 #endif
 #endif
-#endif
 }
 
-#if PER_PRIMITIVE
-// A mesh vertex: its position.
-struct VertexIn {
-    @location(0) position: vec3<f32>,
-}
-
-@vertex
-fn vs_main(vertex: VertexIn, @builtin(vertex_index) source: u32, @builtin(instance_index) instance: u32) -> VertexOut {
-    let object = objects[instance];
-    var out: VertexOut;
-    out.clip = frame.projection * vec4<f32>(to_eye(object, vertex.position), 1.0);
-#if TEXTURED
-    out.uv = vertex_uv(object, source);
-#endif
-#if TEXTURED || MASKED
-    out.instance = instance;
-#endif
-    out.entries = object.cache.xy;
-    return out;
-}
-
-// Triangle `primitive`'s cached colour parts on the side shown.
-fn from_cache(in: VertexOut, front: bool, primitive: u32) -> VertexLit {
-    var entry = in.entries.x + primitive;
-#if TWO_SIDED
-    if !front {
-        entry += in.entries.y;
-    }
-#endif
-    return unpack_lit(lit_cache[entry]);
-}
-#else
 // A layout vertex: its position, the mesh vertex it is at and the triangle it provokes.
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -166,7 +120,6 @@ fn layout_vertex(vertex: VertexIn, instance: u32) -> VertexOut {
     return lit_triangle(out, object, triangle);
 #endif
 }
-#endif
 
 #if LIT
 // What the fragments of `triangle` need to light it: its centroid, face normal and mean tint.
@@ -205,7 +158,6 @@ fn lit_here(in: VertexOut, front: bool) -> VertexLit {
 #endif
 
 #if CACHED
-#if !PER_PRIMITIVE
 // The triangle's cached colour parts on the side shown.
 fn from_cache(in: VertexOut, front: bool) -> VertexLit {
     var lit = VertexLit(in.front_colour, vec3<f32>(0.0));
@@ -223,20 +175,10 @@ fn from_cache(in: VertexOut, front: bool) -> VertexLit {
     return lit;
 }
 #endif
-#endif
 
 @fragment
-fn fs_main(
-    in: VertexOut,
-    @builtin(front_facing) front: bool,
-#if PER_PRIMITIVE
-    @builtin(primitive_index) primitive: u32,
-#endif
-) -> @location(0) vec4<f32> {
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     var lit: VertexLit;
-#if PER_PRIMITIVE
-    lit = from_cache(in, front, primitive);
-#else
 #if CACHED
 #if LIT
     if in.cached != 0u {
@@ -249,7 +191,6 @@ fn fs_main(
 #endif
 #else
     lit = lit_here(in, front);
-#endif
 #endif
     var instance = 0u;
     var uv = vec2<f32>(0.0);

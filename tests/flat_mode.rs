@@ -1,6 +1,5 @@
 //! Flat shading gives every pixel of a triangle one colour, in the frame an object is lit in its draw and in the
-//! frames it is read from the lighting cache; cached draws of many instances match the reference whether the device
-//! reads each triangle's colour by primitive index or from a flat layout's provoking vertex.
+//! frames it is read from the lighting cache; cached and culled draws of many instances match the reference.
 
 mod common;
 
@@ -70,18 +69,13 @@ fn one_colour_per_triangle(image: &image::RgbaImage, reference: &glint_reference
 }
 
 /// Six flat tori of one mesh, in two draws (four one-sided, two two-sided: back faces kept and lit with the
-/// flipped normal), rendered until they are cached, on a renderer of the device's features and on one without
-/// `PRIMITIVE_INDEX`: every frame matches the f64 reference over the triangles' interiors, and both devices draw
-/// the same cached picture. Each instance counts its triangles from 0, so an instance reading another's entries
-/// would show.
-fn cached_flat_instances_match_the_reference_with_and_without_primitive_index() {
-    let renderers = [gpu(), gpu_without(glint_render::wgpu::Features::PRIMITIVE_INDEX)];
-    assert!(!renderers[1].flat_per_primitive());
-    if !renderers[0].flat_per_primitive() {
-        println!("this device has no PRIMITIVE_INDEX: both renderers draw cached flat over the flat layout");
-    }
-    let mut pictures = Vec::new();
-    for mut renderer in renderers {
+/// flipped normal), rendered until they are cached and culled, with triangle culling on and off: every frame
+/// matches the f64 reference over the triangles' interiors, whatever the draw reads its colours from (lit in the
+/// draw, the cache, a culled list), so an instance reading another's entries would show.
+fn cached_flat_instances_match_the_reference() {
+    for culling in [true, false] {
+        let mut renderer = gpu();
+        renderer.set_triangle_culling(culling);
         let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.3, 4.5));
         let mesh = app
             .world_mut()
@@ -99,25 +93,18 @@ fn cached_flat_instances_match_the_reference_with_and_without_primitive_index() 
         }
         app.world_mut()
             .spawn((Light::point(), Transform::from_xyz(1.0, 2.0, 4.0)));
-        let mut last = None;
         for frame in ["lit in the draw", "cached", "static"] {
             app.update();
             let (image, reference) = render_both(&mut renderer, &app, camera);
             let mask = Mask::triangle_interiors(&reference, 1);
-            let label = format!("per primitive {}, {frame}", renderer.flat_per_primitive());
+            let label = format!("culling {culling}, {frame}");
             let diff = compare(&label, &image, &reference, &mask);
             assert!(diff.pixels > 2000 && diff.max <= 1.0, "{label}: {diff}");
-            last = Some(image);
         }
-        pictures.push(last.unwrap());
     }
-    assert!(
-        pictures[0] == pictures[1],
-        "the cached frames differ between the per-primitive and the layout draws"
-    );
 }
 
 on_each_backend!(
     every_pixel_of_a_flat_shaded_triangle_has_one_colour,
-    cached_flat_instances_match_the_reference_with_and_without_primitive_index,
+    cached_flat_instances_match_the_reference,
 );

@@ -50,21 +50,8 @@ pub fn gpu_with_limits(adjust: impl FnOnce(&mut glint_render::wgpu::Limits)) -> 
         backend: BACKEND.get(),
         preference: AdapterPreference::Cpu,
         limits: Some(limits),
-        ..ContextOptions::default()
     };
     Renderer::open(options).unwrap_or_else(|e| panic!("a device with lowered limits: {e}"))
-}
-
-/// A renderer like [`gpu`]'s on a device opened without the optional `features`: a GPU that lacks them, for the
-/// tests of glint's fallbacks.
-pub fn gpu_without(features: glint_render::wgpu::Features) -> Renderer {
-    let options = ContextOptions {
-        backend: BACKEND.get(),
-        preference: AdapterPreference::Cpu,
-        without_features: features,
-        ..ContextOptions::default()
-    };
-    Renderer::open(options).unwrap_or_else(|e| panic!("a device without {features:?}: {e}"))
 }
 
 /// Whether this machine has an adapter on `backend`, asked once per test binary.

@@ -66,9 +66,6 @@ pub struct ContextOptions {
     /// behaves like a smaller GPU (tests use this to exercise the splitting of meshes over the storage-binding
     /// limit). Each must be within the adapter's.
     pub limits: Option<wgpu::Limits>,
-    /// Optional features not to ask for even where the adapter has them, so that the device behaves like one
-    /// without them (tests use this to exercise the fallbacks, e.g. flat shading without `PRIMITIVE_INDEX`).
-    pub without_features: wgpu::Features,
 }
 
 /// What an adapter is and offers, as far as glint relies on it.
@@ -161,7 +158,6 @@ pub struct GpuContext {
     /// Set by the device's lost callback.
     lost: Arc<AtomicBool>,
     limits: Option<wgpu::Limits>,
-    without_features: wgpu::Features,
 }
 
 impl std::fmt::Debug for GpuContext {
@@ -206,7 +202,7 @@ impl GpuContext {
         let (instance, adapter) = select(options, display)?;
         let info = adapter.get_info();
         tracing::info!(adapter = %info.name, backend = ?info.backend, kind = ?info.device_type, "GPU adapter");
-        let (device, queue, lost) = request_device(&adapter, options.limits.as_ref(), options.without_features)?;
+        let (device, queue, lost) = request_device(&adapter, options.limits.as_ref())?;
         Ok(Self {
             instance,
             adapter,
@@ -214,14 +210,13 @@ impl GpuContext {
             queue,
             lost,
             limits: options.limits.clone(),
-            without_features: options.without_features,
         })
     }
 
     /// A new device on the same adapter and instance (so window surfaces made from the instance stay valid),
-    /// with the same limits and features: what a renderer rebuilds on after its device was lost.
+    /// with the same limits: what a renderer rebuilds on after its device was lost.
     pub fn reopen(&self) -> Result<Self, RenderError> {
-        let (device, queue, lost) = request_device(&self.adapter, self.limits.as_ref(), self.without_features)?;
+        let (device, queue, lost) = request_device(&self.adapter, self.limits.as_ref())?;
         Ok(Self {
             instance: self.instance.clone(),
             adapter: self.adapter.clone(),
@@ -229,7 +224,6 @@ impl GpuContext {
             queue,
             lost,
             limits: self.limits.clone(),
-            without_features: self.without_features,
         })
     }
 
@@ -275,22 +269,17 @@ pub fn chosen_adapter(options: &ContextOptions) -> Result<AdapterSummary, Render
     select(options, None).map(|(_, adapter)| AdapterSummary::of(&adapter))
 }
 
-/// A device and queue on `adapter` with `limits` (else all the adapter offers) and the optional features it has
-/// but `without`, and the flag its lost callback sets.
+/// A device and queue on `adapter` with `limits` (else all the adapter offers), and the flag its lost callback sets.
 fn request_device(
     adapter: &wgpu::Adapter,
     limits: Option<&wgpu::Limits>,
-    without: wgpu::Features,
 ) -> Result<(wgpu::Device, wgpu::Queue, Arc<AtomicBool>), RenderError> {
     let descriptor = wgpu::DeviceDescriptor {
         label: Some("glint"),
         // Five storage buffers per vertex stage exceed the downlevel defaults; take what the adapter offers.
         required_limits: limits.cloned().unwrap_or_else(|| adapter.limits()),
-        // GPU pass times where the adapter can measure them (lavapipe can), and the fragments' primitive index,
-        // which cached flat draws read their triangles' colours by (`Variant::per_primitive`).
-        required_features: adapter.features()
-            & (wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::PRIMITIVE_INDEX)
-            & !without,
+        // GPU pass times where the adapter can measure them (lavapipe can).
+        required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
         ..Default::default()
     };
     let (device, queue) = pollster::block_on(adapter.request_device(&descriptor)).map_err(|e| RenderError::Device {

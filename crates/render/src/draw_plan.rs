@@ -73,7 +73,6 @@ fn variant(d: &Drawable) -> Variant {
         } else {
             Lighting::Either
         },
-        per_primitive: false,
         culled: false,
     }
 }

@@ -44,9 +44,8 @@ pub struct PipelineKey {
 /// The vertex buffers of a draw. Gouraud and Phong: slot 0 positions, 1 normals, 2 texture coordinates (textured
 /// only), 3 vertex colours (tinted only); the same buffers the storage bindings read. Flat: slot 0 positions (with the
 /// flat layout's added vertices after the mesh's), 1 the mesh's flat layout (`flat_layout`): per layout vertex the
-/// mesh vertex and the triangle it provokes; the shader pulls the rest. Flat drawn per primitive
-/// (`Variant::per_primitive`): slot 0 positions, over the mesh's own indices. A culled draw (`Variant::culled`): none;
-/// the shader pulls every attribute from the storage bindings.
+/// mesh vertex and the triangle it provokes; the shader pulls the rest. A culled draw
+/// (`Variant::culled`): none; the shader pulls every attribute from the storage bindings.
 fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::VertexBufferLayout<'static>>> {
     const POSITION: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0 => Float32x3];
     const NORMAL: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![1 => Float32x3];
@@ -60,9 +59,6 @@ fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::Verte
     };
     if variant.culled {
         return Vec::new();
-    }
-    if variant.per_primitive {
-        return vec![Some(layout(12, &POSITION))];
     }
     if mode == ShadingMode::Flat {
         return vec![Some(layout(12, &POSITION)), Some(layout(8, &FLAT))];
@@ -154,7 +150,7 @@ impl Pipelines {
                 storage(1, both),
                 storage(2, both),
                 storage(3, both),
-                storage(4, both),
+                storage(4, wgpu::ShaderStages::VERTEX),
             ],
         });
         // The cache pass (light_cache) reads meshes too.
@@ -206,7 +202,6 @@ impl Pipelines {
             two_sided: true,
             masked: true,
             lighting: Lighting::Either,
-            per_primitive: false,
             culled: false,
         };
         for mode in ShadingMode::ALL {

@@ -66,9 +66,6 @@ pub struct Renderer {
     culling: TriangleCulling,
     /// The device's provoking-vertex convention, which the meshes' flat layouts are built for.
     provoking: Provoking,
-    /// The device has `primitive_index`: flat draws whose objects are all cached run over the meshes' own vertices
-    /// (`Variant::per_primitive`).
-    primitive_index: bool,
 }
 
 /// A draw plan kept between frames, valid for one camera of one world.
@@ -117,7 +114,6 @@ impl Renderer {
         let light_cache = LightCache::new(&context.device, &context.adapter, &pipelines.mesh_layout)?;
         let culling = TriangleCulling::new(&context.device);
         let provoking = Provoking::of(context.adapter.get_info().backend);
-        let primitive_index = context.device.features().contains(wgpu::Features::PRIMITIVE_INDEX);
         Ok(Self {
             context,
             pipelines,
@@ -134,7 +130,6 @@ impl Renderer {
             light_cache,
             culling,
             provoking,
-            primitive_index,
         })
     }
 
@@ -192,12 +187,6 @@ impl Renderer {
     /// triangles, as a moving one does). The picture is the same either way; this is for comparing the two.
     pub fn set_triangle_culling(&mut self, enabled: bool) {
         self.culling.set_enabled(enabled);
-    }
-
-    /// Whether flat draws whose objects are all cached read each triangle's colour by primitive index, over the
-    /// meshes' own vertices (the device has `PRIMITIVE_INDEX`), rather than from a flat layout's provoking vertex.
-    pub fn flat_per_primitive(&self) -> bool {
-        self.primitive_index
     }
 
     /// Renders what `camera` sees, from the state the motion systems derived (run the app's systems first),
@@ -422,8 +411,7 @@ impl Renderer {
         );
         let (format, samples) = (into.format, into.samples);
         // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say.
-        // A flat draw whose objects are all cached reads them per primitive where the device can, unless it is
-        // drawn from a culled list (whose primitives are not the mesh's).
+        // A draw that held still is drawn from its culled list (triangle_culling).
         let viewport = into.viewport.map_or(into.size, |[_, _, w, h]| [w, h]);
         let cull_stats = self.culling.prepare(
             device,
@@ -435,7 +423,6 @@ impl Renderer {
             samples,
         );
         let objects = &plan.objects;
-        let primitive_index = self.primitive_index;
         let culling = &self.culling;
         let key = |index: usize, draw: &crate::draw_plan::Draw| {
             let mut key = crate::pipelines::PipelineKey { samples, ..draw.key };
@@ -443,10 +430,6 @@ impl Renderer {
             if key.variant.lighting != Lighting::Lit {
                 let range = draw.first as usize..(draw.first + draw.count) as usize;
                 key.variant.lighting = Variant::lighting_of(objects[range].iter().map(|o| o.cache[2] != 0));
-                key.variant.per_primitive = primitive_index
-                    && !key.variant.culled
-                    && key.mode == ShadingMode::Flat
-                    && key.variant.lighting == Lighting::Cached;
             }
             key
         };
@@ -532,10 +515,7 @@ impl Renderer {
                 }
                 for chunk in &mesh.chunks {
                     pass.set_bind_group(1, &chunk.bind_group, &[]);
-                    if key.variant.per_primitive {
-                        pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
-                        pass.set_index_buffer(chunk.indices.slice(..), wgpu::IndexFormat::Uint32);
-                    } else if key.mode == ShadingMode::Flat {
+                    if key.mode == ShadingMode::Flat {
                         pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
                         pass.set_vertex_buffer(1, chunk.flat[1].slice(..));
                         pass.set_index_buffer(chunk.flat[0].slice(..), wgpu::IndexFormat::Uint32);

@@ -226,24 +226,18 @@ mod tests {
             assert!(!text.contains("#include"), "{name}");
             let module =
                 naga::front::wgsl::parse_str(&text).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&text)));
-            naga::valid::Validator::new(
-                naga::valid::ValidationFlags::all(),
-                naga::valid::Capabilities::PRIMITIVE_INDEX,
-            )
-            .validate(&module)
-            .unwrap_or_else(|e| panic!("{name}: {e:?}"));
+            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+                .validate(&module)
+                .unwrap_or_else(|e| panic!("{name}: {e:?}"));
         }
     }
 
     fn validate(text: &str, what: &str) {
         let module =
             naga::front::wgsl::parse_str(text).unwrap_or_else(|e| panic!("{what}: {}", e.emit_to_string(text)));
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::PRIMITIVE_INDEX,
-        )
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("{what}: {e:?}"));
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{what}: {e:?}"));
     }
 
     /// Every variant a draw can ask for: each feature on and off, and the lightings its mode may have.
@@ -263,7 +257,6 @@ mod tests {
                     two_sided: bits & 4 != 0,
                     masked: bits & 8 != 0,
                     lighting,
-                    per_primitive: false,
                     culled: false,
                 };
                 all.push(variant);
@@ -271,12 +264,6 @@ mod tests {
                     culled: true,
                     ..variant
                 });
-                if name == "shade_flat.wgsl" && lighting == Lighting::Cached {
-                    all.push(Variant {
-                        per_primitive: true,
-                        ..variant
-                    });
-                }
             }
         }
         all

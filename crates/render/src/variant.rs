@@ -34,10 +34,6 @@ pub struct Variant {
     pub masked: bool,
     /// Where the colours come from.
     pub lighting: Lighting,
-    /// Flat, every object cached, on a device with `primitive_index`: drawn over the mesh's own vertices, each
-    /// fragment reading its triangle's colour by primitive index (`shade_flat.wgsl`) instead of a flat layout's
-    /// provoking vertex carrying it.
-    pub per_primitive: bool,
     /// Drawn from the draw's culled index list (`triangle_culling`): one instance, each index naming an object
     /// record and a vertex, the vertex pulled from the storage bindings.
     pub culled: bool,
@@ -46,7 +42,7 @@ pub struct Variant {
 impl Variant {
     /// The shader defines (`shader::compose_variant`) of this variant.
     pub fn defines(&self) -> Vec<&'static str> {
-        let mut defines = Vec::with_capacity(8);
+        let mut defines = Vec::with_capacity(7);
         for (on, name) in [
             (self.textured, "TEXTURED"),
             (self.tinted, "TINTED"),
@@ -54,7 +50,6 @@ impl Variant {
             (self.masked, "MASKED"),
             (self.lighting != Lighting::Lit, "CACHED"),
             (self.lighting != Lighting::Cached, "LIT"),
-            (self.per_primitive, "PER_PRIMITIVE"),
             (self.culled, "CULLED"),
         ] {
             if on {
@@ -98,19 +93,14 @@ mod tests {
             two_sided: true,
             masked: false,
             lighting: Lighting::Either,
-            per_primitive: false,
             culled: false,
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "LIT"]);
         let v = Variant {
             lighting: Lighting::Cached,
-            per_primitive: true,
             culled: true,
             ..v
         };
-        assert_eq!(
-            v.defines(),
-            ["TEXTURED", "TWO_SIDED", "CACHED", "PER_PRIMITIVE", "CULLED"]
-        );
+        assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "CULLED"]);
     }
 }
