@@ -8,13 +8,15 @@
 //! about). `GLINT_GRID` picks cases: space-separated `key=v1,v2` filters over `n` (1000, 10000), `m` (1, 8, 64),
 //! `size` (1280x720, 64x64), `motion` (static, rotate) and `mode` (flat, gouraud, phong), e.g.
 //! `GLINT_GRID="n=1000 size=64x64 mode=phong,gouraud"`. Prints one Markdown row per case, with Bevy's figure (the
-//! lower of the page's range) and the ratio. `GLINT_GRID_NO_CULLING=1` turns triangle culling off (`Renderer::set_triangle_culling`).
+//! lower of the page's range) and the ratio. `GLINT_GRID_CULLING=off|still|every` sets the triangle culling policy
+//! (`glint::render::CullPolicy`; the device's default otherwise).
 
 use std::time::{Duration, Instant};
 
 use bevy_app::App;
 use glam::{DVec3, DVec4, Vec3};
 use glint::prelude::*;
+use glint::render::CullPolicy;
 use glint::scene::mesh::primitives;
 
 /// Bevy 0.20.1's median ms per frame from `../shared/bench-scenes.md` (the lower figure of each range):
@@ -190,9 +192,14 @@ fn main() {
     let filters = std::env::var("GLINT_GRID").unwrap_or_default();
     let mut renderer =
         Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
-    let culling = std::env::var_os("GLINT_GRID_NO_CULLING").is_none();
-    renderer.set_triangle_culling(culling);
-    eprintln!("triangle culling: {culling}");
+    match std::env::var("GLINT_GRID_CULLING").as_deref() {
+        Ok("off") => renderer.set_triangle_culling(CullPolicy::Off),
+        Ok("still") => renderer.set_triangle_culling(CullPolicy::WhenStill),
+        Ok("every") => renderer.set_triangle_culling(CullPolicy::EveryFrame),
+        Ok(other) => panic!("GLINT_GRID_CULLING={other}: expected off, still or every"),
+        Err(_) => {}
+    }
+    eprintln!("triangle culling: {:?}", renderer.triangle_culling());
     eprintln!("adapter: {}", renderer.context().describe());
     println!("| N × M | image | motion | mode | glint ms | frames | Bevy ms | glint / Bevy |");
     println!("|---|---|---|---|---|---|---|---|");

@@ -9,6 +9,7 @@ use glam::{DVec3, DVec4};
 use glint::prelude::*;
 use glint::scene::mesh::primitives;
 use glint_reference::{Mask, compare};
+use glint_render::CullPolicy;
 
 struct Scene {
     app: App,
@@ -117,6 +118,7 @@ fn frame(renderer: &mut Renderer, s: &mut Scene) -> (usize, image::RgbaImage) {
 
 fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
     let mut renderer = common::gpu();
+    renderer.set_triangle_culling(CullPolicy::WhenStill);
     let mut s = scene();
     let mut lit = |s: &mut Scene| frame(&mut renderer, s).0;
     // Gouraud objects are lit into the cache the frame their inputs change; flat ones are lit in their draws that
@@ -163,4 +165,28 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
     assert!(still == again, "a static frame draws the same picture from the cache");
 }
 
-common::on_each_backend!(cached_lighting_matches_the_reference_and_lights_only_what_changed,);
+/// Where moving draws are culled every frame, Gouraud objects settle as flat ones do: lit in their draws the frame
+/// their inputs change, cached the first frame they hold still.
+fn gouraud_objects_settle_where_moving_draws_are_culled() {
+    let mut renderer = common::gpu();
+    renderer.set_triangle_culling(CullPolicy::EveryFrame);
+    let mut s = scene();
+    let mut lit = |s: &mut Scene| frame(&mut renderer, s).0;
+    assert_eq!(lit(&mut s), 0, "the first frame is lit in the draws");
+    assert_eq!(
+        lit(&mut s),
+        4,
+        "everything held still: the two Gouraud and two flat objects are cached"
+    );
+    assert_eq!(lit(&mut s), 0, "a static frame lights nothing");
+    s.app.world_mut().get_mut::<Transform>(s.objects[0]).unwrap().rotation *= glam::DQuat::from_rotation_y(0.4);
+    assert_eq!(lit(&mut s), 0, "a Gouraud sphere turned: drawn uncached");
+    assert_eq!(lit(&mut s), 1, "and cached once it held still");
+    s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
+    assert_eq!((lit(&mut s), lit(&mut s)), (0, 4), "the light moved");
+}
+
+common::on_each_backend!(
+    cached_lighting_matches_the_reference_and_lights_only_what_changed,
+    gouraud_objects_settle_where_moving_draws_are_culled,
+);

@@ -8,6 +8,7 @@ use std::collections::HashMap;
 use common::*;
 use glam::DVec3;
 use glint_reference::Mask;
+use glint_render::CullPolicy;
 use glint_scene::mesh::primitives;
 use glint_scene::prelude::*;
 
@@ -69,11 +70,11 @@ fn one_colour_per_triangle(image: &image::RgbaImage, reference: &glint_reference
 }
 
 /// Six flat tori of one mesh, in two draws (four one-sided, two two-sided: back faces kept and lit with the
-/// flipped normal), rendered until they are cached and culled, with triangle culling on and off: every frame
+/// flipped normal), rendered until they are cached and culled, under each triangle-culling policy: every frame
 /// matches the f64 reference over the triangles' interiors, whatever the draw reads its colours from (lit in the
 /// draw, the cache, a culled list), so an instance reading another's entries would show.
 fn cached_flat_instances_match_the_reference() {
-    for culling in [true, false] {
+    for culling in [CullPolicy::EveryFrame, CullPolicy::WhenStill, CullPolicy::Off] {
         let mut renderer = gpu();
         renderer.set_triangle_culling(culling);
         let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.3, 4.5));
@@ -97,7 +98,7 @@ fn cached_flat_instances_match_the_reference() {
             app.update();
             let (image, reference) = render_both(&mut renderer, &app, camera);
             let mask = Mask::triangle_interiors(&reference, 1);
-            let label = format!("culling {culling}, {frame}");
+            let label = format!("culling {culling:?}, {frame}");
             let diff = compare(&label, &image, &reference, &mask);
             assert!(diff.pixels > 2000 && diff.max <= 1.0, "{label}: {diff}");
         }

@@ -1,13 +1,13 @@
-//! Triangle culling (`glint_render::triangle_culling`): a draw that held still for a frame is drawn from a list of
-//! only the triangles that can colour a pixel. The picture is the same as with culling off, in every frame and
-//! mode, with mirrored objects and back faces kept; a draw whose objects move, and every draw when the camera
-//! moves, is drawn whole that frame and culled again once it holds still (counts from `FrameStats`).
+//! Triangle culling (`glint_render::CullPolicy`): a draw is drawn from a list of only the triangles that can colour
+//! a pixel, made the first frame it held still (`WhenStill`) or every frame it moves (`EveryFrame`). The picture is
+//! the same as with culling off, in every frame and mode, with mirrored objects and back faces kept; which draws
+//! are culled and which lists are made again as objects and the camera move is counted (`FrameStats`).
 
 mod common;
 
 use common::*;
 use glam::{DQuat, DVec3};
-use glint_render::Renderer;
+use glint_render::{CullPolicy, Renderer};
 use glint_scene::mesh::primitives;
 use glint_scene::prelude::*;
 
@@ -74,10 +74,11 @@ fn frame(on: &mut Renderer, off: &mut Renderer, s: &mut Scene, what: &str) -> gl
     stats
 }
 
-fn culled_draws_give_the_same_picture_and_follow_what_moves() {
+fn draws_culled_when_still_give_the_same_picture_and_follow_what_moves() {
     let mut on = gpu();
+    on.set_triangle_culling(CullPolicy::WhenStill);
     let mut off = gpu();
-    off.set_triangle_culling(false);
+    off.set_triangle_culling(CullPolicy::Off);
     let mut s = scene();
     let first = frame(&mut on, &mut off, &mut s, "first frame");
     assert_eq!(first.culled_draws, 0, "nothing has held still yet");
@@ -110,4 +111,32 @@ fn culled_draws_give_the_same_picture_and_follow_what_moves() {
     assert_eq!((after.culled_draws, after.cull_lists_made), (still.draws, still.draws));
 }
 
-common::on_each_backend!(culled_draws_give_the_same_picture_and_follow_what_moves,);
+/// Culled every frame: the first frame is culled already, a static frame makes no list, and a moved object's draw
+/// (or every draw, when the camera moves) gets its list again that frame.
+fn draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved() {
+    let mut on = gpu();
+    on.set_triangle_culling(CullPolicy::EveryFrame);
+    let mut off = gpu();
+    off.set_triangle_culling(CullPolicy::Off);
+    let mut s = scene();
+    let first = frame(&mut on, &mut off, &mut s, "first frame");
+    assert_eq!((first.culled_draws, first.cull_lists_made), (first.draws, first.draws));
+    assert!(first.triangles_culled > 0);
+    let again = frame(&mut on, &mut off, &mut s, "static");
+    assert_eq!((again.culled_draws, again.cull_lists_made), (first.draws, 0));
+    s.app.world_mut().get_mut::<Transform>(s.mover).unwrap().translation.y += 0.1;
+    let moved = frame(&mut on, &mut off, &mut s, "one object moved");
+    assert_eq!((moved.culled_draws, moved.cull_lists_made), (first.draws, 1));
+    *s.app.world_mut().get_mut::<Transform>(s.camera).unwrap() =
+        Transform::looking_at(DVec3::new(1.0, 0.0, 8.0), DVec3::ZERO, DVec3::Y).unwrap();
+    let turned = frame(&mut on, &mut off, &mut s, "camera moved");
+    assert_eq!(
+        (turned.culled_draws, turned.cull_lists_made),
+        (first.draws, first.draws)
+    );
+}
+
+common::on_each_backend!(
+    draws_culled_when_still_give_the_same_picture_and_follow_what_moves,
+    draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved,
+);

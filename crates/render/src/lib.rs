@@ -33,6 +33,7 @@ pub use frame_stats::FrameStats;
 pub use gpu_memory::GpuMemory;
 pub use plugin::{GpuFrame, GpuRenderer, RenderPlugin, RenderUnavailable, render_gpu_frames};
 pub use renderer::Renderer;
+pub use triangle_culling::CullPolicy;
 /// The wgpu version glint renders with: its types appear in [`GpuContext`] and [`ContextOptions`].
 pub use wgpu;
 pub use window_target::{Overlay, Presented, WindowTarget, surface_format};

@@ -115,6 +115,8 @@ pub struct LightCache {
     settling: Vec<u32>,
     lighting: Option<FrameLighting>,
     job_stride: u64,
+    /// Gouraud objects settle as flat ones do (`set_settle_gouraud`).
+    settle_gouraud: bool,
 }
 
 /// One dispatch of the cache pass.
@@ -178,6 +180,7 @@ impl LightCache {
             settling: Vec::new(),
             lighting: None,
             job_stride,
+            settle_gouraud: false,
         })
     }
 
@@ -231,6 +234,14 @@ impl LightCache {
             usage: wgpu::BufferUsages::STORAGE,
             mapped_at_creation: false,
         })
+    }
+
+    /// Whether a Gouraud object whose inputs changed is lit in its draw that frame and cached once they hold
+    /// still, as a flat one is, instead of being lit into the cache at once: what pays where moving draws are
+    /// culled every frame (`CullPolicy::EveryFrame`), since the draw then lights only the vertices of the
+    /// triangles it keeps, where the cache pass would light them all.
+    pub fn set_settle_gouraud(&mut self, settle: bool) {
+        self.settle_gouraud = settle;
     }
 
     /// The cache buffer (the render pipelines' group 0, binding 4) and its generation.
@@ -307,9 +318,10 @@ impl LightCache {
         let mut is_stale = vec![false; records];
         for &slot in &stale {
             is_stale[slot as usize] = true;
-            if self.flat[slot as usize] {
+            if self.flat[slot as usize] || self.settle_gouraud {
                 // A flat object whose inputs changed is lit in its draw this frame and cached once they hold still
-                // for a frame: lighting its triangles every frame would cost more than its fragments.
+                // for a frame: lighting its triangles every frame would cost more than its fragments. So is a
+                // Gouraud one where moving draws are culled: its draw lights only the vertices it keeps.
                 self.set_valid(slot, false, &mut write);
                 settling.push(slot);
             } else {

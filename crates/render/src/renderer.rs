@@ -22,7 +22,7 @@ use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::texture_store::TextureStore;
-use crate::triangle_culling::TriangleCulling;
+use crate::triangle_culling::{CullPolicy, TriangleCulling};
 use crate::variant::{Lighting, Variant};
 use crate::{AdapterPreference, ContextOptions, GpuContext, GpuMemory, RenderError, limits};
 
@@ -112,7 +112,10 @@ impl Renderer {
         let timer = PassTimer::new(&context.device, &context.queue);
         let textures = TextureStore::new(&context.device, &context.queue, &pipelines.texture_layout);
         let light_cache = LightCache::new(&context.device, &context.adapter, &pipelines.mesh_layout)?;
-        let culling = TriangleCulling::new(&context.device);
+        let culling = TriangleCulling::new(
+            &context.device,
+            CullPolicy::for_device(context.adapter.get_info().device_type),
+        );
         let provoking = Provoking::of(context.adapter.get_info().backend);
         Ok(Self {
             context,
@@ -183,10 +186,15 @@ impl Renderer {
         self.stats
     }
 
-    /// Turns triangle culling for draws that hold still on (the default) or off (every draw sends all its
-    /// triangles, as a moving one does). The picture is the same either way; this is for comparing the two.
-    pub fn set_triangle_culling(&mut self, enabled: bool) {
-        self.culling.set_enabled(enabled);
+    /// When draws are drawn from lists of only the triangles that can colour a pixel (`CullPolicy`; the default
+    /// is `CullPolicy::for_device`). The picture is the same under every policy; only the work differs.
+    pub fn set_triangle_culling(&mut self, policy: CullPolicy) {
+        self.culling.set_policy(policy);
+    }
+
+    /// When draws are culled.
+    pub fn triangle_culling(&self) -> CullPolicy {
+        self.culling.policy()
     }
 
     /// Renders what `camera` sees, from the state the motion systems derived (run the app's systems first),
@@ -361,6 +369,8 @@ impl Renderer {
             Upload::Slots(slots) => Some(slots.as_slice()),
             Upload::Nothing => Some(&[][..]),
         };
+        self.light_cache
+            .set_settle_gouraud(self.culling.policy() == CullPolicy::EveryFrame);
         let prepared = self.light_cache.prepare(
             device,
             world,

@@ -1,6 +1,8 @@
-//! Triangle culling for draws that hold still: once a draw's objects, the projection and the viewport have not
-//! changed for a frame, the CPU works out which of its triangles can colour a pixel at all, and from then on the
-//! draw sends only those to the GPU, until something it depends on changes.
+//! Triangle culling: the CPU works out which of a draw's triangles can colour a pixel at all, and the draw sends
+//! only those to the GPU. When ([`CullPolicy`]): for a draw whose objects, projection and viewport held still since
+//! the last frame, its list made once and kept while they hold (`WhenStill`, the default on a GPU); or for every
+//! draw, every frame, a moving draw's list made again each frame it moves (`EveryFrame`, the default where the
+//! device is the CPU itself, lavapipe or llvmpipe).
 //!
 //! A triangle is left out when it cannot cover a sample: its screen bounding box, widened by [`MARGIN`], holds no
 //! pixel centre inside the viewport; or all its corners lie beyond the far plane or in front of the near plane; or
@@ -12,9 +14,12 @@
 //!
 //! Why: on a CPU rasteriser (lavapipe) a frame of many small objects costs what its triangles cost, covered or not:
 //! the benchmark's 10,000 spheres of 960 triangles cover about nine pixels each at 64×64, and the draw module
-//! transforms and sets up 9.6 million triangles for them. The culled draw sends a few percent of them. The lists
-//! are made on the CPU the first frame a draw holds still (about 10 ns per triangle, once), not every frame: a
-//! draw whose objects move is drawn whole, as before, so moving scenes pay nothing for it.
+//! transforms and sets up 9.6 million triangles for them. The culled draw sends 2.3% of them. Making the list
+//! costs about 27 ns per triangle on one core (255–264 ms for those 9.6 million), split over the machine's cores
+//! for large draws: less than lavapipe spends on the triangles it leaves out, so on a CPU device even a moving draw
+//! is culled every frame (rotating at 64×64: Phong 619 → 182 ms, flat 1,144 → 205, `report/sphere_grid.md`). On a
+//! GPU the same list costs far more than drawing every triangle, so only draws that hold still are culled there,
+//! once.
 //!
 //! A culled draw is one instance: each index names an object record and a vertex as `r · V + v`, V being the
 //! vertex count of the mesh's positions binding (with the flat layout's added vertices), and the vertex shader pulls
@@ -76,10 +81,31 @@ pub struct TriangleCulling {
     /// Per draw, its range in `buffer` (`None`: drawn whole).
     ranges: Vec<Option<Range<u32>>>,
     buffer: GrowBuffer,
-    /// Scratch: one object's clip-space vertices.
-    clip: Vec<Vec4>,
-    /// Off: every draw is drawn whole.
-    enabled: bool,
+    policy: CullPolicy,
+}
+
+/// When draws are culled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CullPolicy {
+    /// Never: every draw sends all its triangles.
+    Off,
+    /// A draw whose inputs held still since the last frame (made once, kept while they hold).
+    WhenStill,
+    /// Every draw, every frame: a moving draw's list is made again each frame it moves. Pays where the device is
+    /// the CPU itself, for which the list costs less than the triangles it leaves out.
+    EveryFrame,
+}
+
+impl CullPolicy {
+    /// The default for a device of `kind`: [`CullPolicy::EveryFrame`] on a CPU rasteriser, else
+    /// [`CullPolicy::WhenStill`].
+    pub fn for_device(kind: wgpu::DeviceType) -> Self {
+        if kind == wgpu::DeviceType::Cpu {
+            Self::EveryFrame
+        } else {
+            Self::WhenStill
+        }
+    }
 }
 
 /// What one frame's culling did.
@@ -94,20 +120,24 @@ pub struct CullStats {
 }
 
 impl TriangleCulling {
-    /// No lists yet.
-    pub fn new(device: &wgpu::Device) -> Self {
+    /// No lists yet; culling as `policy` says.
+    pub fn new(device: &wgpu::Device, policy: CullPolicy) -> Self {
         Self {
             draws: Vec::new(),
             ranges: Vec::new(),
             buffer: GrowBuffer::new(device, "glint culled indices", wgpu::BufferUsages::INDEX),
-            clip: Vec::new(),
-            enabled: true,
+            policy,
         }
     }
 
-    /// Turns culling on or off (off: every draw drawn whole, the lists dropped).
-    pub fn set_enabled(&mut self, enabled: bool) {
-        self.enabled = enabled;
+    /// Culls as `policy` says from the next frame on.
+    pub fn set_policy(&mut self, policy: CullPolicy) {
+        self.policy = policy;
+    }
+
+    /// When draws are culled.
+    pub fn policy(&self) -> CullPolicy {
+        self.policy
     }
 
     /// Brings the lists up to date with this frame's plan: a draw whose inputs changed is drawn whole and
@@ -129,7 +159,7 @@ impl TriangleCulling {
         for (i, draw) in plan.draws.iter().enumerate() {
             let upload = meshes.get(draw.mesh).map_or(0, |m| m.upload);
             let mesh = meshes.get(draw.mesh).and_then(|m| m.cull.as_ref());
-            let eligible = self.enabled
+            let eligible = self.policy != CullPolicy::Off
                 && draw.key.pass == Pass::Opaque
                 && samples == 1
                 && mesh.is_some_and(|m| {
@@ -148,29 +178,20 @@ impl TriangleCulling {
                     inputs: Inputs::of(draw, upload, plan, projection, viewport),
                     list: None,
                 });
-                continue;
-            }
-            let state = self.draws[i].as_mut().expect("held still");
-            if state.list.is_none() {
-                let flat = draw.key.mode == ShadingMode::Flat;
-                let back = (draw.key.cull_back_faces).then_some(draw.key.mirrored);
-                let mut list = Vec::new();
-                let projection = Mat4::from_cols_array_2d(&projection);
-                for (k, model_view) in state.inputs.model_views.iter().enumerate() {
-                    let record = draw.first + k as u32;
-                    cull_object(
-                        mesh,
-                        flat,
-                        projection,
-                        Mat4::from_cols_array_2d(model_view),
-                        viewport,
-                        back,
-                        record * mesh.positions.len() as u32,
-                        &mut self.clip,
-                        &mut list,
-                    );
+                if self.policy == CullPolicy::WhenStill {
+                    continue;
                 }
-                state.list = Some(list);
+            }
+            let state = self.draws[i].as_mut().expect("set above");
+            if state.list.is_none() {
+                let job = Job {
+                    mesh,
+                    flat: draw.key.mode == ShadingMode::Flat,
+                    projection: Mat4::from_cols_array_2d(&projection),
+                    viewport,
+                    back: (draw.key.cull_back_faces).then_some(draw.key.mirrored),
+                };
+                state.list = Some(job.run(draw.first, &state.inputs.model_views));
                 stats.lists_made += 1;
                 changed = true;
             }
@@ -249,6 +270,64 @@ impl Inputs {
             && records(draw, plan)
                 .zip(&self.model_views)
                 .all(|(o, m)| &o.model_view == m)
+    }
+}
+
+/// What making one draw's list needs besides its objects' model-views.
+struct Job<'a> {
+    mesh: &'a CullMesh,
+    flat: bool,
+    projection: Mat4,
+    viewport: [u32; 2],
+    back: Option<bool>,
+}
+
+impl Job<'_> {
+    /// The list of the records from `first` on with `model_views`, made on every core the machine has in
+    /// consecutive runs of objects, joined in record order.
+    fn run(&self, first: u32, model_views: &[[[f32; 4]; 4]]) -> Vec<u32> {
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        // Below a few hundred thousand triangles a thread costs more than it saves.
+        let triangles = model_views.len() * self.mesh.indices.len() / 3;
+        self.run_in(threads.min(triangles / 200_000).max(1), first, model_views)
+    }
+
+    /// [`Self::run`] in `parts` threads.
+    fn run_in(&self, parts: usize, first: u32, model_views: &[[[f32; 4]; 4]]) -> Vec<u32> {
+        let per_part = model_views.len().div_ceil(parts).max(1);
+        let part = |start: usize, views: &[[[f32; 4]; 4]]| {
+            let (mut clip, mut list) = (Vec::new(), Vec::new());
+            for (k, model_view) in views.iter().enumerate() {
+                let record = first + (start + k) as u32;
+                cull_object(
+                    self.mesh,
+                    self.flat,
+                    self.projection,
+                    Mat4::from_cols_array_2d(model_view),
+                    self.viewport,
+                    self.back,
+                    record * self.mesh.positions.len() as u32,
+                    &mut clip,
+                    &mut list,
+                );
+            }
+            list
+        };
+        if parts == 1 {
+            return part(0, model_views);
+        }
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = model_views
+                .chunks(per_part)
+                .enumerate()
+                .map(|(p, views)| scope.spawn(move || part(p * per_part, views)))
+                .collect();
+            let lists: Vec<Vec<u32>> = handles
+                .into_iter()
+                .map(|h| h.join().expect("a culling thread does not panic"))
+                .collect();
+            lists.concat()
+        })
     }
 }
 
@@ -351,6 +430,38 @@ mod tests {
             "mirrored: clockwise is the front"
         );
         assert!(!may_cover_a_sample(ccw, SIZE, Some(true)));
+    }
+
+    #[test]
+    fn a_list_made_in_several_threads_is_the_one_made_in_one() {
+        let sphere = glint_scene::mesh::primitives::uv_sphere(16, 8).unwrap();
+        let mesh = CullMesh {
+            positions: sphere.positions().to_vec(),
+            mesh_vertices: sphere.positions().len(),
+            indices: sphere.indices().to_vec(),
+            flat_indices: Vec::new(),
+        };
+        let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.0, 0.1, 100.0);
+        let views: Vec<[[f32; 4]; 4]> = (0..40)
+            .map(|i| {
+                let at = glam::Vec3::new((i % 8) as f32 - 3.5, (i / 8) as f32 - 2.0, -12.0);
+                (Mat4::from_translation(at) * Mat4::from_rotation_y(i as f32 * 0.3)).to_cols_array_2d()
+            })
+            .collect();
+        let job = Job {
+            mesh: &mesh,
+            flat: false,
+            projection,
+            viewport: [16, 16],
+            back: Some(false),
+        };
+        let one = job.run_in(1, 5, &views);
+        let all = views.len() * mesh.indices.len();
+        assert!(!one.is_empty() && one.len() < all / 2, "{} of {all}", one.len());
+        assert_eq!(one, job.run_in(3, 5, &views));
+        assert_eq!(one, job.run_in(7, 5, &views));
+        let v = mesh.positions.len() as u32;
+        assert!(one.iter().all(|&i| (5 * v..45 * v).contains(&i)), "records 5 to 44");
     }
 
     #[test]
