@@ -144,11 +144,12 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
         .y += 0.2;
     assert_eq!(lit(&mut s), 0, "the Phong cube moved: nothing cached to light");
     s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
-    assert_eq!((lit(&mut s), lit(&mut s)), (2, 2), "the light moved");
+    // Every draw held still and is culled (CullPolicy::WhenStill), so its Gouraud objects settle too.
+    assert_eq!((lit(&mut s), lit(&mut s)), (0, 4), "the light moved");
     s.app
         .world_mut()
         .insert_resource(GlobalAmbient(DVec4::new(0.3, 0.2, 0.1, 1.0)));
-    assert_eq!((lit(&mut s), lit(&mut s)), (2, 2), "the global ambient changed");
+    assert_eq!((lit(&mut s), lit(&mut s)), (0, 4), "the global ambient changed");
     let m = s.app.world().get::<Material>(s.objects[0]).copied().unwrap();
     s.app
         .world_mut()
@@ -156,7 +157,7 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
         .insert(m.with_faces(true, true));
     assert_eq!(
         (lit(&mut s), lit(&mut s)),
-        (2, 2),
+        (0, 4),
         "an object became two-sided: the cache is laid out again"
     );
     let (lit_now, still) = frame(&mut renderer, &mut s);
@@ -165,8 +166,9 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
     assert!(still == again, "a static frame draws the same picture from the cache");
 }
 
-/// Where moving draws are culled every frame, Gouraud objects settle as flat ones do: lit in their draws the frame
-/// their inputs change, cached the first frame they hold still.
+/// Where a draw is culled (`CullPolicy::EveryFrame` culls every draw the first frame, and draws that hold still),
+/// a Gouraud object in it settles as flat ones do: lit in its draw the frame its inputs change, cached the first
+/// frame they hold still.
 fn gouraud_objects_settle_where_moving_draws_are_culled() {
     let mut renderer = common::gpu();
     renderer.set_triangle_culling(CullPolicy::EveryFrame);
@@ -179,11 +181,12 @@ fn gouraud_objects_settle_where_moving_draws_are_culled() {
         "everything held still: the two Gouraud and two flat objects are cached"
     );
     assert_eq!(lit(&mut s), 0, "a static frame lights nothing");
-    s.app.world_mut().get_mut::<Transform>(s.objects[0]).unwrap().rotation *= glam::DQuat::from_rotation_y(0.4);
-    assert_eq!(lit(&mut s), 0, "a Gouraud sphere turned: drawn uncached");
-    assert_eq!(lit(&mut s), 1, "and cached once it held still");
     s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
-    assert_eq!((lit(&mut s), lit(&mut s)), (0, 4), "the light moved");
+    assert_eq!(
+        (lit(&mut s), lit(&mut s)),
+        (0, 4),
+        "the light moved: the draws held still and are culled"
+    );
 }
 
 common::on_each_backend!(

@@ -18,9 +18,12 @@ struct Scene {
 }
 
 /// Rows of small spheres and tori in each shading mode (one draw per mode and kind), one row mirrored, one with
-/// back faces kept (two-sided), small enough on screen that most triangles cover no pixel centre.
-fn scene() -> Scene {
-    let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.4, 9.0));
+/// back faces kept (two-sided), seen from `distance` in a `size`-pixel square image: from 9 at 192 pixels they
+/// keep about half their triangles, from 19 at 64 pixels most cover no pixel centre.
+fn scene(distance: f64, size: u32) -> Scene {
+    let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.4, distance));
+    let lens = Camera::perspective(0.7, 0.5, 40.0, size, size).unwrap();
+    app.world_mut().entity_mut(camera).insert(lens);
     let sphere = app
         .world_mut()
         .resource_mut::<Meshes>()
@@ -58,18 +61,26 @@ fn scene() -> Scene {
     }
 }
 
-/// Renders the frame with culling on and off, checks the pictures are the same, and returns the culled stats.
+/// Renders the frame with culling on and off, checks the pictures are the same, and returns the culled stats. Where a
+/// moved Gouraud object is lit in its culled draw but in the cache pass (16-bit colours) when drawn whole, a pixel
+/// may round to the neighbouring 8-bit level; any other difference (a triangle missing) is an error.
 fn frame(on: &mut Renderer, off: &mut Renderer, s: &mut Scene, what: &str) -> glint_render::FrameStats {
     s.app.update();
     let culled = on.render(s.app.world(), s.camera).unwrap();
     let whole = off.render(s.app.world(), s.camera).unwrap();
     let differing = culled.pixels().zip(whole.pixels()).filter(|(a, b)| a != b).count();
+    let off_by_more = culled
+        .pixels()
+        .zip(whole.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(x, y)| x.abs_diff(y) > 1))
+        .count();
     let stats = on.last_stats();
     println!(
-        "{what}: {} culled draws of {}, {} triangles left out, {} lists made, {differing} pixels differ",
+        "{what}: {} culled draws of {}, {} triangles left out, {} lists made, {differing} pixels differ \
+         ({off_by_more} by more than 1/255)",
         stats.culled_draws, stats.draws, stats.triangles_culled, stats.cull_lists_made
     );
-    assert_eq!(differing, 0, "{what}: culling changed the picture");
+    assert_eq!(off_by_more, 0, "{what}: culling changed the picture");
     assert_eq!(off.last_stats().culled_draws, 0);
     stats
 }
@@ -79,7 +90,7 @@ fn draws_culled_when_still_give_the_same_picture_and_follow_what_moves() {
     on.set_triangle_culling(CullPolicy::WhenStill);
     let mut off = gpu();
     off.set_triangle_culling(CullPolicy::Off);
-    let mut s = scene();
+    let mut s = scene(9.0, WIDTH);
     let first = frame(&mut on, &mut off, &mut s, "first frame");
     assert_eq!(first.culled_draws, 0, "nothing has held still yet");
     let still = frame(&mut on, &mut off, &mut s, "held still");
@@ -112,13 +123,13 @@ fn draws_culled_when_still_give_the_same_picture_and_follow_what_moves() {
 }
 
 /// Culled every frame: the first frame is culled already, a static frame makes no list, and a moved object's draw
-/// (or every draw, when the camera moves) gets its list again that frame.
+/// (or every draw, when the camera moves) gets its list again that frame, where its lists keep few triangles.
 fn draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved() {
     let mut on = gpu();
     on.set_triangle_culling(CullPolicy::EveryFrame);
     let mut off = gpu();
     off.set_triangle_culling(CullPolicy::Off);
-    let mut s = scene();
+    let mut s = scene(19.0, 64);
     let first = frame(&mut on, &mut off, &mut s, "first frame");
     assert_eq!((first.culled_draws, first.cull_lists_made), (first.draws, first.draws));
     assert!(first.triangles_culled > 0);
@@ -128,7 +139,7 @@ fn draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved() {
     let moved = frame(&mut on, &mut off, &mut s, "one object moved");
     assert_eq!((moved.culled_draws, moved.cull_lists_made), (first.draws, 1));
     *s.app.world_mut().get_mut::<Transform>(s.camera).unwrap() =
-        Transform::looking_at(DVec3::new(1.0, 0.0, 8.0), DVec3::ZERO, DVec3::Y).unwrap();
+        Transform::looking_at(DVec3::new(1.0, 0.0, 18.0), DVec3::ZERO, DVec3::Y).unwrap();
     let turned = frame(&mut on, &mut off, &mut s, "camera moved");
     assert_eq!(
         (turned.culled_draws, turned.cull_lists_made),
@@ -136,7 +147,28 @@ fn draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved() {
     );
 }
 
+/// Culled every frame, but a draw whose list kept more than `MOVING_KEEPS_AT_MOST` of its triangles is drawn whole
+/// while it moves (the list would cost more than it saves) and culled again once it holds still.
+fn draws_that_keep_most_triangles_are_drawn_whole_while_they_move() {
+    let mut on = gpu();
+    on.set_triangle_culling(CullPolicy::EveryFrame);
+    let mut off = gpu();
+    off.set_triangle_culling(CullPolicy::Off);
+    let mut s = scene(9.0, WIDTH);
+    let first = frame(&mut on, &mut off, &mut s, "first frame");
+    assert_eq!(
+        first.culled_draws, first.draws,
+        "no list yet: every draw is culled to learn its share"
+    );
+    s.app.world_mut().get_mut::<Transform>(s.mover).unwrap().translation.y += 0.1;
+    let moved = frame(&mut on, &mut off, &mut s, "one object moved");
+    assert_eq!((moved.culled_draws, moved.cull_lists_made), (first.draws - 1, 0));
+    let settled = frame(&mut on, &mut off, &mut s, "it held still");
+    assert_eq!((settled.culled_draws, settled.cull_lists_made), (first.draws, 1));
+}
+
 common::on_each_backend!(
     draws_culled_when_still_give_the_same_picture_and_follow_what_moves,
     draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved,
+    draws_that_keep_most_triangles_are_drawn_whole_while_they_move,
 );

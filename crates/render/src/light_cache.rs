@@ -115,8 +115,6 @@ pub struct LightCache {
     settling: Vec<u32>,
     lighting: Option<FrameLighting>,
     job_stride: u64,
-    /// Gouraud objects settle as flat ones do (`set_settle_gouraud`).
-    settle_gouraud: bool,
 }
 
 /// One dispatch of the cache pass.
@@ -180,7 +178,6 @@ impl LightCache {
             settling: Vec::new(),
             lighting: None,
             job_stride,
-            settle_gouraud: false,
         })
     }
 
@@ -236,14 +233,6 @@ impl LightCache {
         })
     }
 
-    /// Whether a Gouraud object whose inputs changed is lit in its draw that frame and cached once they hold
-    /// still, as a flat one is, instead of being lit into the cache at once: what pays where moving draws are
-    /// culled every frame (`CullPolicy::EveryFrame`), since the draw then lights only the vertices of the
-    /// triangles it keeps, where the cache pass would light them all.
-    pub fn set_settle_gouraud(&mut self, settle: bool) {
-        self.settle_gouraud = settle;
-    }
-
     /// The cache buffer (the render pipelines' group 0, binding 4) and its generation.
     pub fn buffer(&self) -> (&wgpu::Buffer, u64) {
         (&self.cache, self.generation)
@@ -262,9 +251,11 @@ impl LightCache {
     /// Lays the plan's objects out in the cache on a new plan (`changed` is `None`) or where a changed object's
     /// sidedness changed, and decides what to light this frame. An object's inputs are stale when its record
     /// changed (`changed`), or for every object after a relayout, a change of `lighting` or `lights_changed`.
-    /// A stale Gouraud object is lit again now. A stale flat object is drawn uncached (lit in its draw) this
-    /// frame and lit into the cache the first frame its inputs hold still. Writes the [`CacheSlot`] of the
-    /// records in [`Prepared::write`] into `plan.objects`.
+    /// A stale Gouraud object is lit again now, unless `settle_gouraud` (per record; shorter: false) says it is in
+    /// a culled draw this frame (`triangle_culling`), whose vertex stage lights only the vertices of the triangles it
+    /// keeps where the cache pass would light them all: then it settles as a stale flat object does, drawn uncached
+    /// (lit in its draw) this frame and lit into the cache the first frame its inputs hold still. Writes the
+    /// [`CacheSlot`] of the records in [`Prepared::write`] into `plan.objects`.
     #[allow(clippy::too_many_arguments)]
     pub fn prepare(
         &mut self,
@@ -275,6 +266,7 @@ impl LightCache {
         changed: Option<&[u32]>,
         lights_changed: bool,
         lighting: FrameLighting,
+        settle_gouraud: &[bool],
     ) -> Prepared {
         let records = plan.objects.len();
         let Some(_) = &self.compute else {
@@ -318,7 +310,7 @@ impl LightCache {
         let mut is_stale = vec![false; records];
         for &slot in &stale {
             is_stale[slot as usize] = true;
-            if self.flat[slot as usize] || self.settle_gouraud {
+            if self.flat[slot as usize] || settle_gouraud.get(slot as usize) == Some(&true) {
                 // A flat object whose inputs changed is lit in its draw this frame and cached once they hold still
                 // for a frame: lighting its triangles every frame would cost more than its fragments. So is a
                 // Gouraud one where moving draws are culled: its draw lights only the vertices it keeps.

@@ -369,8 +369,23 @@ impl Renderer {
             Upload::Slots(slots) => Some(slots.as_slice()),
             Upload::Nothing => Some(&[][..]),
         };
-        self.light_cache
-            .set_settle_gouraud(self.culling.policy() == CullPolicy::EveryFrame);
+        // Which draws are drawn from a culled list (triangle_culling); a moved Gouraud object in one is lit in it.
+        let viewport = into.viewport.map_or(into.size, |[_, _, w, h]| [w, h]);
+        let cull_stats = self.culling.prepare(
+            device,
+            &self.context.queue,
+            &plan,
+            &self.meshes,
+            frame.projection,
+            viewport,
+            into.samples,
+        );
+        let mut in_culled_draw = vec![false; plan.objects.len()];
+        for (index, draw) in plan.draws.iter().enumerate() {
+            if self.culling.is_culled(index) {
+                in_culled_draw[draw.first as usize..(draw.first + draw.count) as usize].fill(true);
+            }
+        }
         let prepared = self.light_cache.prepare(
             device,
             world,
@@ -379,6 +394,7 @@ impl Renderer {
             changed,
             lights_changed,
             lighting,
+            &in_culled_draw,
         );
         upload = match upload {
             _ if prepared.relaid => Upload::All,
@@ -421,17 +437,6 @@ impl Renderer {
         );
         let (format, samples) = (into.format, into.samples);
         // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say.
-        // A draw that held still is drawn from its culled list (triangle_culling).
-        let viewport = into.viewport.map_or(into.size, |[_, _, w, h]| [w, h]);
-        let cull_stats = self.culling.prepare(
-            device,
-            &self.context.queue,
-            &plan,
-            &self.meshes,
-            frame.projection,
-            viewport,
-            samples,
-        );
         let objects = &plan.objects;
         let culling = &self.culling;
         let key = |index: usize, draw: &crate::draw_plan::Draw| {

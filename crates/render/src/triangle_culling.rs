@@ -1,8 +1,9 @@
 //! Triangle culling: the CPU works out which of a draw's triangles can colour a pixel at all, and the draw sends
 //! only those to the GPU. When ([`CullPolicy`]): for a draw whose objects, projection and viewport held still since
-//! the last frame, its list made once and kept while they hold (`WhenStill`, the default on a GPU); or for every
-//! draw, every frame, a moving draw's list made again each frame it moves (`EveryFrame`, the default where the
-//! device is the CPU itself, lavapipe or llvmpipe).
+//! the last frame, its list made once and kept while they hold (`WhenStill`, the default on a GPU); or, besides,
+//! for a moving draw, its list made again each frame it moves while its lists keep at most
+//! [`MOVING_KEEPS_AT_MOST`] of its triangles (`EveryFrame`, the default where the device is the CPU itself,
+//! lavapipe or llvmpipe).
 //!
 //! A triangle is left out when it cannot cover a sample: its screen bounding box, widened by [`MARGIN`], holds no
 //! pixel centre inside the viewport; or all its corners lie beyond the far plane or in front of the near plane; or
@@ -70,9 +71,16 @@ struct Inputs {
 
 struct DrawState {
     inputs: Inputs,
-    /// The kept corners once made (the draw held still for a frame).
+    /// The kept corners once made.
     list: Option<Vec<u32>>,
+    /// The share of its triangles the draw's last list kept, if it had one.
+    kept: Option<f32>,
 }
+
+/// Under [`CullPolicy::EveryFrame`], a moving draw is culled only while its last list kept at most this share of its
+/// triangles. Past it the list costs more than the triangles it leaves out: 1,000 spheres at 1280×720 keep 54%
+/// (about the front faces, which the rasteriser's own back-face culling already skips cheaply).
+pub const MOVING_KEEPS_AT_MOST: f32 = 0.25;
 
 /// The culled lists of the plan's draws, and the index buffer they are drawn from.
 pub struct TriangleCulling {
@@ -173,12 +181,16 @@ impl TriangleCulling {
                 .as_ref()
                 .is_some_and(|s| s.inputs.matches(draw, upload, plan, projection, viewport));
             if !still {
-                changed |= self.draws[i].take().is_some_and(|s| s.list.is_some());
+                let last = self.draws[i].take();
+                changed |= last.as_ref().is_some_and(|s| s.list.is_some());
+                let kept = last.and_then(|s| s.kept);
                 self.draws[i] = Some(DrawState {
                     inputs: Inputs::of(draw, upload, plan, projection, viewport),
                     list: None,
+                    kept,
                 });
-                if self.policy == CullPolicy::WhenStill {
+                let pays = kept.is_none_or(|k| k <= MOVING_KEEPS_AT_MOST);
+                if self.policy == CullPolicy::WhenStill || !pays {
                     continue;
                 }
             }
@@ -191,7 +203,10 @@ impl TriangleCulling {
                     viewport,
                     back: (draw.key.cull_back_faces).then_some(draw.key.mirrored),
                 };
-                state.list = Some(job.run(draw.first, &state.inputs.model_views));
+                let list = job.run(draw.first, &state.inputs.model_views);
+                let corners = mesh.indices.len() * draw.count as usize;
+                state.kept = Some(list.len() as f32 / corners.max(1) as f32);
+                state.list = Some(list);
                 stats.lists_made += 1;
                 changed = true;
             }
@@ -219,6 +234,11 @@ impl TriangleCulling {
             }
         }
         stats
+    }
+
+    /// Whether draw `index` is drawn from a culled list this frame.
+    pub fn is_culled(&self, index: usize) -> bool {
+        self.ranges.get(index).is_some_and(Option::is_some)
     }
 
     /// Draw `index`'s culled list in [`Self::buffer`] (indices), or `None` where it is drawn whole this frame.
