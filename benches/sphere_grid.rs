@@ -10,6 +10,13 @@
 //! `GLINT_GRID="n=1000 size=64x64 mode=phong,gouraud"`. Prints one Markdown row per case, with Bevy's figure (the
 //! lower of the page's range) and the ratio. `GLINT_GRID_CULLING=off|still|every` sets the triangle culling policy
 //! (`glint::render::CullPolicy`; the device's default otherwise).
+//!
+//! `GLINT_GRID_DETAIL=E` draws the spheres as analytic primitives (glint's unit 32×16 UV sphere scaled by 0.4, the
+//! zero-area pole triangles kept) under `Detail::MaxError(E / 255)`, or `GLINT_GRID_DETAIL=fixed` at their authored
+//! tessellation, and prints per case the triangles drawn and, at 64×64 where the spheres are large enough to have
+//! interior pixels (at the page's 10,000 they are under a pixel), the last frame's error against the exact
+//! reference (`glint::model_error`: largest RGB difference over the pixels both cover, one pixel inside the exact
+//! silhouette; the exact reference at 1280×720 would take minutes for 10,000 spheres).
 
 use std::time::{Duration, Instant};
 
@@ -38,6 +45,8 @@ struct Case {
     size: (u32, u32),
     rotate: bool,
     mode: ShadingMode,
+    /// Analytic spheres under this detail setting (`GLINT_GRID_DETAIL`), or the benchmark's own mesh.
+    detail: Option<Detail>,
 }
 
 impl Case {
@@ -87,12 +96,18 @@ fn scene(case: &Case) -> (App, Entity) {
     let d = 1.05 * ((h / 2.0) / t).max((w / 2.0) / (t * aspect)) + 0.4;
     let camera = Camera::perspective(45f64.to_radians(), 0.1, 2.0 * d, case.size.0, case.size.1)
         .expect("a valid camera")
+        .with_detail(case.detail.unwrap_or(Detail::Fixed))
+        .expect("a valid detail setting")
         .with_encoding(OutputEncoding::Srgb)
         .with_background(DVec4::new(0.0, 0.0, 0.0, 1.0))
         .expect("a valid background");
     let pose = Transform::looking_at(DVec3::new(0.0, 0.0, d), DVec3::ZERO, DVec3::Y).expect("a valid pose");
     let cam = app.world_mut().spawn((camera, pose)).id();
-    let mesh = app.world_mut().resource_mut::<Meshes>().add(sphere());
+    let (mesh, scale) = match case.detail {
+        None => (sphere(), 1.0),
+        Some(_) => (primitives::uv_sphere(32, 16).expect("valid segments"), 0.4),
+    };
+    let mesh = app.world_mut().resource_mut::<Meshes>().add(mesh);
     let material = Material::new(
         DVec4::new(0.08, 0.055, 0.03, 1.0),
         DVec4::new(0.8, 0.55, 0.3, 1.0),
@@ -104,10 +119,14 @@ fn scene(case: &Case) -> (App, Entity) {
     for i in 0..case.n {
         let x = (i % cols) as f64 - (w - 1.0) / 2.0;
         let y = (h - 1.0) / 2.0 - (i / cols) as f64;
-        let entity = app
-            .world_mut()
-            .spawn((mesh, Transform::from_xyz(x, y, 0.0), material, case.mode))
-            .id();
+        let at = Transform::from_xyz(x, y, 0.0).with_scale(DVec3::splat(scale));
+        let entity = app.world_mut().spawn((mesh, at, material, case.mode)).id();
+        if case.detail.is_some() {
+            app.world_mut().entity_mut(entity).insert((
+                AnalyticPrimitive::sphere(32, 16).expect("valid segments"),
+                glint::reference::ExactSurface::Sphere { radius: 1.0 },
+            ));
+        }
         if case.rotate {
             // 0.02 rad a frame at 60 frames a second.
             app.world_mut()
@@ -134,8 +153,9 @@ fn scene(case: &Case) -> (App, Entity) {
 fn frame(app: &mut App, renderer: &mut Renderer, cam: Entity, culling: &mut Culling) -> Duration {
     let start = Instant::now();
     app.update();
-    renderer.render(app.world(), cam).expect("the frame renders");
+    let image = renderer.render(app.world(), cam).expect("the frame renders");
     let elapsed = start.elapsed();
+    culling.image = Some(image);
     let stats = renderer.last_stats();
     if stats.cull_lists_made > 0 {
         culling.making = culling.making.max(stats.upload);
@@ -150,6 +170,8 @@ fn frame(app: &mut App, renderer: &mut Renderer, cam: Entity, culling: &mut Cull
 struct Culling {
     making: Duration,
     last: glint::render::FrameStats,
+    /// The last frame's image.
+    image: Option<image::RgbaImage>,
 }
 
 /// The median frame time of `case` in ms, and the number of frames it was taken over.
@@ -176,6 +198,25 @@ fn measure(renderer: &mut Renderer, case: &Case) -> (f64, usize) {
         culling.last.triangles_culled,
         culling.making.as_secs_f64() * 1e3
     );
+    if let Some(detail) = case.detail {
+        let triangles = app.world().resource::<DetailStats>().triangles;
+        let error = if case.size.0 == 64 {
+            let exact = glint::reference::render_exact(app.world(), cam).expect("the exact reference renders");
+            let image = culling.image.as_ref().expect("a frame was drawn");
+            let e = glint::model_error::model_error(image, &exact, [0, 0, 0]).expect("same size");
+            if e.interior == 0 {
+                "no pixel lies a pixel inside an exact silhouette: the spheres are too small to measure".to_string()
+            } else {
+                format!(
+                    "max {:.0}/255, p99 {:.0}/255 over {} px, {} of {} interior px uncovered",
+                    e.stats.max, e.stats.p99, e.stats.pixels, e.missed, e.interior
+                )
+            }
+        } else {
+            "error not measured at this size".to_string()
+        };
+        eprintln!("  detail {detail:?}: {triangles} triangles; {error}");
+    }
     (times[times.len() / 2].as_secs_f64() * 1e3, timed)
 }
 
@@ -190,6 +231,15 @@ fn wanted(filters: &str, key: &str, value: &str) -> bool {
 
 fn main() {
     let filters = std::env::var("GLINT_GRID").unwrap_or_default();
+    let detail = match std::env::var("GLINT_GRID_DETAIL").as_deref() {
+        Err(_) => None,
+        Ok("fixed") => Some(Detail::Fixed),
+        Ok(e) => Some(Detail::MaxError(
+            e.parse::<f64>()
+                .unwrap_or_else(|_| panic!("GLINT_GRID_DETAIL={e}: expected fixed or a number of 1/255"))
+                / 255.0,
+        )),
+    };
     let mut renderer =
         Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
     match std::env::var("GLINT_GRID_CULLING").as_deref() {
@@ -214,6 +264,7 @@ fn main() {
                             size,
                             rotate,
                             mode,
+                            detail,
                         };
                         let motion = if rotate { "rotate" } else { "static" };
                         let size_name = format!("{}x{}", size.0, size.1);

@@ -138,8 +138,9 @@ fn fixed_detail_draws_the_authored_mesh() {
         .entity_mut(plain.object)
         .remove::<AnalyticPrimitive>();
     plain.app.update();
+    // A renderer each, so that both frames are each renderer's first, drawn the same way.
     let a = renderer.render(marked.app.world(), marked.camera).unwrap();
-    let b = renderer.render(plain.app.world(), plain.camera).unwrap();
+    let b = common::gpu().render(plain.app.world(), plain.camera).unwrap();
     assert_eq!(a, b);
     assert_eq!(triangles(&marked), 2 * 32 * 16);
 }

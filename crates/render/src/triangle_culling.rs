@@ -183,7 +183,10 @@ impl TriangleCulling {
             if !still {
                 let last = self.draws[i].take();
                 changed |= last.as_ref().is_some_and(|s| s.list.is_some());
-                let kept = last.and_then(|s| s.kept);
+                // What the same mesh's last list kept, to judge whether culling the moving draw pays.
+                let kept = last
+                    .filter(|s| s.inputs.mesh == (draw.mesh, upload))
+                    .and_then(|s| s.kept);
                 self.draws[i] = Some(DrawState {
                     inputs: Inputs::of(draw, upload, plan, projection, viewport),
                     list: None,
