@@ -134,9 +134,11 @@ fn a_lost_device_is_replaced_and_the_next_frame_is_the_same_image() {
     let stats = glint_reference::compare(&after, &before, &everywhere).unwrap();
     println!("after the loss against before: {stats}");
     assert!(stats.max <= 1.0, "{stats}");
-    // And it goes on drawing on the new device.
+    // And it goes on drawing on the new device (the first frame there lit its Gouraud and flat objects in their
+    // draws, this one reads them from the 16-bit lighting cache: a pixel may round to the neighbouring level).
     let again = renderer.render(app.world(), camera).unwrap();
-    assert_eq!(again, after);
+    let stats = glint_reference::compare(&again, &after, &everywhere).unwrap();
+    assert!(stats.max <= 1.0, "{stats}");
 }
 
 on_each_backend!(

@@ -3,9 +3,18 @@
 use bevy_app::App;
 use glam::{DVec3, DVec4};
 use glint_motion::MotionPlugin;
-use glint_render::{AdapterPreference, Renderer};
+use glint_render::{AdapterPreference, CullPolicy, Renderer};
 use glint_scene::mesh::primitives;
 use glint_scene::prelude::*;
+
+/// Whether two images of one size differ by at most one 8-bit level in any channel: an object lit in its draw and
+/// the same object read from the 16-bit lighting cache may round to neighbouring levels (`glint_render::light_cache`).
+fn within_one_level(a: &image::RgbaImage, b: &image::RgbaImage) -> bool {
+    a.dimensions() == b.dimensions()
+        && a.pixels()
+            .zip(b.pixels())
+            .all(|(p, q)| p.0.iter().zip(q.0).all(|(x, y)| x.abs_diff(y) <= 1))
+}
 
 fn scene(mode: ShadingMode, with_sphere: bool) -> (App, bevy_ecs::entity::Entity) {
     let mut app = App::new();
@@ -105,13 +114,20 @@ fn uploads_follow_what_changed_and_images_match_a_fresh_renderer() {
         .collect();
     app.world_mut()
         .spawn(Light::directional(DVec3::new(0.3, 1.0, 0.5)).unwrap());
-    let mut kept = renderer();
+    // Culled only when still, so that a moved Gouraud object is lit into the cache at once and a static frame
+    // writes no record (under CullPolicy::EveryFrame one lit in its culled draw is cached, its record rewritten,
+    // the frame after).
+    let still_only = || {
+        let mut r = renderer();
+        r.set_triangle_culling(CullPolicy::WhenStill);
+        r
+    };
+    let mut kept = still_only();
     let frame = |app: &mut App, kept: &mut Renderer| {
         app.update();
         let image = kept.render(app.world(), cam).unwrap();
-        assert_eq!(
-            image,
-            renderer().render(app.world(), cam).unwrap(),
+        assert!(
+            within_one_level(&image, &still_only().render(app.world(), cam).unwrap()),
             "the kept renderer draws what a fresh one does"
         );
         kept.last_stats()

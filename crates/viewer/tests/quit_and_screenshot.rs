@@ -44,5 +44,17 @@ fn a_screenshot_is_the_viewport_cameras_frame() {
     let second = write_screenshot(&mut renderer, app.world(), camera, dir.path()).expect("written");
     assert_ne!(first, second, "a screenshot never overwrites another");
     let image = image::open(&first).expect("a PNG").to_rgba8();
-    assert_eq!(image, viewport_image(&mut renderer, &mut app));
+    // The screenshot's frame and this one may light an object in its draw or read it from the 16-bit lighting
+    // cache: a pixel may round to the neighbouring level, nothing more.
+    let frame = viewport_image(&mut renderer, &mut app);
+    assert_eq!(image.dimensions(), frame.dimensions());
+    let most = image
+        .pixels()
+        .zip(frame.pixels())
+        .flat_map(|(p, q)| p.0.iter().zip(q.0).map(|(x, y)| x.abs_diff(y)).collect::<Vec<_>>())
+        .max();
+    assert!(
+        most <= Some(1),
+        "the screenshot differs from the frame by {most:?} levels"
+    );
 }
