@@ -18,9 +18,9 @@
 //! transforms and sets up 9.6 million triangles for them. The culled draw sends 2.3% of them. Making the list
 //! costs about 27 ns per triangle on one core (255–264 ms for those 9.6 million), split over the machine's cores
 //! for large draws: less than lavapipe spends on the triangles it leaves out, so on a CPU device even a moving draw
-//! is culled every frame (rotating at 64×64: Phong 619 → 182 ms, flat 1,144 → 205, `report/sphere_grid.md`). On a
-//! GPU the same list costs far more than drawing every triangle, so only draws that hold still are culled there,
-//! once.
+//! is culled every frame (10,000 spheres rotating at 64×64, against the code before culling in the same run: Phong
+//! 717 → 176 ms, flat 1,355 → 185; `report/sphere_grid.md`). On a GPU the same list costs far more than drawing
+//! every triangle, so only draws that hold still are culled there, once.
 //!
 //! A culled draw is one instance: each index names an object record and a vertex as `r · V + v`, V being the
 //! vertex count of the mesh's positions binding (with the flat layout's added vertices), and the vertex shader pulls
