@@ -172,6 +172,17 @@ pub fn choose_detail_levels(
         }
     }
     if *stats != frame {
+        // Said when it starts: a bound some primitives cannot meet gives them the finest level, which can make a
+        // frame of many small ones very slow (flat shading at 1/255: a million triangles each).
+        if frame.unmet > 0 && stats.unmet == 0 {
+            tracing::warn!(
+                unmet = frame.unmet,
+                primitives = frame.primitives,
+                triangles = frame.triangles,
+                "error-bounded detail: some analytic primitives cannot meet their camera's MaxError bound at any \
+                 level and take the finest; loosen the bound or draw them Fixed"
+            );
+        }
         *stats = frame;
     }
 }
