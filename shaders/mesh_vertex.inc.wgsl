@@ -14,12 +14,6 @@ struct VertexIn {
 }
 
 #if CULLED
-// The object record and the vertex a culled draw's `index` names.
-fn culled_corner(index: u32) -> vec2<u32> {
-    let count = arrayLength(&positions) / 3u;
-    return vec2<u32>(index / count, index % count);
-}
-
 // Vertex `i` of the mesh, read from the storage bindings for the object record `instance`.
 fn pulled_vertex(i: u32, instance: u32) -> VertexIn {
     var vertex: VertexIn;

@@ -14,7 +14,7 @@
 // whose objects are all cached, or none, carries only that path's outputs; a mixed one picks per object. The
 // texture coordinates are interpolated: a texture varies across the triangle, modulating its one lit colour.
 //
-// CULLED (glint_render::triangle_culling): a draw that held still is drawn from a list of only the layout triangles
+// CULLED (glint_render::triangle_culling): a culled draw is drawn from a list of only the layout triangles
 // that can colour a pixel, as one instance; each index names the object record and the layout vertex.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
@@ -67,9 +67,8 @@ struct VertexIn {
 
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
-    let count = arrayLength(&positions) / 3u;
-    let v = index % count;
-    return layout_vertex(VertexIn(vertex_position(v), flat_layout[v]), index / count);
+    let at = culled_corner(index);
+    return layout_vertex(VertexIn(vertex_position(at.y), flat_layout[at.y]), at.x);
 }
 #else
 @vertex

@@ -5,7 +5,6 @@
 // texture, the back side's colours only for a two-sided material.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
-
 #include "mesh_vertex.inc.wgsl"
 
 struct VertexOut {

@@ -4,7 +4,6 @@
 // colours are carried only where the objects have them.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
-
 #include "mesh_vertex.inc.wgsl"
 
 struct VertexOut {

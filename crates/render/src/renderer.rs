@@ -62,7 +62,7 @@ pub struct Renderer {
     light_lists: LightLists,
     /// Cached per-vertex and per-triangle lighting.
     light_cache: LightCache,
-    /// The culled index lists of draws that hold still.
+    /// The culled index lists of the draws (`CullPolicy`).
     culling: TriangleCulling,
     /// The device's provoking-vertex convention, which the meshes' flat layouts are built for.
     provoking: Provoking,

@@ -14,7 +14,7 @@
 //! this module's transform and the vertex shader's.
 //!
 //! Why: on a CPU rasteriser (lavapipe) a frame of many small objects costs what its triangles cost, covered or not:
-//! the benchmark's 10,000 spheres of 960 triangles cover about nine pixels each at 64×64, and the draw module
+//! the benchmark's 10,000 spheres of 960 triangles cover under a pixel each at 64×64, and the draw module
 //! transforms and sets up 9.6 million triangles for them. The culled draw sends 2.3% of them. Making the list
 //! costs about 27 ns per triangle on one core (255–264 ms for those 9.6 million), split over the machine's cores
 //! for large draws: less than lavapipe spends on the triangles it leaves out, so on a CPU device even a moving draw
@@ -165,8 +165,9 @@ impl TriangleCulling {
         self.draws.resize_with(plan.draws.len(), || None);
         let mut changed = self.ranges.len() != plan.draws.len();
         for (i, draw) in plan.draws.iter().enumerate() {
-            let upload = meshes.get(draw.mesh).map_or(0, |m| m.upload);
-            let mesh = meshes.get(draw.mesh).and_then(|m| m.cull.as_ref());
+            let gpu_mesh = meshes.get(draw.mesh);
+            let upload = gpu_mesh.map_or(0, |m| m.upload);
+            let mesh = gpu_mesh.and_then(|m| m.cull.as_ref());
             let eligible = self.policy != CullPolicy::Off
                 && draw.key.pass == Pass::Opaque
                 && samples == 1
