@@ -65,6 +65,11 @@ struct Target<'a> {
 /// drawable's `ExactSurface`. Every drawable must carry one: a missing `ExactSurface` is an error, as is an
 /// invalid one, a singular model-view, or NaN or infinity in the camera's state.
 pub fn exact_hits(world: &World, camera: Entity) -> Result<ExactHits, ReferenceError> {
+    exact_hits_cast(world, camera, true)
+}
+
+/// [`exact_hits`], cast through the tiles or (`tiled` false) at every target from every pixel.
+pub(crate) fn exact_hits_cast(world: &World, camera: Entity, tiled: bool) -> Result<ExactHits, ReferenceError> {
     if !world.entities().contains(camera) {
         return Err(ReferenceError::NoSuchEntity(camera));
     }
@@ -98,16 +103,114 @@ pub fn exact_hits(world: &World, camera: Entity) -> Result<ExactHits, ReferenceE
             surface,
         });
     }
-    let (width, height) = (settings.width(), settings.height());
+    Ok(cast(&targets, &projection, settings.width(), settings.height(), tiled))
+}
+
+/// Every pixel's nearest hit among `targets`: cast only at the pixel's tile's targets ([`Tiles`]), or, with
+/// `tiled` false, at all of them (what the tiles must reproduce).
+fn cast(targets: &[Target], projection: &DMat4, width: u32, height: u32, tiled: bool) -> ExactHits {
     let unproject = projection.inverse();
+    let tiles = Tiles::new(targets, projection, width, height);
+    let all: Vec<u32> = (0..targets.len() as u32).collect();
     let mut hits = Vec::with_capacity(width as usize * height as usize);
+    let mut candidates = Vec::new();
     for y in 0..height {
         for x in 0..width {
             let direction = pixel_ray(&unproject, width, height, x, y);
-            hits.push(nearest_hit(&targets, &projection, direction));
+            let indices = if tiled { tiles.at(x, y) } else { &all };
+            candidates.clear();
+            candidates.extend(indices.iter().map(|&i| (i, &targets[i as usize])));
+            hits.push(nearest_hit(&candidates, projection, direction));
         }
     }
-    Ok(ExactHits { width, height, hits })
+    ExactHits { width, height, hits }
+}
+
+/// Side of a screen tile, pixels.
+const TILE: u32 = 16;
+
+/// For each `TILE`-pixel square of the image, the targets whose surface can cover one of its pixels, in target
+/// order (so the first object still wins ties): a pixel's ray is cast only at its tile's targets.
+struct Tiles {
+    columns: u32,
+    lists: Vec<Vec<u32>>,
+}
+
+impl Tiles {
+    fn new(targets: &[Target], projection: &DMat4, width: u32, height: u32) -> Self {
+        let columns = width.div_ceil(TILE);
+        let rows = height.div_ceil(TILE);
+        let mut lists = vec![Vec::new(); columns as usize * rows as usize];
+        for (index, target) in targets.iter().enumerate() {
+            let Some((x0, y0, x1, y1)) = screen_rect(target, projection, width, height) else {
+                continue;
+            };
+            for row in y0 / TILE..=y1 / TILE {
+                for column in x0 / TILE..=x1 / TILE {
+                    lists[(row * columns + column) as usize].push(index as u32);
+                }
+            }
+        }
+        Self { columns, lists }
+    }
+
+    fn at(&self, x: u32, y: u32) -> &[u32] {
+        &self.lists[((y / TILE) * self.columns + x / TILE) as usize]
+    }
+}
+
+/// The pixels (x0, y0, x1, y1, inclusive) whose centres the target's bounding sphere can cover, widened by a
+/// pixel; the whole image where the sphere reaches the eye plane (its projection is unbounded there); `None` where
+/// it lies wholly behind the eye or off the image.
+fn screen_rect(target: &Target, projection: &DMat4, width: u32, height: u32) -> Option<(u32, u32, u32, u32)> {
+    if width == 0 || height == 0 {
+        return None;
+    }
+    let whole = Some((0, 0, width - 1, height - 1));
+    let model_view = target.view.model_view;
+    let scale = [
+        model_view.matrix3.x_axis,
+        model_view.matrix3.y_axis,
+        model_view.matrix3.z_axis,
+    ]
+    .map(DVec3::length)
+    .into_iter()
+    .fold(0.0, f64::max);
+    // The three axes' lengths bound how far the affine map moves any point of the bounding sphere.
+    let radius = target.surface.bounding_radius() * scale * 3f64.sqrt();
+    let centre = model_view.translation;
+    if !(radius.is_finite() && centre.is_finite()) {
+        return whole;
+    }
+    if centre.z - radius >= 0.0 {
+        return None;
+    }
+    let (mut lo, mut hi) = (glam::DVec2::splat(f64::INFINITY), glam::DVec2::splat(f64::NEG_INFINITY));
+    for corner in 0..8 {
+        let offset = DVec3::new(
+            if corner & 1 == 0 { -radius } else { radius },
+            if corner & 2 == 0 { -radius } else { radius },
+            if corner & 4 == 0 { -radius } else { radius },
+        );
+        let clip = *projection * (centre + offset).extend(1.0);
+        if clip.w <= 0.0 {
+            return whole;
+        }
+        let ndc = clip.truncate().truncate() / clip.w;
+        lo = lo.min(ndc);
+        hi = hi.max(ndc);
+    }
+    // NDC to pixel coordinates (y down), widened by a pixel for rounding.
+    let (w, h) = (f64::from(width), f64::from(height));
+    let x0 = ((lo.x + 1.0) * 0.5 * w).floor() - 1.0;
+    let x1 = ((hi.x + 1.0) * 0.5 * w).ceil() + 1.0;
+    let y0 = ((1.0 - hi.y) * 0.5 * h).floor() - 1.0;
+    let y1 = ((1.0 - lo.y) * 0.5 * h).ceil() + 1.0;
+    if x1 < 0.0 || y1 < 0.0 || x0 >= w || y0 >= h {
+        return None;
+    }
+    let clamp = |v: f64, size: u32| v.clamp(0.0, f64::from(size - 1)) as u32;
+    Some((clamp(x0, width), clamp(y0, height), clamp(x1, width), clamp(y1, height)))
 }
 
 /// The eye-space point on the near plane under the centre of pixel (x, y): the ray from the eye origin through
@@ -119,11 +222,11 @@ fn pixel_ray(unproject: &DMat4, width: u32, height: u32, x: u32, y: u32) -> DVec
     p.truncate() / p.w
 }
 
-/// The nearest front-facing hit along `direction` (eye space, from the origin) with depth in [0, 1); the first
-/// object wins ties, as the rasteriser's less-than test keeps the first fragment.
-fn nearest_hit(targets: &[Target], projection: &DMat4, direction: DVec3) -> Option<SurfaceHit> {
+/// The nearest front-facing hit along `direction` (eye space, from the origin) with depth in [0, 1) among
+/// `targets` (each with its index in the camera's `ModelViews`, ascending); the first object wins ties, as the rasteriser's less-than test keeps the first fragment.
+fn nearest_hit(targets: &[(u32, &Target)], projection: &DMat4, direction: DVec3) -> Option<SurfaceHit> {
     let mut best: Option<SurfaceHit> = None;
-    for (index, target) in targets.iter().enumerate() {
+    for &(index, target) in targets {
         let origin = target.eye_to_object.translation;
         let object_direction = target.eye_to_object.transform_vector3(direction);
         for hit in target.surface.intersect(origin, object_direction) {
@@ -139,7 +242,7 @@ fn nearest_hit(targets: &[Target], projection: &DMat4, direction: DVec3) -> Opti
                 continue;
             }
             best = Some(SurfaceHit {
-                object: u32::try_from(index).unwrap_or(u32::MAX),
+                object: index,
                 position,
                 normal,
                 depth,

@@ -11,6 +11,8 @@ mod cast;
 mod roots;
 mod surface;
 
+#[cfg(test)]
+use cast::exact_hits_cast;
 pub use cast::{ExactHits, SurfaceHit, exact_hits, render_exact};
 pub use surface::ExactSurface;
 

@@ -56,6 +56,15 @@ impl ExactSurface {
         }
     }
 
+    /// The radius of a sphere about the object-space origin that holds the whole surface.
+    pub fn bounding_radius(&self) -> f64 {
+        match *self {
+            Self::Sphere { radius } => radius,
+            Self::Torus { major, minor } => major + minor,
+            Self::Plane { size } => size * std::f64::consts::FRAC_1_SQRT_2,
+        }
+    }
+
     /// Every point where the ray `origin + t · direction` (object space) meets the surface with `t > 0`, in
     /// ascending `t`. A zero or non-finite direction meets nothing.
     pub(crate) fn intersect(&self, origin: DVec3, direction: DVec3) -> Vec<RayHit> {

@@ -254,3 +254,44 @@ fn an_orthographic_camera_is_refused_rather_than_drawn_wrong() {
         "{result:?}"
     );
 }
+
+#[test]
+fn tiles_give_every_pixel_the_hit_casting_at_every_object_gives() {
+    // Spheres, tori and a plane all over the view: some off screen, some overlapping (ties go to the first), one
+    // scaled unevenly and one cut by the near plane.
+    let camera = Camera::perspective(0.9, 0.5, 40.0, 96, 64).unwrap();
+    let mut scene = TestScene::new(
+        camera,
+        Transform::looking_at(DVec3::new(0.0, 1.0, 6.0), DVec3::ZERO, DVec3::Y).unwrap(),
+    );
+    let sphere = scene.add_mesh(uv_sphere(8, 4).unwrap());
+    let mut place = |pose: Transform, surface: ExactSurface| {
+        let object = scene.spawn_object(sphere, pose, Material::default(), ShadingMode::Phong);
+        scene.app.world_mut().entity_mut(object).insert(surface);
+    };
+    for i in 0..40 {
+        let (x, z) = (f64::from(i % 8) - 3.5, -f64::from(i / 8) * 1.5);
+        let mut pose = Transform::from_xyz(1.7 * x, 0.3 * f64::from(i % 3), z);
+        pose.scale = DVec3::new(0.3 + 0.05 * f64::from(i % 4), 0.4, 0.3);
+        let surface = match i % 3 {
+            0 => ExactSurface::Sphere { radius: 1.0 },
+            1 => ExactSurface::Torus { major: 1.0, minor: 0.3 },
+            _ => ExactSurface::Sphere { radius: 1.2 },
+        };
+        place(pose, surface);
+    }
+    place(Transform::from_xyz(0.0, 1.0, 5.8), ExactSurface::Sphere { radius: 1.0 });
+    place(
+        Transform::from_xyz(-1.5, 0.5, 3.0),
+        ExactSurface::Sphere { radius: 1.0 },
+    );
+    place(Transform::from_xyz(0.0, -1.0, 0.0), ExactSurface::Plane { size: 30.0 });
+    scene.spawn_light(Light::point(), Transform::from_xyz(2.0, 3.0, 4.0));
+    scene.app.update();
+    let world = scene.app.world();
+    let tiled = super::exact_hits_cast(world, scene.camera, true).unwrap();
+    let everywhere = super::exact_hits_cast(world, scene.camera, false).unwrap();
+    let covered = everywhere.hits.iter().filter(|h| h.is_some()).count();
+    assert!(covered > 96 * 64 / 4, "the test sees something: {covered} pixels");
+    assert_eq!(tiled, everywhere);
+}
