@@ -1,5 +1,5 @@
 //! What error-bounded detail chose in a world, as text (`glint inspect SCENE.ron`): each camera's setting, each
-//! analytic primitive's tessellation and whether its bound is met, and the totals of `DetailStats`.
+//! analytic primitive's tessellation, whether it is shaded on its exact surface and whether its bound is met, and the totals of `DetailStats`.
 
 use std::fmt::Write as _;
 
@@ -32,10 +32,15 @@ pub fn detail_summary(world: &mut World) -> String {
         let choice = match chosen {
             None => format!("{}×{} as authored", authored.0, authored.1),
             Some(c) => format!(
-                "level {} ({}×{}){}",
+                "level {} ({}×{}){}{}",
                 c.level,
                 c.tessellation.0,
                 c.tessellation.1,
+                if c.exact_surface {
+                    ", shaded on the exact surface"
+                } else {
+                    ""
+                },
                 if c.met { "" } else { ", bound NOT met (finest level)" }
             ),
         };

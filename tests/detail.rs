@@ -110,6 +110,12 @@ fn error_stays_within_the_bound_in_every_mode_and_at_every_distance() {
                     error.missed
                 );
                 assert!(error.stats.pixels > 0, "something was compared");
+                if choice.exact_surface {
+                    assert_eq!(
+                        error.missed, 0,
+                        "{mode:?} at {distance}: the silhouette within the band"
+                    );
+                }
                 assert!(
                     error.stats.max <= steps,
                     "{mode:?} {primitive:?} at {distance}, level {}: max error {}/255 over the bound {steps}/255",

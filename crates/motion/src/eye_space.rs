@@ -206,8 +206,8 @@ pub fn compute_view_matrices(mut cameras: Query<(&Camera, &GlobalTransform, &mut
 
 /// Updates each camera's [`ModelViews`]: `V · G` per drawable in f64, its normal matrix and mirror flag, for the
 /// drawables in the camera's view frustum. All entries are recomputed when the camera's view or projection
-/// changed; otherwise only those of drawables whose world transform, mesh, material, shading mode or base-colour
-/// texture changed (entering or leaving the view with it), or that were added or removed.
+/// changed; otherwise only those of drawables whose world transform, mesh, material, shading mode, base-colour
+/// texture or [`crate::ChosenDetail`] changed (entering or leaving the view with it), or that were added or removed.
 ///
 /// Reads `ViewMatrices`, drawables' `GlobalTransform` and `MeshHandle`, the `Meshes` store (bounding spheres,
 /// computed once per mesh), removed `MeshHandle`s; writes `ModelViews`. Set: `EyeSpace`, after
@@ -225,16 +225,19 @@ pub fn compute_model_views(
                 Changed<Material>,
                 Changed<ShadingMode>,
                 Changed<BaseColourTexture>,
+                Changed<crate::ChosenDetail>,
             )>,
         ),
     >,
     mut removed: RemovedComponents<MeshHandle>,
     mut untextured: RemovedComponents<BaseColourTexture>,
+    mut undetailed: RemovedComponents<crate::ChosenDetail>,
     meshes: Option<Res<Meshes>>,
     mut bounds: Local<MeshBounds>,
 ) {
     let removed: Vec<Entity> = removed.read().collect();
-    let untextured: Vec<Entity> = untextured.read().collect();
+    // Drawables that lost their texture or their detail choice (the renderers' records read both).
+    let untextured: Vec<Entity> = untextured.read().chain(undetailed.read()).collect();
     for (matrices, mut views) in &mut cameras {
         let views = views.as_mut();
         // An update that changes nothing keeps the last changes (and the generation): a renderer that skipped

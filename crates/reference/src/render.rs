@@ -11,7 +11,7 @@ use glint_scene::{
 
 use crate::clip::{ClipVertex, clip_triangle};
 use crate::raster::{FrontFace, ScreenVertex, Sides, TriangleId, fill_triangle_faces};
-use crate::shading::ObjectShading;
+use crate::shading::{ExactSphere, ObjectShading};
 use crate::{ReferenceError, ReferenceImage};
 
 /// Renders what `camera` sees, as the GPU renderer's opaque pass would, in f64.
@@ -50,9 +50,18 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
             entity: view.entity,
             mesh: handle.index(),
         })?;
+        let mode = *component::<ShadingMode>(world, view.entity)?;
+        let exact = world
+            .get::<glint_motion::ChosenDetail>(view.entity)
+            .is_some_and(|c| c.exact_surface);
         let shading = ObjectShading {
             material: component::<Material>(world, view.entity)?,
-            mode: *component::<ShadingMode>(world, view.entity)?,
+            mode,
+            exact_sphere: (exact && mode == ShadingMode::Phong).then(|| ExactSphere {
+                eye_to_object: view.model_view.inverse(),
+                normal_matrix: view.normal_matrix,
+                perspective: settings.fov_y().is_some(),
+            }),
             lights,
             global_ambient,
             viewer: settings.viewer(),

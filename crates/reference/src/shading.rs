@@ -13,7 +13,7 @@
 //!
 //! then a masked material discards fragments whose alpha is below its cut-off and draws the rest with alpha 1.
 
-use glam::{DVec2, DVec3, DVec4};
+use glam::{DAffine3, DMat3, DVec2, DVec3, DVec4};
 use glint_scene::{
     AlphaMode, EyeLight, LitColour, Material, Sampler, ShadingMode, SurfacePoint, Texture, Viewer, shade_parts,
 };
@@ -40,6 +40,42 @@ pub(crate) struct ObjectShading<'a> {
     pub viewer: Viewer,
     /// The base-colour texture and how it is read, if the object has one.
     pub texture: Option<(&'a Texture, Sampler)>,
+    /// Phong shading lights each fragment at the object's exact sphere (`glint_motion::ChosenDetail::exact_surface`).
+    pub exact_sphere: Option<ExactSphere>,
+}
+
+/// An object drawn with its exact surface in Phong shading (`glint_motion::detail::exact_surface`): its unit
+/// sphere under the model-view, which each fragment is lit on where the pixel's ray through the fragment's mesh
+/// point meets it, as the GPU's `exact_sphere` does.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ExactSphere {
+    /// Eye → object: the model-view's inverse.
+    pub eye_to_object: DAffine3,
+    /// The model-view's normal matrix.
+    pub normal_matrix: DMat3,
+    /// Rays run from the eye (perspective) or along −Z (orthographic).
+    pub perspective: bool,
+}
+
+impl ExactSphere {
+    /// The eye-space point and (unnormalised) outward normal where the ray through the eye-space mesh point `p`
+    /// meets the sphere: the near side for a front face, the far side for a back face; the tangent point where
+    /// the ray passes a hair outside.
+    pub fn at(&self, p: DVec3, front_facing: bool) -> (DVec3, DVec3) {
+        let ray = if self.perspective { p } else { DVec3::NEG_Z };
+        let o = self.eye_to_object.transform_point3(p);
+        let d = self.eye_to_object.transform_vector3(ray);
+        let (a, b, c) = (d.dot(d), o.dot(d), o.dot(o) - 1.0);
+        let root = (b * b - a * c).max(0.0).sqrt();
+        let k = -(b + root.copysign(b));
+        let (near, far) = if k == 0.0 {
+            (0.0, 0.0)
+        } else {
+            ((c / k).min(k / a), (c / k).max(k / a))
+        };
+        let t = if front_facing { near } else { far };
+        (p + t * ray, self.normal_matrix * (o + t * d))
+    }
 }
 
 /// What a vertex-lit mode (Gouraud per vertex, flat per triangle) carries to its fragments: the clamped colour
@@ -162,10 +198,12 @@ impl ObjectShading<'_> {
                 ),
             }),
             ShadingMode::Phong => {
-                let lit = self.lit(
-                    interpolate(vertices.map(|v| v.eye), weights),
-                    self.sided(interpolate(vertices.map(|v| v.normal), weights), front_facing),
-                );
+                let mut eye = interpolate(vertices.map(|v| v.eye), weights);
+                let mut normal = interpolate(vertices.map(|v| v.normal), weights);
+                if let Some(sphere) = &self.exact_sphere {
+                    (eye, normal) = sphere.at(eye, front_facing);
+                }
+                let lit = self.lit(eye, self.sided(normal, front_facing));
                 clamp_colour(lit.tinted(interpolate(vertices.map(|v| v.tint), weights) * tex))
             }
         };

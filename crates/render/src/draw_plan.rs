@@ -140,6 +140,15 @@ fn drawable<'w>(world: &'w World, entity: Entity, meshes: Option<&Meshes>) -> Re
             flags::VERTEX_COLOURS
         } else {
             0
+        }
+        | if mode == ShadingMode::Phong
+            && world
+                .get::<glint_motion::ChosenDetail>(entity)
+                .is_some_and(|c| c.exact_surface)
+        {
+            flags::EXACT_SPHERE
+        } else {
+            0
         };
     Ok(Drawable {
         mesh,

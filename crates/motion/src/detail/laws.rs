@@ -58,7 +58,9 @@
 //! # What it means
 //!
 //! - Phong is given 1/255 at 256×128 (sphere; measured 1 already at 128×64) or 256×256 (torus) at 60 pixels'
-//!   radius, and small objects get coarser levels.
+//!   radius, and small objects get coarser levels. That is the law of the mesh's interpolated shading; under
+//!   `MaxError` a Phong sphere is instead shaded on its exact surface ([`exact_surface`]) and only needs a mesh
+//!   fine enough for its silhouette: 16×8 at 10 pixels' radius, 64×32 at 60, 256×128 at 1,000.
 //! - Gouraud's envelope is set by its worst highlights: its law is conservative (often 5–10× the typical
 //!   measurement), so Gouraud gets finer meshes than it usually needs; 1/255 is met for matte materials, a shiny
 //!   one needs a few 1/255 at 1024×512.
@@ -203,6 +205,23 @@ pub fn whole_steps(bound: f64) -> f64 {
     (bound * 255.0 + 0.01).floor().min(MAX_STEPS)
 }
 
+/// Whether error-bounded detail draws `shape` in `mode` with its exact surface: a sphere in Phong shading. Each
+/// fragment is then lit where its pixel's ray meets the sphere (the object's unit sphere under its model-view, so
+/// an ellipsoid under a non-uniform scale), with the exact normal there, instead of at the interpolated position
+/// and normal. The mesh lies inside the sphere (its vertices are on it), so every pixel it covers has such a
+/// point: the shading error is the GPU's own rounding at any level, and the mesh only has to give the silhouette
+/// ([`EXACT_SILHOUETTE_PX`]). Gouraud and flat shading light vertices and facets, which no per-fragment point can
+/// mend, and the torus keeps its interpolated normals.
+pub fn exact_surface(shape: PrimitiveShape, mode: ShadingMode) -> bool {
+    matches!(shape, PrimitiveShape::Sphere) && mode == ShadingMode::Phong
+}
+
+/// For a primitive drawn with its exact surface ([`exact_surface`]), the largest sagitta of its facets' edges,
+/// pixels, a level may have: a quarter pixel. A facet's middle sinks about twice as far as its edges, so the mesh's
+/// silhouette then lies within about half a pixel inside the exact one, inside the one-pixel band the metric
+/// leaves out.
+pub const EXACT_SILHOUETTE_PX: f64 = 0.25;
+
 /// What [`choose_level`] chose.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LevelChoice {
@@ -212,11 +231,17 @@ pub struct LevelChoice {
     pub tessellation: Tessellation,
     /// Whether the predicted error is within the bound (false: the finest level, which still misses it).
     pub met: bool,
+    /// Whether the primitive is drawn with its exact surface per fragment ([`exact_surface`]).
+    pub exact_surface: bool,
 }
 
 /// The coarsest level whose predicted error is within `bound` (colour units), or the finest with `met` false;
 /// `None` where no law covers the shape in this mode (it keeps its authored tessellation). The measured error is
 /// whole 1/255 steps, so the bound counts in whole steps ([`whole_steps`]): below 1/255 nothing meets it.
+///
+/// A primitive drawn with its exact surface ([`exact_surface`]) has no shading error to bound beyond the GPU's
+/// rounding (one step, which every bound of at least one step allows): it gets the coarsest level whose edges'
+/// sagitta, projected, is at most [`EXACT_SILHOUETTE_PX`].
 pub fn choose_level(
     shape: PrimitiveShape,
     mode: ShadingMode,
@@ -226,14 +251,20 @@ pub fn choose_level(
 ) -> Option<LevelChoice> {
     law_constants(shape, mode)?;
     let steps = whole_steps(bound);
+    let exact = exact_surface(shape, mode);
     for level in 0..DETAIL_LEVELS {
         let tessellation = shape.level_tessellation(level);
-        let predicted = predicted_error(shape, mode, gains, tessellation, radius_px)?;
-        if steps >= 1.0 && predicted <= steps {
+        let within = if exact {
+            radius_px * shape.sagitta(tessellation) <= EXACT_SILHOUETTE_PX
+        } else {
+            predicted_error(shape, mode, gains, tessellation, radius_px)? <= steps
+        };
+        if steps >= 1.0 && within {
             return Some(LevelChoice {
                 level,
                 tessellation,
                 met: true,
+                exact_surface: exact,
             });
         }
     }
@@ -242,6 +273,7 @@ pub fn choose_level(
         level,
         tessellation: shape.level_tessellation(level),
         met: false,
+        exact_surface: exact,
     })
 }
 
@@ -292,6 +324,50 @@ mod tests {
     }
 
     #[test]
+    fn a_phong_sphere_is_drawn_exact_with_a_mesh_just_fine_enough_for_its_silhouette() {
+        let shiny = gains(0.7, 200.0);
+        let sphere = PrimitiveShape::Sphere;
+        let torus = PrimitiveShape::Torus { major: 1.0, minor: 0.4 };
+        assert!(exact_surface(sphere, ShadingMode::Phong));
+        assert!(!exact_surface(sphere, ShadingMode::Gouraud) && !exact_surface(sphere, ShadingMode::Flat));
+        assert!(!exact_surface(torus, ShadingMode::Phong));
+        let mut last = 0;
+        for radius in [0.5, 3.0, 10.0, 40.0, 160.0, 640.0] {
+            let choice = choose_level(sphere, ShadingMode::Phong, &shiny, radius, 1.0 / 255.0).unwrap();
+            assert!(choice.met && choice.exact_surface, "{radius}: {choice:?}");
+            let sagitta_px = |level| radius * sphere.sagitta(sphere.level_tessellation(level));
+            assert!(sagitta_px(choice.level) <= EXACT_SILHOUETTE_PX, "{radius}: {choice:?}");
+            if choice.level > 0 {
+                assert!(
+                    sagitta_px(choice.level - 1) > EXACT_SILHOUETTE_PX,
+                    "the coarsest such level"
+                );
+            }
+            assert!(choice.level >= last, "nearer, not coarser");
+            last = choice.level;
+        }
+        // The shininess no longer matters, a bound under a step still cannot be met, and neither can a sphere the
+        // camera is inside.
+        let matte = choose_level(sphere, ShadingMode::Phong, &gains(0.0, 1.0), 40.0, 1.0 / 255.0).unwrap();
+        assert_eq!(
+            matte,
+            choose_level(sphere, ShadingMode::Phong, &shiny, 40.0, 1.0 / 255.0).unwrap()
+        );
+        assert!(
+            !choose_level(sphere, ShadingMode::Phong, &shiny, 3.0, 0.5 / 255.0)
+                .unwrap()
+                .met
+        );
+        assert!(
+            !choose_level(sphere, ShadingMode::Phong, &shiny, f64::INFINITY, 1.0 / 255.0)
+                .unwrap()
+                .met
+        );
+        let gouraud = choose_level(sphere, ShadingMode::Gouraud, &shiny, 40.0, 16.0 / 255.0).unwrap();
+        assert!(!gouraud.exact_surface);
+    }
+
+    #[test]
     fn gains_sum_the_enabled_lights_and_see_a_black_specular() {
         let material = Material::new(
             DVec4::splat(0.1),
@@ -310,8 +386,10 @@ mod tests {
     #[test]
     fn levels_are_chosen_in_whole_steps_and_unreachable_bounds_are_flagged() {
         let shiny = gains(0.7, 60.0);
-        let sphere = PrimitiveShape::Sphere;
-        let choose = |mode, radius, bound| choose_level(sphere, mode, &shiny, radius, bound).unwrap();
+        // The torus: a Phong sphere is drawn exact, whatever the bound (see the test above).
+        let torus = PrimitiveShape::Torus { major: 1.0, minor: 0.4 };
+        let matte = gains(0.0, 1.0);
+        let choose = |mode, radius, bound| choose_level(torus, mode, &matte, radius, bound).unwrap();
         let near = choose(ShadingMode::Phong, 60.0, 1.0 / 255.0);
         let far = choose(ShadingMode::Phong, 3.0, 1.0 / 255.0);
         assert!(near.met && far.met && far.level < near.level, "{near:?} {far:?}");

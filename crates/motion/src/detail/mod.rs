@@ -20,7 +20,7 @@ use glint_scene::{
 };
 
 pub use cache::DetailMeshes;
-pub use laws::{Gains, LevelChoice, choose_level, predicted_error};
+pub use laws::{Gains, LevelChoice, choose_level, exact_surface, predicted_error};
 pub use projection::projected_radius_px;
 
 /// What error-bounded detail chose for a drawable (absent while every camera is `Detail::Fixed`).
@@ -33,6 +33,9 @@ pub struct ChosenDetail {
     /// Whether the bound is predicted to hold; false where even the finest level cannot meet it (flat shading at
     /// tight bounds, a bound below 1/255).
     pub met: bool,
+    /// Whether the renderers shade it with its exact surface per fragment ([`laws::exact_surface`]: a sphere in
+    /// Phong shading): each fragment lit where its pixel's ray meets the sphere, with the exact normal.
+    pub exact_surface: bool,
 }
 
 /// What error-bounded detail did in the last frame it ran.
@@ -147,6 +150,7 @@ pub fn choose_detail_levels(
             level: 0,
             tessellation: shape.level_tessellation(0),
             met: true,
+            exact_surface: laws::exact_surface(shape, *mode),
         });
         frame.primitives += 1;
         frame.unmet += usize::from(!choice.met);
@@ -166,6 +170,7 @@ pub fn choose_detail_levels(
             level: choice.level,
             tessellation: choice.tessellation,
             met: choice.met,
+            exact_surface: choice.exact_surface,
         };
         if previous != Some(&record) {
             commands.entity(entity).try_insert(record);
