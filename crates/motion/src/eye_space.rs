@@ -229,9 +229,11 @@ pub fn compute_model_views(
             )>,
         ),
     >,
-    mut removed: RemovedComponents<MeshHandle>,
-    mut untextured: RemovedComponents<BaseColourTexture>,
-    mut undetailed: RemovedComponents<crate::ChosenDetail>,
+    (mut removed, mut untextured, mut undetailed): (
+        RemovedComponents<MeshHandle>,
+        RemovedComponents<BaseColourTexture>,
+        RemovedComponents<crate::ChosenDetail>,
+    ),
     meshes: Option<Res<Meshes>>,
     mut bounds: Local<MeshBounds>,
 ) {
