@@ -13,10 +13,9 @@
 //!
 //! `GLINT_GRID_DETAIL=E` draws the spheres as analytic primitives (glint's unit 32×16 UV sphere scaled by 0.4, the
 //! zero-area pole triangles kept) under `Detail::MaxError(E / 255)`, or `GLINT_GRID_DETAIL=fixed` at their authored
-//! tessellation, and prints per case the triangles drawn and, at 64×64 where the spheres are large enough to have
-//! interior pixels (at the page's 10,000 they are under a pixel), the last frame's error against the exact
-//! reference (`glint::model_error`: largest RGB difference over the pixels both cover, one pixel inside the exact
-//! silhouette; the exact reference at 1280×720 would take minutes for 10,000 spheres).
+//! tessellation, and prints per case the triangles drawn and the last frame's error against the exact reference
+//! (`glint::model_error`: largest RGB difference over the pixels both cover, one pixel inside the exact
+//! silhouette; at 64×64 the page's 10,000 spheres are under a pixel, and no pixel qualifies).
 
 use std::time::{Duration, Instant};
 
@@ -198,22 +197,35 @@ fn measure(renderer: &mut Renderer, case: &Case) -> (f64, usize) {
         culling.last.triangles_culled,
         culling.making.as_secs_f64() * 1e3
     );
+    let last = &culling.last;
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    eprintln!(
+        "  last frame: extract {:.1} ms, upload {:.1}, encode {:.1}, GPU and read-back {:.1} (the pass alone {})",
+        ms(last.extract),
+        ms(last.upload),
+        ms(last.encode),
+        ms(last.gpu_and_readback),
+        last.gpu_pass
+            .map_or("not timed".to_string(), |d| format!("{:.1}", ms(d)))
+    );
     if let Some(detail) = case.detail {
         let triangles = app.world().resource::<DetailStats>().triangles;
-        let error = if case.size.0 == 64 {
-            let exact = glint::reference::render_exact(app.world(), cam).expect("the exact reference renders");
-            let image = culling.image.as_ref().expect("a frame was drawn");
-            let e = glint::model_error::model_error(image, &exact, [0, 0, 0]).expect("same size");
-            if e.interior == 0 {
-                "no pixel lies a pixel inside an exact silhouette: the spheres are too small to measure".to_string()
-            } else {
-                format!(
-                    "max {:.0}/255, p99 {:.0}/255 over {} px, {} of {} interior px uncovered",
-                    e.stats.max, e.stats.p99, e.stats.pixels, e.missed, e.interior
-                )
-            }
+        let started = Instant::now();
+        let exact = glint::reference::render_exact(app.world(), cam).expect("the exact reference renders");
+        let image = culling.image.as_ref().expect("a frame was drawn");
+        let e = glint::model_error::model_error(image, &exact, [0, 0, 0]).expect("same size");
+        let error = if e.interior == 0 {
+            "no pixel lies a pixel inside an exact silhouette: the spheres are too small to measure".to_string()
         } else {
-            "error not measured at this size".to_string()
+            format!(
+                "max {:.0}/255, p99 {:.0}/255 over {} px, {} of {} interior px uncovered (exact reference {:.1} s)",
+                e.stats.max,
+                e.stats.p99,
+                e.stats.pixels,
+                e.missed,
+                e.interior,
+                started.elapsed().as_secs_f64()
+            )
         };
         eprintln!("  detail {detail:?}: {triangles} triangles; {error}");
     }
