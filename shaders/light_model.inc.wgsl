@@ -40,7 +40,6 @@ struct Material {
 const FLAG_TEXTURED: u32 = 1u;
 const FLAG_VERTEX_COLOURS: u32 = 2u;
 const FLAG_TINTED_EMISSION: u32 = 4u;
-const FLAG_EXACT_SPHERE: u32 = 8u;
 
 fn has_flag(m: Material, flag: u32) -> bool {
     return (u32(m.params.w) & flag) != 0u;

@@ -50,18 +50,19 @@ fn shade_vertex(vertex: VertexIn, instance: u32) -> VertexOut {
     return out;
 }
 
-// A point of an object's exact surface: eye-space position and (unnormalised) outward normal.
-struct SurfacePoint {
+#if EXACT_SPHERE
+// Where the pixel's ray meets the object's exact sphere (glint_motion::detail::exact_surface): eye-space position,
+// (unnormalised) outward normal, and whether it meets it at all.
+struct SpherePoint {
     position: vec3<f32>,
     normal: vec3<f32>,
+    hit: bool,
 }
 
-// Where the pixel's ray through the eye-space mesh point p meets the object's unit sphere (an ellipsoid under a
-// non-uniform scale), with the outward normal there (glint_motion::detail::exact_surface): the near side for a front
-// face, the far side for a back face. The ray runs from the eye through p under a perspective projection, along -Z
-// under an orthographic one. The mesh lies inside the sphere, so the ray meets it; where rounding puts p a hair
-// outside, the discriminant is clamped to the tangent point.
-fn exact_sphere(object: Object, p: vec3<f32>, front: bool) -> SurfacePoint {
+// Where the ray through the eye-space point p of the object's hull meets its unit sphere (an ellipsoid under a
+// non-uniform scale): the near side for a front face, the far side for a back face. The ray runs from the eye
+// through p under a perspective projection, along -Z under an orthographic one.
+fn exact_sphere(object: Object, p: vec3<f32>, front: bool) -> SpherePoint {
     let m = mat3x3<f32>(object.model_view[0].xyz, object.model_view[1].xyz, object.model_view[2].xyz);
     // The inverse's rows are the columns' cross products over the determinant.
     let r0 = cross(m[1], m[2]);
@@ -79,7 +80,8 @@ fn exact_sphere(object: Object, p: vec3<f32>, front: bool) -> SurfacePoint {
     let a = dot(d, d);
     let b = dot(o, d);
     let c = dot(o, o) - 1.0;
-    let root = sqrt(max(b * b - a * c, 0.0));
+    let discriminant = b * b - a * c;
+    let root = sqrt(max(discriminant, 0.0));
     let k = -(b + select(-root, root, b >= 0.0));
     var near = 0.0;
     var far = 0.0;
@@ -88,11 +90,37 @@ fn exact_sphere(object: Object, p: vec3<f32>, front: bool) -> SurfacePoint {
         far = max(c / k, k / a);
     }
     let t = select(far, near, front);
-    return SurfacePoint(p + t * ray, object.normal_matrix * (o + t * d));
+    return SpherePoint(p + t * ray, object.normal_matrix * (o + t * d), discriminant >= 0.0);
 }
 
+struct FragmentOut {
+    @location(0) colour: vec4<f32>,
+    @builtin(frag_depth) depth: f32,
+}
+
+// Lit on the exact sphere and given its depth; a fragment whose ray misses the sphere is discarded.
+@fragment
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> FragmentOut {
+    let exact = exact_sphere(objects[in.instance], in.eye, front);
+    if !exact.hit {
+        discard;
+    }
+    let clip = frame.projection * vec4<f32>(exact.position, 1.0);
+    var out: FragmentOut;
+    out.colour = shade_fragment(in, front, exact.position, exact.normal);
+    out.depth = clamp(clip.z / clip.w, 0.0, 1.0);
+    return out;
+}
+#else
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    return shade_fragment(in, front, in.eye, in.normal);
+}
+#endif
+
+// The fragment's colour, lit at eye-space point `eye` with normal `surface_normal` (flipped on the back of a
+// two-sided material).
+fn shade_fragment(in: VertexOut, front: bool, eye: vec3<f32>, surface_normal: vec3<f32>) -> vec4<f32> {
     let material = objects[in.instance].material;
     var tint = vec4<f32>(1.0);
 #if TINTED
@@ -101,13 +129,7 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
 #if TEXTURED
     tint *= texel(material, in.uv);
 #endif
-    var eye = in.eye;
-    var normal = in.normal;
-    if has_flag(material, FLAG_EXACT_SPHERE) {
-        let exact = exact_sphere(objects[in.instance], in.eye, front);
-        eye = exact.position;
-        normal = exact.normal;
-    }
+    var normal = surface_normal;
 #if TWO_SIDED
     if !front {
         normal = -normal;

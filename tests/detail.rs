@@ -407,5 +407,5 @@ fn a_primitive_no_bounded_camera_sees_gets_the_coarsest_level() {
     scene.app.update();
     let choice = chosen(&scene);
     assert_eq!((choice.level, choice.met), (0, true), "behind the camera: {choice:?}");
-    assert_eq!(triangles(&scene), 2 * 8 * 4);
+    assert_eq!(triangles(&scene), 2 * 4 * 2, "the coarsest hull, the octahedron");
 }

@@ -1,8 +1,11 @@
 //! Phong shading on a sphere's exact surface (`glint_motion::detail::exact_surface`): under `Detail::MaxError` an
-//! analytic sphere in Phong shading is lit, per fragment, where the pixel's ray meets the sphere, so a coarse mesh
-//! gives the exact sphere's colours. Checked on each backend against the f64 same-mesh reference (which does the
-//! same), against the exact reference, and against the coarse mesh's own interpolated shading, which it must beat;
-//! for a rotated ellipsoid, a mirrored sphere, a two-sided one, and through a perspective and an orthographic camera.
+//! analytic sphere in Phong shading is drawn with a hull that contains it, and each fragment is lit where the
+//! pixel's ray meets the sphere, given that point's depth, or discarded where the ray misses, so a coarse hull
+//! gives the exact sphere's colours, silhouette and depth. Checked on each backend against the f64 same-mesh
+//! reference (which does the same), against the exact reference (inside the silhouettes, where surfaces cut each
+//! other, and outside them), and against the coarse mesh's own interpolated shading, which it must beat; for a
+//! rotated ellipsoid, a mirrored sphere, a two-sided one and two spheres cut by a floor, through a perspective and
+//! an orthographic camera.
 
 mod common;
 
@@ -15,8 +18,9 @@ use glint_scene::{AnalyticPrimitive, Detail, Tessellation};
 
 const SIZE: u32 = 96;
 
-/// Three spheres (a rotated ellipsoid, a mirrored sphere, a two-sided one) under two lights, seen by a
-/// perspective and an orthographic camera with `detail`; the spheres authored at `authored`.
+/// Four spheres (a rotated ellipsoid, a mirrored sphere, a two-sided one and one cutting into it) on a floor
+/// that cuts the last two, under two lights, seen by a perspective and an orthographic camera with `detail`; the
+/// spheres authored at `authored`.
 fn scene(detail: Detail, authored: Tessellation) -> (App, [Entity; 2], Vec<Entity>) {
     let mut app = glint::headless_app();
     let eye = Transform::looking_at(DVec3::new(0.5, 1.0, 6.0), DVec3::ZERO, DVec3::Y).unwrap();
@@ -34,19 +38,33 @@ fn scene(detail: Detail, authored: Tessellation) -> (App, [Entity; 2], Vec<Entit
         SpecularModel::Phong,
     )
     .unwrap();
+    let green = Material::new(
+        DVec4::new(0.05, 0.15, 0.05, 1.0),
+        DVec4::new(0.2, 0.7, 0.25, 1.0),
+        DVec4::new(0.5, 0.5, 0.5, 1.0),
+        20.0,
+        SpecularModel::BlinnPhong,
+    )
+    .unwrap();
     let poses = [
         Transform::from_xyz(-1.3, 0.2, 0.0)
             .with_rotation(DQuat::from_euler(glam::EulerRot::XYZ, 0.4, 0.7, 0.2))
             .with_scale(DVec3::new(1.0, 0.6, 0.75)),
         Transform::from_xyz(1.2, 0.3, -0.5).with_scale(DVec3::new(-0.9, 0.9, 0.9)),
         Transform::from_xyz(0.0, -1.2, 1.0).with_scale(DVec3::splat(0.7)),
+        // Cutting into the one before: where they meet is the exact spheres' depth, not their hulls'.
+        Transform::from_xyz(0.8, -1.2, 1.0).with_scale(DVec3::splat(0.5)),
     ];
     let primitive = AnalyticPrimitive::sphere(authored.0, authored.1).unwrap();
     let objects = poses
         .into_iter()
         .enumerate()
         .map(|(i, pose)| {
-            let material = if i == 2 { shiny.with_faces(false, true) } else { shiny };
+            let material = match i {
+                2 => shiny.with_faces(false, true),
+                3 => green,
+                _ => shiny,
+            };
             let mesh = primitive.authored_mesh().unwrap();
             let entity = glint::spawn_drawable(app.world_mut(), mesh, pose, material, ShadingMode::Phong);
             let exact = ExactSurface::Sphere { radius: 1.0 };
@@ -54,6 +72,18 @@ fn scene(detail: Detail, authored: Tessellation) -> (App, [Entity; 2], Vec<Entit
             entity
         })
         .collect();
+    // A floor cutting through the last two: where a sphere dips under it is the exact sphere's depth too.
+    let floor = glint::scene::mesh::primitives::plane(6.0, 1).unwrap();
+    let floor = glint::spawn_drawable(
+        app.world_mut(),
+        floor,
+        Transform::from_xyz(0.0, -1.5, 0.0),
+        Material::default(),
+        ShadingMode::Phong,
+    );
+    app.world_mut()
+        .entity_mut(floor)
+        .insert(ExactSurface::Plane { size: 6.0 });
     let point = Light::point()
         .with_colours(DVec4::ZERO, DVec4::new(1.0, 1.0, 1.0, 1.0), DVec4::ONE)
         .unwrap();
@@ -92,6 +122,11 @@ fn exact_sphere_shading_matches_both_references_and_beats_the_mesh() {
     // Against the exact spheres (perspective only: the exact reference casts rays from an eye point).
     let [perspective, _] = cameras;
     let gpu = renderer.render(app.world(), perspective).unwrap();
+    let background = app.world().get::<Camera>(perspective).unwrap().background();
+    let background = glint_reference::ReferenceImage::cleared(1, 1, OutputEncoding::Classic, background)
+        .to_rgba8()
+        .get_pixel(0, 0)
+        .0;
     let exact = glint_reference::render_exact(app.world(), perspective).unwrap();
     let error = model_error(&gpu, &exact, [0, 0, 0]).unwrap();
     println!(
@@ -100,7 +135,40 @@ fn exact_sphere_shading_matches_both_references_and_beats_the_mesh() {
     );
     assert!(error.stats.pixels > 1000);
     assert!(error.stats.max <= 1.0, "{}", error.stats);
-    assert_eq!(error.missed, 0, "the mesh's silhouette stays within the one-pixel band");
+    assert_eq!(error.missed, 0, "every pixel inside the exact silhouette is drawn");
+    // Where two surfaces meet (the floor cutting the spheres, two spheres cutting each other) the exact depth
+    // decides: compared over every pixel whose neighbours are all covered, object boundaries included.
+    let covered = |x: u32, y: u32| {
+        (x.saturating_sub(1)..=(x + 1).min(SIZE - 1)).all(|nx| {
+            (y.saturating_sub(1)..=(y + 1).min(SIZE - 1)).all(|ny| exact.object[(ny * SIZE + nx) as usize].is_some())
+        })
+    };
+    let inside = Mask::new(
+        SIZE,
+        SIZE,
+        (0..SIZE * SIZE).map(|i| covered(i % SIZE, i / SIZE)).collect(),
+    )
+    .unwrap();
+    let meeting = common::compare(
+        "exact sphere against the exact reference, where surfaces meet too",
+        &gpu,
+        &exact,
+        &inside,
+    );
+    assert!(meeting.max <= 1.0, "{meeting}");
+    // And none outside it: the hull's fragments whose ray misses the sphere are discarded. Pixels next to the
+    // exact silhouette are left out (f32 against f64 at the edge).
+    let outside = (0..SIZE * SIZE)
+        .filter(|&i| {
+            let (x, y) = (i % SIZE, i / SIZE);
+            let near_edge = (x.saturating_sub(1)..=(x + 1).min(SIZE - 1)).any(|nx| {
+                (y.saturating_sub(1)..=(y + 1).min(SIZE - 1))
+                    .any(|ny| exact.object[(ny * SIZE + nx) as usize].is_some())
+            });
+            !near_edge && gpu.get_pixel(x, y).0 != background
+        })
+        .count();
+    assert_eq!(outside, 0, "pixels drawn outside the exact silhouettes");
 
     // The same meshes shaded by interpolation (Fixed at the chosen levels) are far off: the exact path is what
     // makes the coarse meshes right.

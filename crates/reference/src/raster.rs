@@ -95,8 +95,8 @@ pub(crate) fn fill_triangle(
     id: TriangleId,
     mut shade: impl FnMut([f64; 3]) -> DVec4,
 ) -> usize {
-    fill_triangle_faces(image, vertices, front, Sides::Front, false, id, |fragment| {
-        Some(shade(fragment.weights))
+    fill_triangle_faces(image, vertices, front, (Sides::Front, false), false, id, |fragment| {
+        Some((shade(fragment.weights), None))
     })
 }
 
@@ -171,16 +171,19 @@ pub(crate) enum Sides {
 }
 
 /// [`fill_triangle`] keeping the faces `sides` says; `shade` gets the [`Fragment`] (weights, side, quad
-/// differences) and may return `None` to discard it (an alpha mask). With `blend`, the fragment is composited over the stored colour (colour = src·α +
+/// differences) and may return `None` to discard it (an alpha mask), or a depth of its own with its colour (the
+/// exact sphere's, `glint_motion::detail::exact_surface`), clamped to [0, 1] and tested after shading as a
+/// fragment shader's depth is; else the interpolated depth is tested, before shading unless `late_depth` (a draw
+/// whose fragments write their depth). With `blend`, the fragment is composited over the stored colour (colour = src·α +
 /// dst·(1 − α), alpha = α + dst·(1 − α)) and the depth is tested but not written, as in the translucent passes.
 pub(crate) fn fill_triangle_faces(
     image: &mut ReferenceImage,
     vertices: &[ScreenVertex; 3],
     front: FrontFace,
-    sides: Sides,
+    (sides, late_depth): (Sides, bool),
     blend: bool,
     id: TriangleId,
-    mut shade: impl FnMut(&Fragment) -> Option<DVec4>,
+    mut shade: impl FnMut(&Fragment) -> Option<(DVec4, Option<f64>)>,
 ) -> usize {
     let [p0, p1, p2] = vertices.map(|v| v.position);
     let signed_area = edge(p0, p1, p2);
@@ -231,7 +234,7 @@ pub(crate) fn fill_triangle_faces(
             let l = e.map(|e| e / area);
             let depth = l[0] * oriented[0].depth + l[1] * oriented[1].depth + l[2] * oriented[2].depth;
             let i = row + x as usize;
-            if depth.is_nan() || depth >= image.depth[i] {
+            if !late_depth && (depth.is_nan() || depth >= image.depth[i]) {
                 continue;
             }
             let weights = setup.weights(l);
@@ -242,9 +245,13 @@ pub(crate) fn fill_triangle_faces(
                 y,
                 setup: &setup,
             };
-            let Some(src) = shade(&fragment) else {
+            let Some((src, own_depth)) = shade(&fragment) else {
                 continue;
             };
+            let depth = own_depth.map_or(depth, |d| d.clamp(0.0, 1.0));
+            if (late_depth || own_depth.is_some()) && (depth.is_nan() || depth >= image.depth[i]) {
+                continue;
+            }
             let src = clamp_colour(src);
             if blend {
                 let dst = image.colour[i];

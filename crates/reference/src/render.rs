@@ -60,7 +60,7 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
             exact_sphere: (exact && mode == ShadingMode::Phong).then(|| ExactSphere {
                 eye_to_object: view.model_view.inverse(),
                 normal_matrix: view.normal_matrix,
-                perspective: settings.fov_y().is_some(),
+                projection,
             }),
             lights,
             global_ambient,
@@ -222,7 +222,8 @@ fn draw_object(
         };
         for fan in polygon.fan() {
             let screen = fan.map(|v| ScreenVertex::from_clip(v.clip, width, height));
-            fill_triangle_faces(image, &screen, front, sides, blend, id, |fragment| {
+            let late_depth = shading.exact_sphere.is_some();
+            fill_triangle_faces(image, &screen, front, (sides, late_depth), blend, id, |fragment| {
                 shading.fragment_colour(&fan, fragment, &mut flat)
             });
         }

@@ -13,7 +13,7 @@
 //!
 //! then a masked material discards fragments whose alpha is below its cut-off and draws the rest with alpha 1.
 
-use glam::{DAffine3, DMat3, DVec2, DVec3, DVec4};
+use glam::{DAffine3, DMat3, DMat4, DVec2, DVec3, DVec4};
 use glint_scene::{
     AlphaMode, EyeLight, LitColour, Material, Sampler, ShadingMode, SurfacePoint, Texture, Viewer, shade_parts,
 };
@@ -53,20 +53,25 @@ pub(crate) struct ExactSphere {
     pub eye_to_object: DAffine3,
     /// The model-view's normal matrix.
     pub normal_matrix: DMat3,
-    /// Rays run from the eye (perspective) or along −Z (orthographic).
-    pub perspective: bool,
+    /// The camera's projection: rays run from the eye (perspective) or along −Z (orthographic), and the hit's
+    /// depth is its NDC z.
+    pub projection: DMat4,
 }
 
 impl ExactSphere {
-    /// The eye-space point and (unnormalised) outward normal where the ray through the eye-space mesh point `p`
-    /// meets the sphere: the near side for a front face, the far side for a back face; the tangent point where
-    /// the ray passes a hair outside.
-    pub fn at(&self, p: DVec3, front_facing: bool) -> (DVec3, DVec3) {
-        let ray = if self.perspective { p } else { DVec3::NEG_Z };
+    /// The eye-space point and (unnormalised) outward normal where the ray through the eye-space hull point `p`
+    /// meets the sphere: the near side for a front face, the far side for a back face; `None` where it misses.
+    pub fn at(&self, p: DVec3, front_facing: bool) -> Option<(DVec3, DVec3)> {
+        let perspective = self.projection.col(2).w != 0.0;
+        let ray = if perspective { p } else { DVec3::NEG_Z };
         let o = self.eye_to_object.transform_point3(p);
         let d = self.eye_to_object.transform_vector3(ray);
         let (a, b, c) = (d.dot(d), o.dot(d), o.dot(o) - 1.0);
-        let root = (b * b - a * c).max(0.0).sqrt();
+        let discriminant = b * b - a * c;
+        if discriminant < 0.0 {
+            return None;
+        }
+        let root = discriminant.sqrt();
         let k = -(b + root.copysign(b));
         let (near, far) = if k == 0.0 {
             (0.0, 0.0)
@@ -74,7 +79,13 @@ impl ExactSphere {
             ((c / k).min(k / a), (c / k).max(k / a))
         };
         let t = if front_facing { near } else { far };
-        (p + t * ray, self.normal_matrix * (o + t * d))
+        Some((p + t * ray, self.normal_matrix * (o + t * d)))
+    }
+
+    /// NDC depth of eye-space point `p`.
+    pub fn depth(&self, p: DVec3) -> f64 {
+        let clip = self.projection * p.extend(1.0);
+        clip.z / clip.w
     }
 }
 
@@ -175,19 +186,21 @@ impl ObjectShading<'_> {
 
     /// A fragment's colour from the three (clipped) vertices of its screen triangle and the fragment (weights,
     /// side, quad differences); `flat` gives the triangle's colour parts for a side. `None`: discarded by the
-    /// material's alpha mask.
+    /// material's alpha mask, or on an exact sphere where the pixel's ray misses it. With the colour, the depth
+    /// the fragment writes: the exact sphere's, else `None` (the interpolated one).
     pub fn fragment_colour(
         &self,
         vertices: &[ClipVertex; 3],
         fragment: &Fragment,
         flat: &mut impl FnMut(bool) -> VertexLit,
-    ) -> Option<DVec4> {
+    ) -> Option<(DVec4, Option<f64>)> {
         let (weights, front_facing) = (fragment.weights, fragment.front_facing);
         let tex = self.texel(vertices, fragment);
         let textured = |lit: VertexLit| {
             clamp_colour((tex.truncate() * lit.colour.truncate() + lit.secondary).extend(tex.w * lit.colour.w))
         };
         let back = self.material.two_sided() && !front_facing;
+        let mut depth = None;
         let colour = match self.mode {
             ShadingMode::Flat => textured(flat(front_facing)),
             ShadingMode::Gouraud => textured(VertexLit {
@@ -201,15 +214,17 @@ impl ObjectShading<'_> {
                 let mut eye = interpolate(vertices.map(|v| v.eye), weights);
                 let mut normal = interpolate(vertices.map(|v| v.normal), weights);
                 if let Some(sphere) = &self.exact_sphere {
-                    (eye, normal) = sphere.at(eye, front_facing);
+                    (eye, normal) = sphere.at(eye, front_facing)?;
+                    depth = Some(sphere.depth(eye));
                 }
                 let lit = self.lit(eye, self.sided(normal, front_facing));
                 clamp_colour(lit.tinted(interpolate(vertices.map(|v| v.tint), weights) * tex))
             }
         };
-        match self.material.alpha_mode() {
+        let colour = match self.material.alpha_mode() {
             AlphaMode::Mask { cutoff } => (colour.w >= cutoff).then(|| colour.truncate().extend(1.0)),
             AlphaMode::Auto | AlphaMode::Blend => Some(colour),
-        }
+        }?;
+        Some((colour, depth))
     }
 }

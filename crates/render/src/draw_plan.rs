@@ -74,6 +74,7 @@ fn variant(d: &Drawable) -> Variant {
             Lighting::Either
         },
         culled: false,
+        exact_sphere: d.exact_sphere,
     }
 }
 
@@ -107,6 +108,8 @@ struct Drawable<'w> {
     texture: Option<BaseColourTexture>,
     /// The object record's flags.
     flags: u32,
+    /// Phong shading on the exact sphere (`Variant::exact_sphere`).
+    exact_sphere: bool,
 }
 
 impl Drawable<'_> {
@@ -140,22 +143,18 @@ fn drawable<'w>(world: &'w World, entity: Entity, meshes: Option<&Meshes>) -> Re
             flags::VERTEX_COLOURS
         } else {
             0
-        }
-        | if mode == ShadingMode::Phong
-            && world
-                .get::<glint_motion::ChosenDetail>(entity)
-                .is_some_and(|c| c.exact_surface)
-        {
-            flags::EXACT_SPHERE
-        } else {
-            0
         };
+    let exact_sphere = mode == ShadingMode::Phong
+        && world
+            .get::<glint_motion::ChosenDetail>(entity)
+            .is_some_and(|c| c.exact_surface);
     Ok(Drawable {
         mesh,
         material,
         mode,
         texture,
         flags,
+        exact_sphere,
     })
 }
 

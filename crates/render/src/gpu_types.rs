@@ -68,9 +68,6 @@ pub mod flags {
     pub const VERTEX_COLOURS: u32 = 2;
     /// The material's emission is tinted like its ambient and diffuse terms.
     pub const TINTED_EMISSION: u32 = 4;
-    /// Phong shading lights each fragment where its pixel's ray meets the object's unit sphere, with the exact
-    /// normal there (`glint_motion::detail::exact_surface`).
-    pub const EXACT_SPHERE: u32 = 8;
 }
 
 /// Mirrors WGSL `Object` (frame.inc.wgsl): one drawable as the current camera sees it.

@@ -203,6 +203,7 @@ impl Pipelines {
             masked: true,
             lighting: Lighting::Either,
             culled: false,
+            exact_sphere: false,
         };
         for mode in ShadingMode::ALL {
             let variant = Variant {

@@ -258,12 +258,22 @@ mod tests {
                     masked: bits & 8 != 0,
                     lighting,
                     culled: false,
+                    exact_sphere: false,
                 };
                 all.push(variant);
                 all.push(Variant {
                     culled: true,
                     ..variant
                 });
+                if name == "shade_phong.wgsl" {
+                    for culled in [false, true] {
+                        all.push(Variant {
+                            culled,
+                            exact_sphere: true,
+                            ..variant
+                        });
+                    }
+                }
             }
         }
         all

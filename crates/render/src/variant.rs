@@ -37,12 +37,16 @@ pub struct Variant {
     /// Drawn from the draw's culled index list (`triangle_culling`): one instance, each index naming an object
     /// record and a vertex, the vertex pulled from the storage bindings.
     pub culled: bool,
+    /// Phong shading on the object's exact sphere, drawn with a hull (`glint_motion::detail::exact_surface`):
+    /// each fragment lit where its pixel's ray meets the sphere and given that point's depth, or discarded where
+    /// the ray misses it.
+    pub exact_sphere: bool,
 }
 
 impl Variant {
     /// The shader defines (`shader::compose_variant`) of this variant.
     pub fn defines(&self) -> Vec<&'static str> {
-        let mut defines = Vec::with_capacity(7);
+        let mut defines = Vec::with_capacity(8);
         for (on, name) in [
             (self.textured, "TEXTURED"),
             (self.tinted, "TINTED"),
@@ -51,6 +55,7 @@ impl Variant {
             (self.lighting != Lighting::Lit, "CACHED"),
             (self.lighting != Lighting::Cached, "LIT"),
             (self.culled, "CULLED"),
+            (self.exact_sphere, "EXACT_SPHERE"),
         ] {
             if on {
                 defines.push(name);
@@ -94,6 +99,7 @@ mod tests {
             masked: false,
             lighting: Lighting::Either,
             culled: false,
+            exact_sphere: false,
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "LIT"]);
         let v = Variant {
@@ -102,5 +108,11 @@ mod tests {
             ..v
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "CULLED"]);
+        let v = Variant {
+            lighting: Lighting::Lit,
+            exact_sphere: true,
+            ..v
+        };
+        assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "LIT", "CULLED", "EXACT_SPHERE"]);
     }
 }

@@ -59,8 +59,8 @@
 //!
 //! - Phong is given 1/255 at 256×128 (sphere; measured 1 already at 128×64) or 256×256 (torus) at 60 pixels'
 //!   radius, and small objects get coarser levels. That is the law of the mesh's interpolated shading; under
-//!   `MaxError` a Phong sphere is instead shaded on its exact surface ([`exact_surface`]) and only needs a mesh
-//!   fine enough for its silhouette: 16×8 at 10 pixels' radius, 64×32 at 60, 256×128 at 1,000.
+//!   `MaxError` a Phong sphere is instead drawn on its exact surface ([`exact_surface`]), with the hull of least
+//!   cost: the octahedron up to a few pixels' radius, finer hulls for larger spheres.
 //! - Gouraud's envelope is set by its worst highlights: its law is conservative (often 5–10× the typical
 //!   measurement), so Gouraud gets finer meshes than it usually needs; 1/255 is met for matte materials, a shiny
 //!   one needs a few 1/255 at 1024×512.
@@ -205,22 +205,38 @@ pub fn whole_steps(bound: f64) -> f64 {
     (bound * 255.0 + 0.01).floor().min(MAX_STEPS)
 }
 
-/// Whether error-bounded detail draws `shape` in `mode` with its exact surface: a sphere in Phong shading. Each
-/// fragment is then lit where its pixel's ray meets the sphere (the object's unit sphere under its model-view, so
-/// an ellipsoid under a non-uniform scale), with the exact normal there, instead of at the interpolated position
-/// and normal. The mesh lies inside the sphere (its vertices are on it), so every pixel it covers has such a
-/// point: the shading error is the GPU's own rounding at any level, and the mesh only has to give the silhouette
-/// ([`EXACT_SILHOUETTE_PX`]). Gouraud and flat shading light vertices and facets, which no per-fragment point can
-/// mend, and the torus keeps its interpolated normals.
+/// Whether error-bounded detail draws `shape` in `mode` with its exact surface: a sphere in Phong shading. It is
+/// then drawn with a hull, a UV sphere scaled to contain it (`glint_scene::mesh::primitives::sphere_hull`), and
+/// each fragment is lit where its pixel's ray meets the sphere (the object's unit sphere under its model-view, so
+/// an ellipsoid under a non-uniform scale), with the exact normal there, and given that point's depth; a fragment
+/// whose ray misses the sphere is discarded. Shading, silhouette and depth are then the exact sphere's at any
+/// level, up to the GPU's rounding, and the level only sets the cost ([`hull_cost`]). Gouraud and flat shading
+/// light vertices and facets, which no per-fragment point can mend, and the torus keeps its interpolated normals.
 pub fn exact_surface(shape: PrimitiveShape, mode: ShadingMode) -> bool {
     matches!(shape, PrimitiveShape::Sphere) && mode == ShadingMode::Phong
 }
 
-/// For a primitive drawn with its exact surface ([`exact_surface`]), the largest sagitta of its facets' edges,
-/// pixels, a level may have: a quarter pixel. A facet's middle sinks about twice as far as its edges, so the mesh's
-/// silhouette then lies within about half a pixel inside the exact one, inside the one-pixel band the metric
-/// leaves out.
-pub const EXACT_SILHOUETTE_PX: f64 = 0.25;
+/// The hull of detail level `level` for a sphere drawn on its exact surface: `4·2^l` sectors and half as many
+/// stacks, from the octahedron (4×2) at level 0 to 512×256 at the finest.
+pub fn hull_tessellation(level: u8) -> Tessellation {
+    let n = 4u32 << level.min(DETAIL_LEVELS - 1);
+    Tessellation(n, n / 2)
+}
+
+/// What a triangle costs against one fragment, in the cost [`hull_cost`] minimises: on lavapipe a small
+/// triangle's set-up and its partly covered 4×4 blocks cost about as much as 32 covered fragments.
+pub const TRIANGLE_COST_FRAGMENTS: f64 = 32.0;
+
+/// The cost, in fragments, of drawing a sphere of projected radius `radius_px` with the hull at `tessellation`:
+/// its front triangles (half) at [`TRIANGLE_COST_FRAGMENTS`] each, plus the fragments the hull covers (its radius
+/// is the sphere's times the hull's scale), the discarded ones among them. A coarse hull wastes fragments, a fine
+/// one triangles; the least cost lies between.
+pub fn hull_cost(tessellation: Tessellation, radius_px: f64) -> f64 {
+    let Tessellation(sectors, stacks) = tessellation;
+    let scale = glint_scene::mesh::primitives::sphere_hull_scale(sectors, stacks).unwrap_or(f64::INFINITY);
+    let triangles = 2.0 * f64::from(sectors) * f64::from(stacks);
+    TRIANGLE_COST_FRAGMENTS * triangles / 2.0 + std::f64::consts::PI * (scale * radius_px).powi(2)
+}
 
 /// What [`choose_level`] chose.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -239,9 +255,9 @@ pub struct LevelChoice {
 /// `None` where no law covers the shape in this mode (it keeps its authored tessellation). The measured error is
 /// whole 1/255 steps, so the bound counts in whole steps ([`whole_steps`]): below 1/255 nothing meets it.
 ///
-/// A primitive drawn with its exact surface ([`exact_surface`]) has no shading error to bound beyond the GPU's
-/// rounding (one step, which every bound of at least one step allows): it gets the coarsest level whose edges'
-/// sagitta, projected, is at most [`EXACT_SILHOUETTE_PX`].
+/// A primitive drawn with its exact surface ([`exact_surface`]) has no error to bound beyond the GPU's rounding
+/// (one step, which every bound of at least one step allows): it gets the hull level of least [`hull_cost`]
+/// ([`hull_tessellation`]). Where the camera is inside it (an infinite projected radius) it gets the finest, unmet.
 pub fn choose_level(
     shape: PrimitiveShape,
     mode: ShadingMode,
@@ -251,29 +267,41 @@ pub fn choose_level(
 ) -> Option<LevelChoice> {
     law_constants(shape, mode)?;
     let steps = whole_steps(bound);
-    let exact = exact_surface(shape, mode);
+    let finest = DETAIL_LEVELS - 1;
+    if exact_surface(shape, mode) {
+        let cost = |level| hull_cost(hull_tessellation(level), radius_px);
+        let (level, met) = if radius_px.is_finite() {
+            let level = (0..DETAIL_LEVELS)
+                .min_by(|&a, &b| cost(a).total_cmp(&cost(b)))
+                .unwrap_or(0);
+            (level, steps >= 1.0)
+        } else {
+            (finest, false)
+        };
+        return Some(LevelChoice {
+            level,
+            tessellation: hull_tessellation(level),
+            met,
+            exact_surface: true,
+        });
+    }
     for level in 0..DETAIL_LEVELS {
         let tessellation = shape.level_tessellation(level);
-        let within = if exact {
-            radius_px * shape.sagitta(tessellation) <= EXACT_SILHOUETTE_PX
-        } else {
-            predicted_error(shape, mode, gains, tessellation, radius_px)? <= steps
-        };
-        if steps >= 1.0 && within {
+        let predicted = predicted_error(shape, mode, gains, tessellation, radius_px)?;
+        if steps >= 1.0 && predicted <= steps {
             return Some(LevelChoice {
                 level,
                 tessellation,
                 met: true,
-                exact_surface: exact,
+                exact_surface: false,
             });
         }
     }
-    let level = DETAIL_LEVELS - 1;
     Some(LevelChoice {
-        level,
-        tessellation: shape.level_tessellation(level),
+        level: finest,
+        tessellation: shape.level_tessellation(finest),
         met: false,
-        exact_surface: exact,
+        exact_surface: false,
     })
 }
 
@@ -324,29 +352,31 @@ mod tests {
     }
 
     #[test]
-    fn a_phong_sphere_is_drawn_exact_with_a_mesh_just_fine_enough_for_its_silhouette() {
+    fn a_phong_sphere_is_drawn_exact_with_the_hull_of_least_cost() {
         let shiny = gains(0.7, 200.0);
         let sphere = PrimitiveShape::Sphere;
         let torus = PrimitiveShape::Torus { major: 1.0, minor: 0.4 };
         assert!(exact_surface(sphere, ShadingMode::Phong));
         assert!(!exact_surface(sphere, ShadingMode::Gouraud) && !exact_surface(sphere, ShadingMode::Flat));
         assert!(!exact_surface(torus, ShadingMode::Phong));
+        assert_eq!(hull_tessellation(0), Tessellation(4, 2));
         let mut last = 0;
         for radius in [0.5, 3.0, 10.0, 40.0, 160.0, 640.0] {
             let choice = choose_level(sphere, ShadingMode::Phong, &shiny, radius, 1.0 / 255.0).unwrap();
             assert!(choice.met && choice.exact_surface, "{radius}: {choice:?}");
-            let sagitta_px = |level| radius * sphere.sagitta(sphere.level_tessellation(level));
-            assert!(sagitta_px(choice.level) <= EXACT_SILHOUETTE_PX, "{radius}: {choice:?}");
-            if choice.level > 0 {
-                assert!(
-                    sagitta_px(choice.level - 1) > EXACT_SILHOUETTE_PX,
-                    "the coarsest such level"
-                );
-            }
+            assert_eq!(choice.tessellation, hull_tessellation(choice.level));
+            let cost = |level| hull_cost(hull_tessellation(level), radius);
+            assert!(
+                (0..DETAIL_LEVELS).all(|l| cost(choice.level) <= cost(l)),
+                "{radius}: {choice:?}"
+            );
             assert!(choice.level >= last, "nearer, not coarser");
             last = choice.level;
         }
-        // The shininess no longer matters, a bound under a step still cannot be met, and neither can a sphere the
+        let small = choose_level(sphere, ShadingMode::Phong, &shiny, 3.0, 1.0 / 255.0).unwrap();
+        assert_eq!(small.level, 0, "a few pixels: the octahedron");
+        assert!(last > 1, "large: a finer hull");
+        // The shininess does not matter, a bound under a step still cannot be met, and neither can a sphere the
         // camera is inside.
         let matte = choose_level(sphere, ShadingMode::Phong, &gains(0.0, 1.0), 40.0, 1.0 / 255.0).unwrap();
         assert_eq!(

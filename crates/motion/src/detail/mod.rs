@@ -146,16 +146,23 @@ pub fn choose_detail_levels(
             });
         }
         // Seen by no bounded camera: the coarsest level.
-        let choice = choice.unwrap_or(LevelChoice {
-            level: 0,
-            tessellation: shape.level_tessellation(0),
-            met: true,
-            exact_surface: laws::exact_surface(shape, *mode),
+        let choice = choice.unwrap_or_else(|| {
+            let exact_surface = laws::exact_surface(shape, *mode);
+            LevelChoice {
+                level: 0,
+                tessellation: if exact_surface {
+                    laws::hull_tessellation(0)
+                } else {
+                    shape.level_tessellation(0)
+                },
+                met: true,
+                exact_surface,
+            }
         });
         frame.primitives += 1;
         frame.unmet += usize::from(!choice.met);
         frame.triangles += triangles(choice.tessellation);
-        let wanted = match cache.handle(&mut meshes, shape, choice.tessellation) {
+        let wanted = match cache.handle(&mut meshes, shape, choice.tessellation, choice.exact_surface) {
             Ok(wanted) => wanted,
             Err(error) => {
                 tracing::warn!("error-bounded detail: {entity}: {error}");
@@ -202,7 +209,7 @@ fn restore_authored(
     commands: &mut Commands,
 ) {
     commands.entity(entity).try_remove::<ChosenDetail>();
-    match cache.handle(meshes, primitive.shape(), primitive.authored()) {
+    match cache.handle(meshes, primitive.shape(), primitive.authored(), false) {
         Ok(authored) if authored != handle => {
             commands.entity(entity).try_insert(authored);
         }

@@ -94,6 +94,41 @@ pub fn uv_sphere(sectors: u32, stacks: u32) -> Result<Mesh, MeshError> {
     }))
 }
 
+/// How much [`uv_sphere`]`(sectors, stacks)` must be scaled to contain the unit sphere: 1 over the least distance
+/// from the centre to a facet's plane (√3 for the octahedron `(4, 2)`). Each quad between two rings is planar, and
+/// its plane's nearest point lies in the meridian half-way across it, where the rings' chords are at
+/// `(sin θ · cos(Δφ/2), cos θ)`: the distance is that of the line through two such points. `None` for parameters
+/// [`uv_sphere`] refuses.
+pub fn sphere_hull_scale(sectors: u32, stacks: u32) -> Option<f64> {
+    check_sphere(sectors, stacks).ok()?;
+    let half = (PI / f64::from(sectors)).cos();
+    let ring = |i: u32| {
+        let theta = PI * f64::from(i) / f64::from(stacks);
+        glam::DVec2::new(theta.sin() * half, theta.cos())
+    };
+    let nearest = (0..stacks)
+        .map(|i| {
+            let (a, b) = (ring(i), ring(i + 1));
+            a.perp_dot(b).abs() / (b - a).length()
+        })
+        .fold(f64::INFINITY, f64::min);
+    Some(1.0 / nearest)
+}
+
+/// [`uv_sphere`]`(sectors, stacks)` scaled by [`sphere_hull_scale`] (and a millionth more, for the f32
+/// positions), so that the unit sphere lies wholly inside it, touching its nearest facets: every ray that meets
+/// the sphere passes through a front facet first. Error-bounded detail draws a sphere on its exact surface with
+/// it, discarding the fragments whose ray misses (`glint_motion::detail::exact_surface`). Normals and texture
+/// coordinates are the sphere's.
+pub fn sphere_hull(sectors: u32, stacks: u32) -> Result<Mesh, MeshError> {
+    let mut mesh = uv_sphere(sectors, stacks)?;
+    let scale = sphere_hull_scale(sectors, stacks).unwrap_or(1.0) * (1.0 + 1e-6);
+    for p in &mut mesh.positions {
+        *p = (p.as_dvec3() * scale).as_vec3();
+    }
+    Ok(mesh)
+}
+
 /// A torus around +Y: ring radius `major` (centre to tube centre), tube radius `minor` < `major`, with
 /// `major_segments` around the ring and `minor_segments` around the tube. Normals are analytic: from the nearest
 /// point of the ring's centre circle to the surface point.
@@ -156,6 +191,29 @@ pub fn cube() -> Mesh {
 mod tests {
     use super::*;
     use crate::mesh::normals::face_normal;
+
+    #[test]
+    fn a_sphere_hull_holds_the_unit_sphere_and_touches_it() {
+        assert!(
+            (sphere_hull_scale(4, 2).unwrap() - 3f64.sqrt()).abs() < 1e-12,
+            "the octahedron"
+        );
+        assert_eq!(sphere_hull_scale(2, 8), None);
+        for (sectors, stacks) in [(4, 2), (8, 4), (16, 8), (32, 16), (5, 3)] {
+            let hull = sphere_hull(sectors, stacks).unwrap();
+            let p = hull.positions();
+            // The least distance from the centre to a facet's plane, over the triangles with an area.
+            let nearest = hull
+                .triangles()
+                .filter_map(|[a, b, c]| {
+                    let [a, b, c] = [a, b, c].map(|i| p[i as usize].as_dvec3());
+                    let n = (b - a).cross(c - a);
+                    (n.length() > 1e-9).then(|| n.normalize().dot(a))
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(nearest >= 1.0 && nearest < 1.0 + 1e-5, "{sectors}×{stacks}: {nearest}");
+        }
+    }
 
     /// Every non-degenerate triangle faces away from `inside(centroid)`.
     fn assert_outward(mesh: &Mesh, inside: impl Fn(DVec3) -> DVec3) {
