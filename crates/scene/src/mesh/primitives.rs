@@ -211,7 +211,7 @@ mod tests {
                     (n.length() > 1e-9).then(|| n.normalize().dot(a))
                 })
                 .fold(f64::INFINITY, f64::min);
-            assert!(nearest >= 1.0 && nearest < 1.0 + 1e-5, "{sectors}×{stacks}: {nearest}");
+            assert!((1.0..1.0 + 1e-5).contains(&nearest), "{sectors}×{stacks}: {nearest}");
         }
     }
 
