@@ -234,8 +234,25 @@ pub const TRIANGLE_COST_FRAGMENTS: f64 = 32.0;
 pub fn hull_cost(tessellation: Tessellation, radius_px: f64) -> f64 {
     let Tessellation(sectors, stacks) = tessellation;
     let scale = glint_scene::mesh::primitives::sphere_hull_scale(sectors, stacks).unwrap_or(f64::INFINITY);
-    let triangles = 2.0 * f64::from(sectors) * f64::from(stacks);
+    hull_cost_at(tessellation, scale, radius_px)
+}
+
+/// [`hull_cost`] with the hull's scale given.
+fn hull_cost_at(tessellation: Tessellation, scale: f64, radius_px: f64) -> f64 {
+    let triangles = 2.0 * f64::from(tessellation.0) * f64::from(tessellation.1);
     TRIANGLE_COST_FRAGMENTS * triangles / 2.0 + std::f64::consts::PI * (scale * radius_px).powi(2)
+}
+
+/// The scale of each level's hull ([`hull_tessellation`]), worked out once: the choice runs for every primitive
+/// every frame.
+fn hull_scales() -> &'static [f64; DETAIL_LEVELS as usize] {
+    static SCALES: std::sync::OnceLock<[f64; DETAIL_LEVELS as usize]> = std::sync::OnceLock::new();
+    SCALES.get_or_init(|| {
+        std::array::from_fn(|level| {
+            let Tessellation(sectors, stacks) = hull_tessellation(level as u8);
+            glint_scene::mesh::primitives::sphere_hull_scale(sectors, stacks).unwrap_or(f64::INFINITY)
+        })
+    })
 }
 
 /// What [`choose_level`] chose.
@@ -269,12 +286,17 @@ pub fn choose_level(
     let steps = whole_steps(bound);
     let finest = DETAIL_LEVELS - 1;
     if exact_surface(shape, mode) {
-        let cost = |level| hull_cost(hull_tessellation(level), radius_px);
         let (level, met) = if radius_px.is_finite() {
-            let level = (0..DETAIL_LEVELS)
-                .min_by(|&a, &b| cost(a).total_cmp(&cost(b)))
-                .unwrap_or(0);
-            (level, steps >= 1.0)
+            let scales = hull_scales();
+            let cost = |level: u8| hull_cost_at(hull_tessellation(level), scales[usize::from(level)], radius_px);
+            let mut best = (0, cost(0));
+            for level in 1..DETAIL_LEVELS {
+                let c = cost(level);
+                if c < best.1 {
+                    best = (level, c);
+                }
+            }
+            (best.0, steps >= 1.0)
         } else {
             (finest, false)
         };
