@@ -223,9 +223,12 @@ pub fn hull_tessellation(level: u8) -> Tessellation {
     Tessellation(n, n / 2)
 }
 
-/// What a triangle costs against one fragment, in the cost [`hull_cost`] minimises: on lavapipe a small
-/// triangle's set-up and its partly covered 4×4 blocks cost about as much as 32 covered fragments.
-pub const TRIANGLE_COST_FRAGMENTS: f64 = 32.0;
+/// What a triangle costs against one fragment, in the cost [`hull_cost`] minimises. Measured on lavapipe with
+/// the sphere grid of `../shared/bench-scenes.md` (1,000 spheres of about 10 pixels' radius at 1280×720, static,
+/// Phong, `MaxError(1/255)`; two alternating runs): 128, which gives every sphere the octahedron, took 55–56 ms a
+/// frame; 32 (half octahedra, half 8×4 hulls) 62–68 ms; 8 (all 8×4) 74–77 ms. A discarded fragment only casts its
+/// ray, and a small triangle's set-up and partly covered 4×4 blocks cost far more.
+pub const TRIANGLE_COST_FRAGMENTS: f64 = 128.0;
 
 /// The cost, in fragments, of drawing a sphere of projected radius `radius_px` with the hull at `tessellation`:
 /// its front triangles (half) at [`TRIANGLE_COST_FRAGMENTS`] each, plus the fragments the hull covers (its radius
