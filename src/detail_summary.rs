@@ -41,7 +41,7 @@ pub fn detail_summary(world: &mut World) -> String {
                 } else {
                     ""
                 },
-                if c.met { "" } else { ", bound NOT met (finest level)" }
+                if c.met { "" } else { ", bound NOT met" }
             ),
         };
         let _ = writeln!(out, "{entity}: {:?}, {}: {choice}", primitive.shape(), mode.name());

@@ -315,18 +315,26 @@ fn fixed_changes_nothing_and_switching_back_restores_the_authored_mesh() {
 }
 
 #[test]
-fn an_unreachable_bound_takes_the_finest_level_and_is_counted() {
+fn an_unreachable_bound_is_counted_and_capped_by_projected_size() {
+    // Flat shading cannot reach 1/255 at any level: the level follows the projected size (at most 64 triangles
+    // per pixel), nearer never coarser, not the finest million triangles.
     let material = probe_material(0.7, 60.0).unwrap();
     let detail = Detail::max_error(1.0 / 255.0).unwrap();
-    let scene = probe(sphere(), material, ShadingMode::Flat, 2.9, detail)
+    let mut scene = probe(sphere(), material, ShadingMode::Flat, 2.9, detail)
         .build(None)
         .unwrap();
-    let choice = chosen(&scene);
-    assert!(!choice.met);
-    assert_eq!(choice.level, DETAIL_LEVELS - 1);
-    assert_eq!(choice.tessellation, Tessellation(1024, 512));
+    let near = chosen(&scene);
+    assert!(!near.met);
+    assert!(near.level < DETAIL_LEVELS - 1, "{near:?}");
     let stats = scene.app.world().resource::<DetailStats>();
     assert_eq!((stats.primitives, stats.unmet), (1, 1));
+    move_camera(&mut scene, 18.0);
+    let far = chosen(&scene);
+    assert!(!far.met && far.level < near.level, "{near:?} {far:?}");
+    assert!(
+        triangles(&scene) <= 2 * 32 * 16,
+        "55 pixels: at most 64 triangles a pixel"
+    );
     // Below one 8-bit step nothing can be met, whatever the mode.
     let detail = Detail::max_error(0.5 / 255.0).unwrap();
     let scene = probe(sphere(), material, ShadingMode::Phong, 25.0, detail)

@@ -148,7 +148,9 @@ pub fn detail_markdown(renderer: &mut Renderer, size: u32, frames: usize, quick:
          choosing each one's from its projected size, material and shading mode (`glint_motion::detail::laws`). \
          Frame time is the median of {frames} frames' render-pass GPU time (wall time where the adapter has no \
          timestamps); error is `glint report`'s metric against the exact reference, in 1/255 units; `unmet` counts \
-         the primitives whose bound even the finest level cannot meet (they get the finest).\n"
+         the primitives whose bound no level can meet (`glint_motion::detail::laws::choose_level` says which level \
+         they get then). Spheres in Phong shading under `MaxError` are drawn on their exact surface \
+         (`glint_motion::detail::exact_surface`).\n"
     );
     for &mode in modes {
         let _ = writeln!(md, "## {}\n", mode.name());

@@ -265,15 +265,19 @@ pub struct LevelChoice {
     pub level: u8,
     /// Its tessellation.
     pub tessellation: Tessellation,
-    /// Whether the predicted error is within the bound (false: the finest level, which still misses it).
+    /// Whether the predicted error is within the bound (false: a level that still misses it, see
+    /// [`choose_level`]).
     pub met: bool,
     /// Whether the primitive is drawn with its exact surface per fragment ([`exact_surface`]).
     pub exact_surface: bool,
 }
 
-/// The coarsest level whose predicted error is within `bound` (colour units), or the finest with `met` false;
-/// `None` where no law covers the shape in this mode (it keeps its authored tessellation). The measured error is
-/// whole 1/255 steps, so the bound counts in whole steps ([`whole_steps`]): below 1/255 nothing meets it.
+/// The coarsest level whose predicted error is within `bound` (colour units); `None` where no law covers the shape
+/// in this mode (it keeps its authored tessellation). The measured error is whole 1/255 steps, so the bound counts
+/// in whole steps ([`whole_steps`]): below 1/255 nothing meets it. Where no level meets it, `met` is false and the
+/// level is the finest if some level would meet it at a smaller projected size (so that a nearer primitive is
+/// never coarser than a farther one), else [`capped_level`]: a bound no level meets at any size (flat shading at
+/// tight bounds, a bound under one step) is not worth a million triangles per primitive.
 ///
 /// A primitive drawn with its exact surface ([`exact_surface`]) has no error to bound beyond the GPU's rounding
 /// (one step, which every bound of at least one step allows): it gets the hull level of least [`hull_cost`]
@@ -322,12 +326,41 @@ pub fn choose_level(
             });
         }
     }
+    // No level meets the bound here. Where a level would at a smaller size (the shading part alone is within it:
+    // only the silhouette part, which grows with size, is over), the finest, so that nearer is never coarser;
+    // where none would at any size, the cost cap.
+    let small = predicted_error(shape, mode, gains, shape.level_tessellation(finest), 0.0)?;
+    let level = if steps >= 1.0 && small <= steps {
+        finest
+    } else {
+        capped_level(shape, radius_px)
+    };
     Some(LevelChoice {
-        level: finest,
-        tessellation: shape.level_tessellation(finest),
+        level,
+        tessellation: shape.level_tessellation(level),
         met: false,
         exact_surface: false,
     })
+}
+
+/// The most triangles per pixel of its projected disc (at least one pixel) a primitive whose bound no level
+/// meets at any size is given: flat shading's error does not shrink with size, so at 1/255 the finest level
+/// (a million triangles) would be given to every primitive however small, and 10,000 of them ran a frame past
+/// the renderer's two minutes.
+pub const UNMET_TRIANGLES_PER_PIXEL: f64 = 64.0;
+
+/// The finest level of `shape` with at most [`UNMET_TRIANGLES_PER_PIXEL`] triangles per pixel of a disc of
+/// `radius_px` pixels (at least one pixel; level 0 at the least), the finest where the radius is infinite.
+pub fn capped_level(shape: PrimitiveShape, radius_px: f64) -> u8 {
+    let pixels = (std::f64::consts::PI * radius_px * radius_px).max(1.0);
+    let budget = UNMET_TRIANGLES_PER_PIXEL * pixels;
+    (1..DETAIL_LEVELS)
+        .take_while(|&level| {
+            let Tessellation(a, b) = shape.level_tessellation(level);
+            2.0 * f64::from(a) * f64::from(b) <= budget
+        })
+        .last()
+        .unwrap_or(0)
 }
 
 #[cfg(test)]
@@ -423,6 +456,38 @@ mod tests {
     }
 
     #[test]
+    fn bounds_unmet_at_every_size_are_capped_and_nearer_is_never_coarser() {
+        let sphere = PrimitiveShape::Sphere;
+        for g in [gains(0.7, 60.0), gains(0.0, 1.0)] {
+            for (mode, bound) in [
+                (ShadingMode::Flat, 1.0),
+                (ShadingMode::Gouraud, 1.0),
+                (ShadingMode::Gouraud, 3.0),
+            ] {
+                let mut last = 0;
+                for radius in [0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0, f64::INFINITY] {
+                    let choice = choose_level(sphere, mode, &g, radius, bound / 255.0).unwrap();
+                    assert!(choice.level >= last, "{mode:?} {bound}: {radius}: {choice:?}");
+                    last = choice.level;
+                    if !choice.met && mode == ShadingMode::Flat {
+                        assert_eq!(choice.level, capped_level(sphere, radius), "{radius}");
+                    }
+                }
+            }
+        }
+        // Flat at 1/255 is unmet at any size: 64 triangles per pixel of the disc, at least level 0.
+        let flat = |radius| choose_level(sphere, ShadingMode::Flat, &gains(0.7, 60.0), radius, 1.0 / 255.0).unwrap();
+        assert_eq!(flat(0.3).level, 0);
+        assert_eq!(
+            flat(3.0).tessellation,
+            Tessellation(32, 16),
+            "1,024 triangles for 28 pixels"
+        );
+        assert_eq!(flat(f64::INFINITY).level, DETAIL_LEVELS - 1);
+        assert!(!flat(3.0).met);
+    }
+
+    #[test]
     fn gains_sum_the_enabled_lights_and_see_a_black_specular() {
         let material = Material::new(
             DVec4::splat(0.1),
@@ -460,7 +525,11 @@ mod tests {
             "0.0039 is 1/255 to four places"
         );
         let below_a_step = choose(ShadingMode::Phong, 3.0, 0.9 / 255.0);
-        assert!(!below_a_step.met && below_a_step.level == DETAIL_LEVELS - 1);
+        assert!(!below_a_step.met && below_a_step.level == capped_level(torus, 3.0));
+        assert!(
+            below_a_step.level < DETAIL_LEVELS - 1,
+            "not a million triangles for 28 pixels"
+        );
         assert!(!choose(ShadingMode::Flat, 30.0, 1.0 / 255.0).met);
         assert!(
             !choose(ShadingMode::Phong, f64::INFINITY, 1.0 / 255.0).met,

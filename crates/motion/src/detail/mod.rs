@@ -30,8 +30,9 @@ pub struct ChosenDetail {
     pub level: u8,
     /// Its tessellation.
     pub tessellation: Tessellation,
-    /// Whether the bound is predicted to hold; false where even the finest level cannot meet it (flat shading at
-    /// tight bounds, a bound below 1/255).
+    /// Whether the bound is predicted to hold; false where no level can meet it (flat shading at tight bounds, a
+    /// bound below 1/255, a shiny Gouraud primitive large on screen): see `laws::choose_level` for the level
+    /// given then.
     pub met: bool,
     /// Whether the renderers shade it with its exact surface per fragment ([`laws::exact_surface`]: a sphere in
     /// Phong shading): each fragment lit where its pixel's ray meets the sphere, with the exact normal.
@@ -43,7 +44,7 @@ pub struct ChosenDetail {
 pub struct DetailStats {
     /// Analytic primitives given a level.
     pub primitives: usize,
-    /// Of those, the ones whose bound cannot be met even at the finest level (they get the finest).
+    /// Of those, the ones whose bound no level can meet (`ChosenDetail::met` false).
     pub unmet: usize,
     /// Triangles of the chosen tessellations, summed over those primitives.
     pub triangles: u64,
@@ -184,15 +185,15 @@ pub fn choose_detail_levels(
         }
     }
     if *stats != frame {
-        // Said when it starts: a bound some primitives cannot meet gives them the finest level, which can make a
-        // frame of many small ones very slow (flat shading at 1/255: a million triangles each).
+        // Said when it starts: a bound some primitives cannot meet is worth knowing (their error is larger than
+        // asked, and those that would meet it when smaller take the finest level).
         if frame.unmet > 0 && stats.unmet == 0 {
             tracing::warn!(
                 unmet = frame.unmet,
                 primitives = frame.primitives,
                 triangles = frame.triangles,
                 "error-bounded detail: some analytic primitives cannot meet their camera's MaxError bound at any \
-                 level and take the finest; loosen the bound or draw them Fixed"
+                 level; loosen the bound, or shade them in another mode"
             );
         }
         *stats = frame;

@@ -18,10 +18,11 @@ pub enum Detail {
     /// Each [`AnalyticPrimitive`] is drawn at the coarsest cached tessellation whose largest per-pixel colour error
     /// against the exact surface (colour units: 1/255 is one step of an 8-bit image) stays within this bound,
     /// finite and > 0. The measured error is whole 8-bit steps, so the bound counts in whole steps (0.0039, 1/255
-    /// to four places, is one step); a bound below one step cannot be met and gets the finest level, counted as
-    /// unmet (`glint_motion::detail::DetailStats`). A sphere in Phong shading is then shaded on its exact surface
-    /// (each fragment where its pixel's ray meets the sphere), so its mesh only has to be fine enough for the
-    /// silhouette (`glint_motion::detail::exact_surface`).
+    /// to four places, is one step); a bound no level can meet (below one step; flat shading at tight bounds) is
+    /// counted as unmet (`glint_motion::detail::DetailStats`). A sphere in Phong shading is drawn on its exact
+    /// surface (each fragment lit, and given its depth, where its pixel's ray meets the sphere, with a hull that
+    /// contains it), which meets any bound of a step or more at the least cost
+    /// (`glint_motion::detail::exact_surface`).
     MaxError(f64),
 }
 
