@@ -217,12 +217,12 @@ fn upload(
             },
         ],
     });
-    let cull = CullMesh {
-        positions: all_positions.clone(),
-        mesh_vertices: mesh.positions().len(),
-        indices: mesh.indices().to_vec(),
-        flat_indices: layout_indices,
-    };
+    let cull = CullMesh::new(
+        all_positions.clone(),
+        mesh.positions().len(),
+        mesh.indices().to_vec(),
+        layout_indices,
+    );
     let chunk = GpuMeshChunk {
         bytes: [&positions, &normals, &indices, &uvs, &colours, &flat[0], &flat[1]]
             .iter()

@@ -53,6 +53,26 @@ pub struct CullMesh {
     pub indices: Vec<u32>,
     /// The flat layout's triangle list (`flat_layout`).
     pub flat_indices: Vec<u32>,
+    /// The least and greatest corner of the positions' bounding box, object space.
+    bounds: [glam::Vec3; 2],
+}
+
+impl CullMesh {
+    /// The culling data of a mesh whose positions binding holds `positions` (the mesh's `mesh_vertices` first),
+    /// drawn with the triangle lists `indices` and (flat) `flat_indices`.
+    pub fn new(positions: Vec<glam::Vec3>, mesh_vertices: usize, indices: Vec<u32>, flat_indices: Vec<u32>) -> Self {
+        let bounds = positions.iter().fold(
+            [glam::Vec3::splat(f32::INFINITY), glam::Vec3::splat(f32::NEG_INFINITY)],
+            |[lo, hi], &p| [lo.min(p), hi.max(p)],
+        );
+        Self {
+            positions,
+            mesh_vertices,
+            indices,
+            flat_indices,
+            bounds,
+        }
+    }
 }
 
 /// What a draw's list depends on; a draw holds still while this stays the same.
@@ -373,6 +393,11 @@ fn cull_object(
     clip: &mut Vec<Vec4>,
     out: &mut Vec<u32>,
 ) {
+    let size = Vec2::new(viewport[0] as f32, viewport[1] as f32);
+    // An object whose bounding box can cover no pixel centre has no triangle that can: none is looked at.
+    if !box_may_cover_a_sample(mesh.bounds, projection, model_view, size) {
+        return;
+    }
     // As the vertex shader does: to eye space, then projected.
     let used = if flat { mesh.positions.len() } else { mesh.mesh_vertices };
     clip.clear();
@@ -381,7 +406,6 @@ fn cull_object(
             .iter()
             .map(|p| projection * (model_view * p.extend(1.0)).xyz().extend(1.0)),
     );
-    let size = Vec2::new(viewport[0] as f32, viewport[1] as f32);
     let indices = if flat { &mesh.flat_indices } else { &mesh.indices };
     for t in indices.chunks_exact(3) {
         let corners = [clip[t[0] as usize], clip[t[1] as usize], clip[t[2] as usize]];
@@ -391,9 +415,10 @@ fn cull_object(
     }
 }
 
-/// Whether a triangle with clip-space `corners` may colour a pixel centre of a `size` viewport (see the module's
-/// rule). `back`: `Some(mirrored)` where back faces are culled.
-fn may_cover_a_sample(corners: [Vec4; 3], size: Vec2, back: Option<bool>) -> bool {
+/// Whether points with clip-space `corners` may span a pixel centre of a `size` viewport, their screen box widened
+/// by `margin` pixels: true where a corner is at or behind the eye plane or not finite, false where all lie beyond
+/// the far plane or all before the near one.
+fn corners_may_cover_a_sample(corners: &[Vec4], size: Vec2, margin: f32) -> bool {
     if !corners.iter().all(|c| c.is_finite() && c.w > 0.0) {
         return true;
     }
@@ -401,14 +426,45 @@ fn may_cover_a_sample(corners: [Vec4; 3], size: Vec2, back: Option<bool>) -> boo
         return false;
     }
     // Pixels with y up; the pixel centres are at k + 0.5 either way up.
-    let [a, b, c] = corners.map(|c| (c.xy() / c.w * 0.5 + 0.5) * size);
-    let lo = (a.min(b).min(c) - MARGIN).max(Vec2::ZERO);
-    let hi = (a.max(b).max(c) + MARGIN).min(size);
-    let first = (lo - 0.5).ceil();
-    let last = (hi - 0.5).floor();
-    if first.x > last.x || first.y > last.y {
+    let (lo, hi) = corners.iter().fold(
+        (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY)),
+        |(lo, hi), c| {
+            let p = (c.xy() / c.w * 0.5 + 0.5) * size;
+            (lo.min(p), hi.max(p))
+        },
+    );
+    let first = ((lo - margin).max(Vec2::ZERO) - 0.5).ceil();
+    let last = ((hi + margin).min(size) - 0.5).floor();
+    first.x <= last.x && first.y <= last.y
+}
+
+/// Whether an object whose object-space bounding box is `bounds` may cover a pixel centre: its eight corners, as
+/// the vertex shader would place them, widened by twice [`MARGIN`] so that the f32 rounding of the corners against
+/// the vertices' cannot leave out a triangle the per-triangle rule keeps. With every corner in front of the eye,
+/// the projected box holds every projected point inside it.
+fn box_may_cover_a_sample(bounds: [glam::Vec3; 2], projection: Mat4, model_view: Mat4, size: Vec2) -> bool {
+    let [lo, hi] = bounds;
+    let corners: [Vec4; 8] = std::array::from_fn(|i| {
+        let p = glam::Vec3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        );
+        projection * (model_view * p.extend(1.0)).xyz().extend(1.0)
+    });
+    corners_may_cover_a_sample(&corners, size, 2.0 * MARGIN)
+}
+
+/// Whether a triangle with clip-space `corners` may colour a pixel centre of a `size` viewport (see the module's
+/// rule). `back`: `Some(mirrored)` where back faces are culled.
+fn may_cover_a_sample(corners: [Vec4; 3], size: Vec2, back: Option<bool>) -> bool {
+    if !corners_may_cover_a_sample(&corners, size, MARGIN) {
         return false;
     }
+    if !corners.iter().all(|c| c.is_finite() && c.w > 0.0) {
+        return true;
+    }
+    let [a, b, c] = corners.map(|c| (c.xy() / c.w * 0.5 + 0.5) * size);
     if let Some(mirrored) = back {
         let area = (b - a).perp_dot(c - a);
         let front = if mirrored { area < 0.0 } else { area > 0.0 };
@@ -457,14 +513,64 @@ mod tests {
     }
 
     #[test]
+    fn leaving_out_whole_objects_by_their_box_keeps_every_triangle_the_rule_keeps() {
+        // Small spheres (a pixel or two across in a 24×16 target, as in the sphere grid) all over and around the
+        // view, some past the edges, the far plane or behind the eye: the list is the one the per-triangle rule
+        // alone gives, and most objects are left out whole.
+        let sphere = glint_scene::mesh::primitives::uv_sphere(16, 8).unwrap();
+        let mesh = CullMesh::new(
+            sphere.positions().to_vec(),
+            sphere.positions().len(),
+            sphere.indices().to_vec(),
+            Vec::new(),
+        );
+        let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.5, 0.5, 40.0);
+        let viewport = [24, 16];
+        let size = Vec2::new(24.0, 16.0);
+        let (mut clip, mut list, mut left_out) = (Vec::new(), Vec::new(), 0);
+        for i in 0..600 {
+            let at = glam::Vec3::new(
+                ((i * 7919) % 97) as f32 * 0.5 - 24.0,
+                ((i * 104_729) % 61) as f32 * 0.5 - 15.0,
+                -((i * 31) % 50) as f32 + 8.0,
+            );
+            let model_view = Mat4::from_translation(at) * Mat4::from_scale(glam::Vec3::splat(0.15));
+            let before = list.len();
+            cull_object(
+                &mesh,
+                false,
+                projection,
+                model_view,
+                viewport,
+                Some(false),
+                0,
+                &mut clip,
+                &mut list,
+            );
+            let mut alone = Vec::new();
+            for t in mesh.indices.chunks_exact(3) {
+                let corners = [t[0], t[1], t[2]]
+                    .map(|v| projection * (model_view * mesh.positions[v as usize].extend(1.0)).xyz().extend(1.0));
+                if may_cover_a_sample(corners, size, Some(false)) {
+                    alone.extend_from_slice(t);
+                }
+            }
+            assert_eq!(list[before..], alone[..], "object {i} at {at}");
+            left_out += usize::from(!box_may_cover_a_sample(mesh.bounds, projection, model_view, size));
+        }
+        assert!(left_out > 400, "most are left out whole: {left_out} of 600");
+        assert!(!list.is_empty(), "and some are drawn");
+    }
+
+    #[test]
     fn a_list_made_in_several_threads_is_the_one_made_in_one() {
         let sphere = glint_scene::mesh::primitives::uv_sphere(16, 8).unwrap();
-        let mesh = CullMesh {
-            positions: sphere.positions().to_vec(),
-            mesh_vertices: sphere.positions().len(),
-            indices: sphere.indices().to_vec(),
-            flat_indices: Vec::new(),
-        };
+        let mesh = CullMesh::new(
+            sphere.positions().to_vec(),
+            sphere.positions().len(),
+            sphere.indices().to_vec(),
+            Vec::new(),
+        );
         let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.0, 0.1, 100.0);
         let views: Vec<[[f32; 4]; 4]> = (0..40)
             .map(|i| {
