@@ -6,8 +6,10 @@
 //! lavapipe or llvmpipe).
 //!
 //! A triangle is left out when it cannot cover a sample: its screen bounding box, widened by [`MARGIN`], holds no
-//! pixel centre inside the viewport; or all its corners lie beyond the far plane or in front of the near plane; or
-//! it faces away from the camera by more than the margin allows and the draw culls back faces. Any triangle with a
+//! pixel centre inside the viewport; or that box holds a few (at most four) and none lies inside the triangle
+//! widened by the margin; or all its corners lie beyond the far plane or in front of the near plane; or it faces
+//! away from the camera by more than the margin allows and the draw culls back faces. An object whose bounding
+//! box, projected and widened by twice the margin, holds no pixel centre is left out whole, unlooked at. Any triangle with a
 //! corner at or behind the eye plane (w ≤ 0) or a non-finite corner is kept. So the picture is the same as the
 //! unculled draw's: a left-out triangle would have produced no fragment. The margin (1/16 pixel) is twice the
 //! largest vertex snapping a conformant rasteriser may do (4 sub-pixel bits), and covers the f32 rounding between
@@ -465,15 +467,54 @@ fn may_cover_a_sample(corners: [Vec4; 3], size: Vec2, back: Option<bool>) -> boo
         return true;
     }
     let [a, b, c] = corners.map(|c| (c.xy() / c.w * 0.5 + 0.5) * size);
+    let area = (b - a).perp_dot(c - a);
     if let Some(mirrored) = back {
-        let area = (b - a).perp_dot(c - a);
         let front = if mirrored { area < 0.0 } else { area > 0.0 };
         let perimeter = (b - a).length() + (c - b).length() + (a - c).length();
         if !front && area.abs() > 2.0 * MARGIN * perimeter {
             return false;
         }
     }
-    true
+    covers_a_listed_centre([a, b, c], area, size)
+}
+
+/// How many pixel centres a triangle's box may hold for [`covers_a_listed_centre`] to test each of them.
+const CENTRES_TESTED: f32 = 4.0;
+
+/// For a small triangle (screen corners `corners`, twice its signed area `area`) whose widened box holds at most
+/// [`CENTRES_TESTED`] pixel centres, whether one of them lies inside the triangle widened by [`MARGIN`] along each
+/// edge's normal (which holds every point within the margin of it, so a snapped vertex cannot bring in a centre
+/// this leaves out); true for larger or degenerate triangles, which the box test alone decides. A sub-pixel
+/// triangle's box often holds a centre the triangle misses.
+fn covers_a_listed_centre(corners: [Vec2; 3], area: f32, size: Vec2) -> bool {
+    let [a, b, c] = corners;
+    let first = ((a.min(b).min(c) - MARGIN).max(Vec2::ZERO) - 0.5).ceil();
+    let last = ((a.max(b).max(c) + MARGIN).min(size) - 0.5).floor();
+    let count = last - first + 1.0;
+    if count.x * count.y > CENTRES_TESTED || area == 0.0 || !area.is_finite() {
+        return true;
+    }
+    let edges = [(a, b), (b, c), (c, a)];
+    let lengths = edges.map(|(p, q)| (q - p).length());
+    let sign = area.signum();
+    let inside = |centre: Vec2| {
+        edges
+            .iter()
+            .zip(lengths)
+            .all(|(&(p, q), length)| sign * (q - p).perp_dot(centre - p) >= -MARGIN * length)
+    };
+    let mut y = first.y;
+    while y <= last.y {
+        let mut x = first.x;
+        while x <= last.x {
+            if inside(Vec2::new(x + 0.5, y + 0.5)) {
+                return true;
+            }
+            x += 1.0;
+        }
+        y += 1.0;
+    }
+    false
 }
 
 #[cfg(test)]
@@ -496,6 +537,25 @@ mod tests {
         // Within the margin of a centre: kept.
         let near = [px(10.53, 10.53), px(11.4, 10.53), px(10.53, 11.4)];
         assert!(may_cover_a_sample(near, SIZE, None));
+    }
+
+    #[test]
+    fn a_small_triangle_whose_box_holds_a_centre_it_misses_is_left_out() {
+        // Over the centre (10.5, 10.5): kept.
+        assert!(may_cover_a_sample(
+            [px(10.2, 10.2), px(11.4, 10.3), px(10.3, 11.4)],
+            SIZE,
+            None
+        ));
+        // In the box's lower-left corner, its long edge 0.14 px short of the centre its box holds: left out.
+        let corner = [px(10.0, 10.0), px(10.8, 10.0), px(10.0, 10.8)];
+        assert!(!may_cover_a_sample(corner, SIZE, None));
+        // 0.035 px short of it, within the margin: kept.
+        let close = [px(10.0, 10.0), px(10.95, 10.0), px(10.0, 10.95)];
+        assert!(may_cover_a_sample(close, SIZE, None));
+        // Either winding, when both sides are drawn.
+        assert!(!may_cover_a_sample([corner[0], corner[2], corner[1]], SIZE, None));
+        assert!(may_cover_a_sample([close[0], close[2], close[1]], SIZE, None));
     }
 
     #[test]
