@@ -183,4 +183,43 @@ fn exact_sphere_shading_matches_both_references_and_beats_the_mesh() {
     assert!(interpolated.stats.max >= 4.0, "{}", interpolated.stats);
 }
 
-common::on_each_backend!(exact_sphere_shading_matches_both_references_and_beats_the_mesh);
+/// A camera close to a small image's sphere (half a radius from its surface, a few pixels across its radius) is
+/// inside the octahedron the cost alone would choose: the hull is made fine enough to keep the camera outside it,
+/// and the sphere is drawn whole and exact, not lost to the hull's back faces.
+fn a_close_camera_stays_outside_the_hull() {
+    let mut app = glint::headless_app();
+    let camera = Camera::perspective(1.6, 0.1, 10.0, 32, 32)
+        .unwrap()
+        .with_detail(Detail::max_error(1.0 / 255.0).unwrap())
+        .unwrap();
+    let eye = Transform::looking_at(DVec3::new(0.0, 0.0, 1.5), DVec3::ZERO, DVec3::Y).unwrap();
+    let camera = app.world_mut().spawn((camera, eye)).id();
+    let primitive = AnalyticPrimitive::sphere(32, 16).unwrap();
+    let mesh = primitive.authored_mesh().unwrap();
+    let material = Material::default();
+    let sphere = glint::spawn_drawable(app.world_mut(), mesh, Transform::IDENTITY, material, ShadingMode::Phong);
+    app.world_mut()
+        .entity_mut(sphere)
+        .insert((primitive, ExactSurface::Sphere { radius: 1.0 }));
+    app.world_mut()
+        .spawn((Light::point(), Transform::from_xyz(0.5, 1.0, 3.0)));
+    app.update();
+    let chosen = *app.world().get::<ChosenDetail>(sphere).unwrap();
+    assert!(chosen.exact_surface && chosen.level > 0, "{chosen:?}");
+    let gpu = common::gpu().render(app.world(), camera).unwrap();
+    let exact = glint_reference::render_exact(app.world(), camera).unwrap();
+    let error = model_error(&gpu, &exact, [0, 0, 0]).unwrap();
+    println!("close camera, {chosen:?}: {} ({} missed)", error.stats, error.missed);
+    assert!(error.stats.pixels > 200, "{}", error.stats);
+    assert!(
+        error.stats.max <= 1.0 && error.missed == 0,
+        "{} ({} missed)",
+        error.stats,
+        error.missed
+    );
+}
+
+common::on_each_backend!(
+    exact_sphere_shading_matches_both_references_and_beats_the_mesh,
+    a_close_camera_stays_outside_the_hull,
+);

@@ -60,7 +60,7 @@
 //! - Phong is given 1/255 at 256×128 (sphere; measured 1 already at 128×64) or 256×256 (torus) at 60 pixels'
 //!   radius, and small objects get coarser levels. That is the law of the mesh's interpolated shading; under
 //!   `MaxError` a Phong sphere is instead drawn on its exact surface ([`exact_surface`]), with the hull of least
-//!   cost: the octahedron up to a few pixels' radius, finer hulls for larger spheres.
+//!   cost: the octahedron up to about 24 pixels' radius, finer hulls for larger spheres.
 //! - Gouraud's envelope is set by its worst highlights: its law is conservative (often 5–10× the typical
 //!   measurement), so Gouraud gets finer meshes than it usually needs; 1/255 is met for matte materials, a shiny
 //!   one needs a few 1/255 at 1024×512.
@@ -258,6 +258,16 @@ fn hull_scales() -> &'static [f64; DETAIL_LEVELS as usize] {
     })
 }
 
+/// The coarsest hull level from `level` on whose hull a camera `distance` from the sphere's centre (in units of
+/// the sphere's largest radius) is outside of: a camera inside the hull would see only its back faces. The hull
+/// of level l lies within `scale_l` radii of the centre; the finest where none is far enough.
+pub fn hull_level_outside(level: u8, distance: f64) -> u8 {
+    let scales = hull_scales();
+    (level..DETAIL_LEVELS)
+        .find(|&l| scales[usize::from(l)] < distance)
+        .unwrap_or(DETAIL_LEVELS - 1)
+}
+
 /// What [`choose_level`] chose.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LevelChoice {
@@ -431,6 +441,14 @@ mod tests {
             assert!(choice.level >= last, "nearer, not coarser");
             last = choice.level;
         }
+        assert_eq!(hull_level_outside(0, 2.0), 0, "outside the octahedron's vertices");
+        let near = hull_level_outside(0, 1.5);
+        assert!(near > 0 && hull_scales()[usize::from(near)] < 1.5 && hull_scales()[usize::from(near) - 1] >= 1.5);
+        assert_eq!(
+            hull_level_outside(0, 1.0),
+            DETAIL_LEVELS - 1,
+            "on the sphere: the finest"
+        );
         let small = choose_level(sphere, ShadingMode::Phong, &shiny, 3.0, 1.0 / 255.0).unwrap();
         assert_eq!(small.level, 0, "a few pixels: the octahedron");
         assert!(last > 1, "large: a finer hull");

@@ -131,9 +131,14 @@ pub fn choose_detail_levels(
             }
             let centre = view.transform_point3(global.0.translation);
             let radius_px = projected_radius_px(camera, centre, radius);
-            let Some(this) = choose_level(shape, *mode, &gains, radius_px, *bound) else {
+            let Some(mut this) = choose_level(shape, *mode, &gains, radius_px, *bound) else {
                 continue;
             };
+            if this.exact_surface {
+                // The camera must be outside the hull, or it sees only the hull's back faces.
+                this.level = laws::hull_level_outside(this.level, centre.length() / radius);
+                this.tessellation = laws::hull_tessellation(this.level);
+            }
             choice = Some(match choice {
                 Some(c) if c.level >= this.level => LevelChoice {
                     met: c.met && this.met,
