@@ -282,12 +282,11 @@ pub struct LevelChoice {
     pub exact_surface: bool,
 }
 
-/// The coarsest level whose predicted error is within `bound` (colour units); `None` where no law covers the shape
-/// in this mode (it keeps its authored tessellation). The measured error is whole 1/255 steps, so the bound counts
-/// in whole steps ([`whole_steps`]): below 1/255 nothing meets it. Where no level meets it, `met` is false and the
-/// level is the finest if some level would meet it at a smaller projected size (so that a nearer primitive is
-/// never coarser than a farther one), else [`capped_level`]: a bound no level meets at any size (flat shading at
-/// tight bounds, a bound under one step) is not worth a million triangles per primitive.
+/// The coarsest level whose predicted error is within `bound` (colour units), among the levels of at most
+/// [`MAX_TRIANGLES_PER_PIXEL`] triangles per projected pixel ([`capped_level`]); where none is, the cap with `met`
+/// false (flat shading at tight bounds, a shiny Gouraud primitive, a bound under one step). `None` where no law
+/// covers the shape in this mode (it keeps its authored tessellation). The measured error is whole 1/255 steps, so
+/// the bound counts in whole steps ([`whole_steps`]): below 1/255 nothing meets it.
 ///
 /// A primitive drawn with its exact surface ([`exact_surface`]) has no error to bound beyond the GPU's rounding
 /// (one step, which every bound of at least one step allows): it gets the hull level of least [`hull_cost`]
@@ -324,7 +323,11 @@ pub fn choose_level(
             exact_surface: true,
         });
     }
-    for level in 0..DETAIL_LEVELS {
+    // At most `MAX_TRIANGLES_PER_PIXEL` triangles per pixel, whatever the bound: where it would need more, it is
+    // counted unmet at the cap. Both the levels that meet a bound and the cap grow with projected size and the
+    // first shrinks as the bound loosens, so nearer is never coarser, nor a tighter bound.
+    let cap = capped_level(shape, radius_px);
+    for level in 0..=cap {
         let tessellation = shape.level_tessellation(level);
         let predicted = predicted_error(shape, mode, gains, tessellation, radius_px)?;
         if steps >= 1.0 && predicted <= steps {
@@ -336,34 +339,29 @@ pub fn choose_level(
             });
         }
     }
-    // No level meets the bound here. Where a level would at a smaller size (the shading part alone is within it:
-    // only the silhouette part, which grows with size, is over), the finest, so that nearer is never coarser;
-    // where none would at any size, the cost cap.
-    let small = predicted_error(shape, mode, gains, shape.level_tessellation(finest), 0.0)?;
-    let level = if steps >= 1.0 && small <= steps {
-        finest
-    } else {
-        capped_level(shape, radius_px)
-    };
     Some(LevelChoice {
-        level,
-        tessellation: shape.level_tessellation(level),
+        level: cap,
+        tessellation: shape.level_tessellation(cap),
         met: false,
         exact_surface: false,
     })
 }
 
-/// The most triangles per pixel of its projected disc (at least one pixel) a primitive whose bound no level
-/// meets at any size is given: flat shading's error does not shrink with size, so at 1/255 the finest level
-/// (a million triangles) would be given to every primitive however small, and 10,000 of them ran a frame past
-/// the renderer's two minutes.
-pub const UNMET_TRIANGLES_PER_PIXEL: f64 = 64.0;
+/// The most triangles error-bounded detail gives a primitive per pixel of its projected disc (at least one pixel),
+/// whatever its bound. 256 a pixel are edges of about a tenth of a pixel, near the 1/16-pixel grid a rasteriser
+/// need not resolve finer than (4 sub-pixel bits), where vertices start to snap together. Without a cap flat
+/// shading, whose error does not shrink with size, took the finest level (a million triangles) at 1/255 however
+/// small the primitive, and 10,000 of them ran a frame past the renderer's two minutes.
+pub const MAX_TRIANGLES_PER_PIXEL: f64 = 256.0;
 
-/// The finest level of `shape` with at most [`UNMET_TRIANGLES_PER_PIXEL`] triangles per pixel of a disc of
-/// `radius_px` pixels (at least one pixel; level 0 at the least), the finest where the radius is infinite.
+/// The finest level of `shape` with at most [`MAX_TRIANGLES_PER_PIXEL`] triangles per pixel of a disc of
+/// `radius_px` pixels (at least one pixel; level 0 at the least), the finest where the radius is infinite or NaN.
 pub fn capped_level(shape: PrimitiveShape, radius_px: f64) -> u8 {
+    if radius_px.is_nan() {
+        return DETAIL_LEVELS - 1;
+    }
     let pixels = (std::f64::consts::PI * radius_px * radius_px).max(1.0);
-    let budget = UNMET_TRIANGLES_PER_PIXEL * pixels;
+    let budget = MAX_TRIANGLES_PER_PIXEL * pixels;
     (1..DETAIL_LEVELS)
         .take_while(|&level| {
             let Tessellation(a, b) = shape.level_tessellation(level);
@@ -474,7 +472,7 @@ mod tests {
     }
 
     #[test]
-    fn bounds_unmet_at_every_size_are_capped_and_nearer_is_never_coarser() {
+    fn levels_are_capped_per_pixel_and_nearer_or_tighter_is_never_coarser() {
         let sphere = PrimitiveShape::Sphere;
         for g in [gains(0.7, 60.0), gains(0.0, 1.0)] {
             for (mode, bound) in [
@@ -493,13 +491,33 @@ mod tests {
                 }
             }
         }
-        // Flat at 1/255 is unmet at any size: 64 triangles per pixel of the disc, at least level 0.
+        // A tighter bound is never coarser either, the cap included.
+        for mode in ShadingMode::ALL {
+            for radius in [0.5, 3.0, 30.0, 300.0] {
+                let levels: Vec<u8> = [16.0, 8.0, 4.0, 2.0, 1.0]
+                    .map(|steps| {
+                        choose_level(sphere, mode, &gains(0.7, 60.0), radius, steps / 255.0)
+                            .unwrap()
+                            .level
+                    })
+                    .to_vec();
+                assert!(
+                    levels.windows(2).all(|w| w[0] <= w[1]),
+                    "{mode:?} at {radius}: {levels:?}"
+                );
+            }
+        }
+        // Flat at 1/255 is unmet at any size: 256 triangles per pixel of the disc, counted as one pixel at least.
         let flat = |radius| choose_level(sphere, ShadingMode::Flat, &gains(0.7, 60.0), radius, 1.0 / 255.0).unwrap();
-        assert_eq!(flat(0.3).level, 0);
+        assert_eq!(
+            flat(0.3).tessellation,
+            Tessellation(16, 8),
+            "256 triangles for under a pixel"
+        );
         assert_eq!(
             flat(3.0).tessellation,
-            Tessellation(32, 16),
-            "1,024 triangles for 28 pixels"
+            Tessellation(64, 32),
+            "4,096 triangles for 28 pixels"
         );
         assert_eq!(flat(f64::INFINITY).level, DETAIL_LEVELS - 1);
         assert!(!flat(3.0).met);
@@ -529,7 +547,7 @@ mod tests {
         let matte = gains(0.0, 1.0);
         let choose = |mode, radius, bound| choose_level(torus, mode, &matte, radius, bound).unwrap();
         let near = choose(ShadingMode::Phong, 60.0, 1.0 / 255.0);
-        let far = choose(ShadingMode::Phong, 3.0, 1.0 / 255.0);
+        let far = choose(ShadingMode::Phong, 10.0, 1.0 / 255.0);
         assert!(near.met && far.met && far.level < near.level, "{near:?} {far:?}");
         assert_eq!(
             choose(ShadingMode::Phong, 60.0, 1.5 / 255.0),
