@@ -30,14 +30,7 @@ fn scene(detail: Detail, authored: Tessellation) -> (App, [Entity; 2], Vec<Entit
         let camera = c.with_detail(detail).unwrap();
         app.world_mut().spawn((camera, eye)).id()
     });
-    let shiny = Material::new(
-        DVec4::new(0.15, 0.12, 0.1, 1.0),
-        DVec4::new(0.6, 0.35, 0.25, 1.0),
-        DVec4::new(0.7, 0.7, 0.7, 1.0),
-        60.0,
-        SpecularModel::Phong,
-    )
-    .unwrap();
+    let shiny = glint::detail_probe::probe_material(0.7, 60.0).unwrap();
     let green = Material::new(
         DVec4::new(0.05, 0.15, 0.05, 1.0),
         DVec4::new(0.2, 0.7, 0.25, 1.0),

@@ -528,6 +528,17 @@ mod tests {
 
     const SIZE: Vec2 = Vec2::splat(64.0);
 
+    /// A 16×8 UV sphere's culling data, without a flat layout.
+    fn sphere_mesh() -> CullMesh {
+        let sphere = glint_scene::mesh::primitives::uv_sphere(16, 8).unwrap();
+        CullMesh::new(
+            sphere.positions().to_vec(),
+            sphere.positions().len(),
+            sphere.indices().to_vec(),
+            Vec::new(),
+        )
+    }
+
     #[test]
     fn a_triangle_between_pixel_centres_is_left_out_and_one_over_a_centre_kept() {
         let between = [px(10.6, 10.6), px(11.4, 10.6), px(10.6, 11.4)];
@@ -577,13 +588,7 @@ mod tests {
         // Small spheres (a pixel or two across in a 24×16 target, as in the sphere grid) all over and around the
         // view, some past the edges, the far plane or behind the eye: the list is the one the per-triangle rule
         // alone gives, and most objects are left out whole.
-        let sphere = glint_scene::mesh::primitives::uv_sphere(16, 8).unwrap();
-        let mesh = CullMesh::new(
-            sphere.positions().to_vec(),
-            sphere.positions().len(),
-            sphere.indices().to_vec(),
-            Vec::new(),
-        );
+        let mesh = sphere_mesh();
         let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.5, 0.5, 40.0);
         let viewport = [24, 16];
         let size = Vec2::new(24.0, 16.0);
@@ -624,13 +629,7 @@ mod tests {
 
     #[test]
     fn a_list_made_in_several_threads_is_the_one_made_in_one() {
-        let sphere = glint_scene::mesh::primitives::uv_sphere(16, 8).unwrap();
-        let mesh = CullMesh::new(
-            sphere.positions().to_vec(),
-            sphere.positions().len(),
-            sphere.indices().to_vec(),
-            Vec::new(),
-        );
+        let mesh = sphere_mesh();
         let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.0, 0.1, 100.0);
         let views: Vec<[[f32; 4]; 4]> = (0..40)
             .map(|i| {
