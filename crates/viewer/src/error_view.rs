@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 use bevy_app::App;
 use bevy_ecs::{entity::Entity, world::World};
 use glam::DAffine3;
-use glint_motion::{SceneTime, TimeStep};
+use glint_motion::{ChosenDetail, SceneTime, TimeStep};
 use glint_reference::{Mask, ReferenceImage, compare, pixel_difference};
 use glint_render::Renderer;
 use glint_scene::{
@@ -87,6 +87,8 @@ struct Drawable {
     material: Material,
     mode: ShadingMode,
     world: DAffine3,
+    /// What error-bounded detail chose for it: the reference shades an exact-surface sphere as the GPU does.
+    chosen: Option<ChosenDetail>,
 }
 
 /// What the reference renders: everything it reads, copied out of the world so that another thread owns it.
@@ -113,13 +115,14 @@ impl FrameSnapshot {
                 &ShadingMode,
                 &GlobalTransform,
                 Option<&BaseColourTexture>,
+                Option<&ChosenDetail>,
             )>()
             .iter(world)
-            .map(|(h, m, s, g, t)| (*h, *m, *s, g.0, t.copied()))
+            .map(|(h, m, s, g, t, c)| (*h, *m, *s, g.0, t.copied(), c.copied()))
             .collect();
         let mesh_store = world.get_resource::<Meshes>()?;
         let texture_store = world.get_resource::<Textures>();
-        for (handle, material, mode, global, texture) in found {
+        for (handle, material, mode, global, texture, chosen) in found {
             let Some(mesh) = mesh_store.get(handle) else { continue };
             let mesh = *mesh_index.entry(handle).or_insert_with(|| {
                 meshes.push(mesh.clone());
@@ -139,6 +142,7 @@ impl FrameSnapshot {
                 material,
                 mode,
                 world: global,
+                chosen,
             });
         }
         let lights = world
@@ -179,6 +183,9 @@ impl FrameSnapshot {
                     texture: textures[t],
                     sampler,
                 });
+            }
+            if let Some(chosen) = d.chosen {
+                entity.insert(chosen);
             }
             exact.push((entity.id(), d.world));
         }
