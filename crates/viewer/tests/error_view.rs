@@ -41,7 +41,7 @@ fn error_view_report(app: bevy_app::App) -> (f64, (u32, u32), bool, Harness<'sta
          compared); progress shown: {saw_progress}",
         report.max, report.p99, report.rmse, report.max_all, report.size, report.pixels
     );
-    (f64::from(report.max), report.size, saw_progress, h)
+    (report.max, report.size, saw_progress, h)
 }
 
 #[test]
