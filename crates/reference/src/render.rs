@@ -50,14 +50,10 @@ pub fn render(world: &World, camera: Entity) -> Result<ReferenceImage, Reference
             entity: view.entity,
             mesh: handle.index(),
         })?;
-        let mode = *component::<ShadingMode>(world, view.entity)?;
-        let exact = world
-            .get::<glint_motion::ChosenDetail>(view.entity)
-            .is_some_and(|c| c.exact_surface);
         let shading = ObjectShading {
             material: component::<Material>(world, view.entity)?,
-            mode,
-            exact_sphere: (exact && mode == ShadingMode::Phong).then(|| ExactSphere {
+            mode: *component::<ShadingMode>(world, view.entity)?,
+            exact_sphere: glint_motion::detail::draws_exact_sphere(world, view.entity).then(|| ExactSphere {
                 eye_to_object: view.model_view.inverse(),
                 normal_matrix: view.normal_matrix,
                 projection,

@@ -144,10 +144,7 @@ fn drawable<'w>(world: &'w World, entity: Entity, meshes: Option<&Meshes>) -> Re
         } else {
             0
         };
-    let exact_sphere = mode == ShadingMode::Phong
-        && world
-            .get::<glint_motion::ChosenDetail>(entity)
-            .is_some_and(|c| c.exact_surface);
+    let exact_sphere = glint_motion::detail::draws_exact_sphere(world, entity);
     Ok(Drawable {
         mesh,
         material,

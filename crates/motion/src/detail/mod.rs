@@ -39,6 +39,13 @@ pub struct ChosenDetail {
     pub exact_surface: bool,
 }
 
+/// Whether the renderers draw `entity` on its exact sphere (`Variant::exact_sphere` on the GPU, `ExactSphere` in the
+/// f64 reference): error-bounded detail chose so ([`ChosenDetail::exact_surface`]) and it is in Phong shading.
+pub fn draws_exact_sphere(world: &bevy_ecs::world::World, entity: Entity) -> bool {
+    world.get::<ShadingMode>(entity) == Some(&ShadingMode::Phong)
+        && world.get::<ChosenDetail>(entity).is_some_and(|c| c.exact_surface)
+}
+
 /// What error-bounded detail did in the last frame it ran.
 #[derive(Resource, Debug, Clone, Default, PartialEq)]
 pub struct DetailStats {
