@@ -131,17 +131,7 @@ fn exact_sphere_shading_matches_both_references_and_beats_the_mesh() {
     assert_eq!(error.missed, 0, "every pixel inside the exact silhouette is drawn");
     // Where two surfaces meet (the floor cutting the spheres, two spheres cutting each other) the exact depth
     // decides: compared over every pixel whose neighbours are all covered, object boundaries included.
-    let covered = |x: u32, y: u32| {
-        (x.saturating_sub(1)..=(x + 1).min(SIZE - 1)).all(|nx| {
-            (y.saturating_sub(1)..=(y + 1).min(SIZE - 1)).all(|ny| exact.object[(ny * SIZE + nx) as usize].is_some())
-        })
-    };
-    let inside = Mask::new(
-        SIZE,
-        SIZE,
-        (0..SIZE * SIZE).map(|i| covered(i % SIZE, i / SIZE)).collect(),
-    )
-    .unwrap();
+    let inside = Mask::covered(&exact).eroded(1);
     let meeting = common::compare(
         "exact sphere against the exact reference, where surfaces meet too",
         &gpu,
