@@ -191,10 +191,11 @@ fn measure(renderer: &mut Renderer, case: &Case) -> (f64, usize) {
         .collect();
     times.sort();
     eprintln!(
-        "  culling: {} of {} draws culled in the last frame, {} triangles left out; upload of a list-making frame {:.1} ms",
+        "  culling: {} of {} draws culled in the last frame, {} triangles left out, {} vertices of moved Gouraud objects lit at what the lists keep; upload of a list-making frame {:.1} ms",
         culling.last.culled_draws,
         culling.last.draws,
         culling.last.triangles_culled,
+        culling.last.listed_vertices_lit,
         culling.making.as_secs_f64() * 1e3
     );
     let last = &culling.last;

@@ -19,8 +19,13 @@ struct Scene {
 }
 
 /// Two Gouraud spheres (one two-sided and open to show its inside), two flat tori and a Phong cube, under a point
-/// light and a directional one, 8 lights in all.
+/// light and 7 dim directional ones, 8 lights in all.
 fn scene() -> Scene {
+    scene_with(7)
+}
+
+/// [`scene`] with `directional` dim directional lights.
+fn scene_with(directional: usize) -> Scene {
     let mut app = headless_app();
     let camera = Camera::perspective(0.7, 0.5, 40.0, 384, 192).unwrap();
     let pose = Transform::looking_at(DVec3::new(0.0, 1.5, 9.0), DVec3::ZERO, DVec3::Y).unwrap();
@@ -84,9 +89,10 @@ fn scene() -> Scene {
             Transform::from_xyz(2.0, 3.0, 4.0),
         ))
         .id();
-    for k in 0..7 {
-        let dim = DVec4::new(0.05, 0.05, 0.06, 1.0);
-        let direction = DVec3::new(k as f64 - 3.0, 1.0, 1.0);
+    for k in 0..directional {
+        let d = directional as f64;
+        let dim = DVec4::new(0.35 / d, 0.35 / d, 0.42 / d, 1.0);
+        let direction = DVec3::new(k as f64 % 7.0 - 3.0, 1.0, 1.0 + (k / 7) as f64 * 0.3);
         app.world_mut().spawn((
             Light::directional(direction)
                 .unwrap()
@@ -167,29 +173,85 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
 }
 
 /// Where a draw is culled (`CullPolicy::EveryFrame` culls every draw the first frame, and draws that hold still),
-/// a Gouraud object in it settles as flat ones do: lit in its draw the frame its inputs change, cached the first
-/// frame they hold still.
+/// a Gouraud object in it under few lights settles as flat ones do: lit in its draw the frame its inputs change,
+/// cached the first frame they hold still.
 fn gouraud_objects_settle_where_moving_draws_are_culled() {
     let mut renderer = common::gpu();
     renderer.set_triangle_culling(CullPolicy::EveryFrame);
     let mut s = scene();
-    let mut lit = |s: &mut Scene| frame(&mut renderer, s).0;
-    assert_eq!(lit(&mut s), 0, "the first frame is lit in the draws");
+    let mut lit = |s: &mut Scene| {
+        let (whole, _) = frame(&mut renderer, s);
+        (whole, renderer.last_stats().objects_lit_in_part)
+    };
+    assert_eq!(lit(&mut s), (0, 0), "the first frame is lit in the draws");
     assert_eq!(
         lit(&mut s),
-        4,
+        (4, 0),
         "everything held still: the two Gouraud and two flat objects are cached"
     );
-    assert_eq!(lit(&mut s), 0, "a static frame lights nothing");
+    assert_eq!(lit(&mut s), (0, 0), "a static frame lights nothing");
     s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
     assert_eq!(
         (lit(&mut s), lit(&mut s)),
-        (0, 4),
+        ((0, 0), (4, 0)),
         "the light moved: the draws held still and are culled"
+    );
+}
+
+/// Under at least `LIT_IN_PART_FROM_LIGHTS` lights, a Gouraud object in a culled draw is lit by the cache pass the
+/// frame its inputs change, only at the vertices its list keeps, and whole the first frame they hold still; flat
+/// ones are lit in their draws, then cached. Every frame matches the reference (`frame`), so a vertex the list needs
+/// and the pass left out would show.
+fn under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_their_lists_keep() {
+    let mut renderer = common::gpu();
+    renderer.set_triangle_culling(CullPolicy::EveryFrame);
+    let directional = glint_render::light_cache::LIT_IN_PART_FROM_LIGHTS as usize;
+    let mut s = scene_with(directional);
+    // The two Gouraud meshes' vertices: a 20×10 UV sphere and a plane of 4×4 quads.
+    let gouraud_vertices = 21 * 11 + 5 * 5;
+    let mut lit = |s: &mut Scene| {
+        let (whole, _) = frame(&mut renderer, s);
+        let stats = renderer.last_stats();
+        (whole, stats.objects_lit_in_part, stats.listed_vertices_lit)
+    };
+    let (whole, in_part, vertices) = lit(&mut s);
+    assert_eq!(
+        (whole, in_part),
+        (0, 2),
+        "the first frame lights the Gouraud objects in part"
+    );
+    assert!(
+        vertices > 20 && vertices < gouraud_vertices,
+        "{vertices} of {gouraud_vertices} vertices: the sphere's back is left out"
+    );
+    assert_eq!(
+        lit(&mut s),
+        (4, 0, 0),
+        "everything held still: the two Gouraud and two flat objects are cached whole"
+    );
+    assert_eq!(lit(&mut s), (0, 0, 0), "a static frame lights nothing");
+    s.app.world_mut().get_mut::<Transform>(s.objects[0]).unwrap().rotation *= glam::DQuat::from_rotation_y(0.4);
+    assert_eq!(
+        lit(&mut s),
+        (1, 0, 0),
+        "the Gouraud sphere turned: its list kept over a quarter of its triangles, so the moving draw is drawn whole \
+         and lit whole"
+    );
+    s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
+    let ((whole, in_part, vertices), then) = (lit(&mut s), lit(&mut s));
+    assert_eq!(
+        ((whole, in_part), then),
+        ((0, 2), (4, 0, 0)),
+        "the light moved: the draws held still and are culled, their Gouraud objects lit in part, then whole"
+    );
+    assert!(
+        vertices > 20 && vertices < gouraud_vertices,
+        "{vertices} of {gouraud_vertices}"
     );
 }
 
 common::on_each_backend!(
     cached_lighting_matches_the_reference_and_lights_only_what_changed,
     gouraud_objects_settle_where_moving_draws_are_culled,
+    under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_their_lists_keep,
 );

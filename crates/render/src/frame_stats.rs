@@ -35,6 +35,11 @@ pub struct FrameStats {
     /// by the cache pass: those whose record changed, or all cached ones when a light, the global ambient or the
     /// viewer changed; none in a static frame.
     pub objects_lit: usize,
+    /// Gouraud objects whose inputs changed in a culled draw (`glint_render::triangle_culling`), lit by the cache
+    /// pass this frame only at the vertices their draw's list keeps, and whole the first frame they hold still.
+    pub objects_lit_in_part: usize,
+    /// The vertices lit for those objects (each once).
+    pub listed_vertices_lit: usize,
     /// Draws drawn from a culled triangle list (`glint_render::triangle_culling`): draws that held still since the
     /// last frame, with only the triangles that can colour a pixel.
     pub culled_draws: usize,

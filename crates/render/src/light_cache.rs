@@ -6,7 +6,9 @@
 //! A flat object whose inputs changed is lit in its draw that frame (per fragment, as before) and cached the first
 //! frame they hold still: a small object has fewer fragments than triangles, so lighting its triangles every frame
 //! while it moves would cost more (measured: 10,000 spinning spheres under 64 lights, 2.0 s a frame lit per
-//! fragment against 6.2 s lit per triangle).
+//! fragment against 6.2 s lit per triangle). A Gouraud object whose inputs changed in a draw drawn from a culled
+//! list (`triangle_culling`) is lit that frame only at the vertices the list keeps ([`Listed`]), and whole the first
+//! frame they hold still.
 //!
 //! Each entry is `shade_sides`'s result packed as four `u32`s of 16-bit unsigned normalised pairs (colour RGBA,
 //! secondary RGB): 16 bytes per vertex or triangle, twice that for a two-sided material. The colours are clamped to
@@ -28,6 +30,27 @@ use crate::mesh_store::MeshStore;
 /// The most bytes the lighting cache takes (it may take less: the device's largest storage binding).
 pub const LIGHT_CACHE_BUDGET: u64 = 256 << 20;
 
+/// A Gouraud object whose inputs changed in a culled draw is lit by the cache pass at the vertices the draw's list
+/// keeps ([`InCulledDraw::InPart`]) when its light list holds at least this many lights, and in its draw's vertex
+/// stage otherwise ([`InCulledDraw::InDraw`]). On lavapipe the pass costs more per vertex than the vertex stage's
+/// lighting of one light, and less per light: rotating spheres at 64×64, the two ways alternating twice, 10,000
+/// under 64 lights took 581, 594 ms in the draw against 437, 431 in the pass, and 1,000 under 64 lights 117, 122
+/// against 84, 90; under 8 lights the pass was slower (10,000: 246, 241 against 265, 258; 1,000: 49, 57 against
+/// 65, 62), and under one light too (10,000: 214, 195 against 225, 218).
+pub const LIT_IN_PART_FROM_LIGHTS: u32 = 32;
+
+/// Where a Gouraud object whose inputs changed is lit this frame, as its draw is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InCulledDraw {
+    /// Its draw is drawn whole: the cache pass lights all its vertices.
+    #[default]
+    No,
+    /// Its draw is culled and it has few lights: lit in the draw's vertex stage, at the vertices the list keeps.
+    InDraw,
+    /// Its draw is culled and it has many lights: lit by the cache pass at the vertices the list keeps.
+    InPart,
+}
+
 /// Bytes of one cache entry.
 const ENTRY_BYTES: u64 = 16;
 
@@ -46,33 +69,57 @@ pub struct FrameLighting {
     pub viewer_infinite: u32,
 }
 
-/// The compute side: the layouts of the pass's groups 0 and 3, and its pipelines by (flat, reflection model),
-/// compiled on first use (each composed for one model, as the draws' are).
+/// What one pipeline of the cache pass lights.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum Entries {
+    /// Every vertex of each dirty Gouraud object.
+    Vertices,
+    /// Every triangle of each dirty flat object.
+    Triangles,
+    /// The listed vertices of Gouraud objects in culled draws ([`Listed`]).
+    ListedVertices,
+}
+
+impl Entries {
+    fn entry_point(self) -> &'static str {
+        match self {
+            Self::Vertices => "cache_vertices",
+            Self::Triangles => "cache_triangles",
+            Self::ListedVertices => "cache_listed_vertices",
+        }
+    }
+}
+
+/// What a cache-pass pipeline is made for: what it lights, and the reflection model it is composed for (as the
+/// draws' are).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+struct PassKey {
+    entries: Entries,
+    model: SpecularModel,
+}
+
+/// The compute side: the layouts of the pass's groups 0 and 3, and its pipelines by [`PassKey`], compiled on first
+/// use.
 struct ComputeParts {
     /// Group 0 of the cache pass: the frame's buffers without the cache.
     frame_layout: wgpu::BindGroupLayout,
     /// Group 3: the cache (read-write), the dirty list and the job uniform (dynamic offset).
     cache_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
-    pipelines: HashMap<(bool, SpecularModel), wgpu::ComputePipeline>,
+    pipelines: HashMap<PassKey, wgpu::ComputePipeline>,
 }
 
 impl ComputeParts {
-    /// The pipeline lighting triangles (`flat`) or vertices for materials of `model`.
-    fn pipeline(
-        &mut self,
-        device: &wgpu::Device,
-        flat: bool,
-        model: SpecularModel,
-    ) -> Result<&wgpu::ComputePipeline, RenderError> {
-        if !self.pipelines.contains_key(&(flat, model)) {
-            let text = crate::shader::compose_for("light_cache.wgsl", model)?;
+    /// The pipeline of `key`.
+    fn pipeline(&mut self, device: &wgpu::Device, key: PassKey) -> Result<&wgpu::ComputePipeline, RenderError> {
+        if !self.pipelines.contains_key(&key) {
+            let text = crate::shader::compose_for("light_cache.wgsl", key.model)?;
             let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
             let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some("light_cache.wgsl"),
                 source: wgpu::ShaderSource::Wgsl(text.into()),
             });
-            let entry = if flat { "cache_triangles" } else { "cache_vertices" };
+            let entry = key.entries.entry_point();
             let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
                 label: Some(entry),
                 layout: Some(&self.layout),
@@ -83,13 +130,13 @@ impl ComputeParts {
             });
             if let Some(e) = pollster::block_on(scope.pop()) {
                 return Err(RenderError::Shader {
-                    name: format!("light_cache.wgsl for reflection model {model}"),
+                    name: format!("light_cache.wgsl for reflection model {} ({key:?})", key.model),
                     reason: e.to_string(),
                 });
             }
-            self.pipelines.insert((flat, model), pipeline);
+            self.pipelines.insert(key, pipeline);
         }
-        Ok(&self.pipelines[&(flat, model)])
+        Ok(&self.pipelines[&key])
     }
 }
 
@@ -111,7 +158,8 @@ pub struct LightCache {
     flat: Vec<bool>,
     /// Whether the record's entries hold its lighting (what its `cache[2]` on the GPU says), per record slot.
     valid: Vec<bool>,
-    /// Flat objects drawn uncached last frame because their inputs changed: cached this frame if they hold still.
+    /// Objects lit in their draws (flat) or in part (Gouraud, [`Prepared::partly`]) last frame because their inputs
+    /// changed: cached whole this frame if they hold still.
     settling: Vec<u32>,
     lighting: Option<FrameLighting>,
     job_stride: u64,
@@ -119,8 +167,7 @@ pub struct LightCache {
 
 /// One dispatch of the cache pass.
 struct Job {
-    flat: bool,
-    model: SpecularModel,
+    key: PassKey,
     mesh: glint_scene::MeshHandle,
     first: u32,
     count: u32,
@@ -158,9 +205,14 @@ impl LightCache {
             .contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
             .then(|| Self::compute_parts(device, mesh_layout));
         if let Some(parts) = &mut compute {
-            // The built-in default's two pipelines now, so that a device that cannot compile them fails here.
-            for flat in [false, true] {
-                parts.pipeline(device, flat, SpecularModel::Phong)?;
+            // The built-in default's pipelines that light whole objects now, so that a device that cannot compile
+            // them fails here.
+            for entries in [Entries::Vertices, Entries::Triangles] {
+                let key = PassKey {
+                    entries,
+                    model: SpecularModel::Phong,
+                };
+                parts.pipeline(device, key)?;
             }
         }
         let job_stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
@@ -251,11 +303,12 @@ impl LightCache {
     /// Lays the plan's objects out in the cache on a new plan (`changed` is `None`) or where a changed object's
     /// sidedness changed, and decides what to light this frame. An object's inputs are stale when its record
     /// changed (`changed`), or for every object after a relayout, a change of `lighting` or `lights_changed`.
-    /// A stale Gouraud object is lit again now, unless `settle_gouraud` (per record; shorter: false) says it is in
-    /// a culled draw this frame (`triangle_culling`), whose vertex stage lights only the vertices of the triangles it
-    /// keeps where the cache pass would light them all: then it settles as a stale flat object does, drawn uncached
-    /// (lit in its draw) this frame and lit into the cache the first frame its inputs hold still. Writes the
-    /// [`CacheSlot`] of the records in [`Prepared::write`] into `plan.objects`.
+    /// A stale Gouraud object is lit again now, unless `in_culled_draw` (per record; shorter: [`InCulledDraw::No`])
+    /// says it is in a culled draw this frame (`triangle_culling`), whose list keeps a few of its vertices where the
+    /// cache pass would light them all: then only those are lit this frame, by the pass ([`Prepared::partly`], for
+    /// [`Listed`] entries) or in the draw (uncached), and the whole object the first frame its inputs hold still, as
+    /// a stale flat object is (drawn uncached, lit per fragment, the frame its inputs change). Writes the [`CacheSlot`] of the records in [`Prepared::write`]
+    /// into `plan.objects`.
     #[allow(clippy::too_many_arguments)]
     pub fn prepare(
         &mut self,
@@ -266,7 +319,7 @@ impl LightCache {
         changed: Option<&[u32]>,
         lights_changed: bool,
         lighting: FrameLighting,
-        settle_gouraud: &[bool],
+        in_culled_draw: &[InCulledDraw],
     ) -> Prepared {
         let records = plan.objects.len();
         let Some(_) = &self.compute else {
@@ -306,15 +359,22 @@ impl LightCache {
             changed.unwrap_or_default().to_vec()
         };
         let mut dirty = Vec::new();
+        let mut partly = Vec::new();
         let mut settling = Vec::new();
         let mut is_stale = vec![false; records];
         for &slot in &stale {
             is_stale[slot as usize] = true;
-            if self.flat[slot as usize] || settle_gouraud.get(slot as usize) == Some(&true) {
+            let culled = in_culled_draw.get(slot as usize).copied().unwrap_or_default();
+            if self.flat[slot as usize] || culled == InCulledDraw::InDraw {
                 // A flat object whose inputs changed is lit in its draw this frame and cached once they hold still
                 // for a frame: lighting its triangles every frame would cost more than its fragments. So is a
-                // Gouraud one where moving draws are culled: its draw lights only the vertices it keeps.
+                // Gouraud one with few lights in a culled draw: its draw lights only the vertices it keeps.
                 self.set_valid(slot, false, &mut write);
+                settling.push(slot);
+            } else if culled == InCulledDraw::InPart {
+                // A Gouraud one with many lights in a culled draw: the pass lights the vertices its list keeps.
+                self.set_valid(slot, true, &mut write);
+                partly.push(slot);
                 settling.push(slot);
             } else {
                 self.set_valid(slot, true, &mut write);
@@ -337,6 +397,7 @@ impl LightCache {
         }
         Prepared {
             dirty,
+            partly,
             relaid: relayout,
             write,
         }
@@ -389,8 +450,8 @@ impl LightCache {
     }
 
     /// Records the cache pass for `dirty` (from [`Self::prepare`]) into `encoder`: one dispatch per run of dirty
-    /// objects drawing the same mesh in the same mode. `frame_group` is group 0 made with
-    /// [`Self::frame_layout`]. Returns how many objects it lights.
+    /// objects drawing the same mesh in the same mode, and per `listed` draw's vertices. `frame_group` is group 0
+    /// made with [`Self::frame_layout`]. Returns how many objects it lights whole, and how many vertices listed.
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
@@ -401,9 +462,10 @@ impl LightCache {
         plan: &DrawPlan,
         meshes: &MeshStore,
         dirty: &[u32],
-    ) -> Result<usize, RenderError> {
-        if self.compute.is_none() || dirty.is_empty() {
-            return Ok(0);
+        listed: &[Listed],
+    ) -> Result<(usize, usize), RenderError> {
+        if self.compute.is_none() || (dirty.is_empty() && listed.is_empty()) {
+            return Ok((0, 0));
         }
         // Runs of consecutive dirty slots in one draw (draws hold consecutive slots of one mesh and mode; a
         // translucent object has two draws of one slot, and is lit once).
@@ -415,13 +477,15 @@ impl LightCache {
         let mut jobs: Vec<Job> = Vec::new();
         let max_count = device.limits().max_compute_workgroups_per_dimension;
         for draw in &plan.draws {
-            let flat = match draw.key.mode {
-                ShadingMode::Flat => true,
-                ShadingMode::Gouraud => false,
-                ShadingMode::Phong => continue,
+            let (entries_of, entries) = match (draw.key.mode, meshes.get(draw.mesh)) {
+                (ShadingMode::Flat, Some(mesh)) => (Entries::Triangles, mesh.counts.1),
+                (ShadingMode::Gouraud, Some(mesh)) => (Entries::Vertices, mesh.counts.0),
+                _ => continue,
             };
-            let Some(mesh) = meshes.get(draw.mesh) else { continue };
-            let entries = if flat { mesh.counts.1 } else { mesh.counts.0 };
+            let key = PassKey {
+                entries: entries_of,
+                model: draw.key.model,
+            };
             for slot in draw.first..draw.first + draw.count {
                 if !std::mem::take(&mut is_dirty[slot as usize]) {
                     continue;
@@ -429,16 +493,14 @@ impl LightCache {
                 match jobs.last_mut() {
                     Some(job)
                         if job.mesh == draw.mesh
-                            && job.flat == flat
-                            && job.model == draw.key.model
+                            && job.key == key
                             && job.first + job.count == order.len() as u32
                             && job.count < max_count =>
                     {
                         job.count += 1
                     }
                     _ => jobs.push(Job {
-                        flat,
-                        model: draw.key.model,
+                        key,
                         mesh: draw.mesh,
                         first: order.len() as u32,
                         count: 1,
@@ -446,6 +508,25 @@ impl LightCache {
                     }),
                 }
                 order.push(slot);
+            }
+        }
+        let objects_lit = order.len();
+        // Listed vertices follow the dirty slots in the same buffer, in dispatches of at most the device's
+        // workgroups per dimension.
+        let most = (max_count * WORKGROUP) as usize;
+        for draw in listed {
+            for part in draw.vertices.chunks(most) {
+                jobs.push(Job {
+                    key: PassKey {
+                        entries: Entries::ListedVertices,
+                        model: draw.model,
+                    },
+                    mesh: draw.mesh,
+                    first: order.len() as u32,
+                    count: part.len() as u32,
+                    entries: part.len() as u32,
+                });
+                order.extend_from_slice(part);
             }
         }
         let mut job_bytes = vec![0u8; jobs.len() * self.job_stride as usize];
@@ -456,10 +537,10 @@ impl LightCache {
         let grown =
             self.dirty.write(device, queue, bytemuck::cast_slice(&order)) | self.jobs.write(device, queue, &job_bytes);
         let Some(compute) = &mut self.compute else {
-            return Ok(0);
+            return Ok((0, 0));
         };
         for job in &jobs {
-            compute.pipeline(device, job.flat, job.model)?;
+            compute.pipeline(device, job.key)?;
         }
         if grown || self.group.is_none() {
             self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -493,20 +574,38 @@ impl LightCache {
         pass.set_bind_group(0, frame_group, &[]);
         for (k, job) in jobs.iter().enumerate() {
             let Some(mesh) = meshes.get(job.mesh) else { continue };
-            pass.set_pipeline(&compute.pipelines[&(job.flat, job.model)]);
+            pass.set_pipeline(&compute.pipelines[&job.key]);
             pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);
             pass.set_bind_group(3, group, &[(k as u64 * self.job_stride) as u32]);
-            pass.dispatch_workgroups(job.entries.div_ceil(WORKGROUP), job.count, 1);
+            match job.key.entries {
+                Entries::ListedVertices => pass.dispatch_workgroups(job.count.div_ceil(WORKGROUP), 1, 1),
+                _ => pass.dispatch_workgroups(job.entries.div_ceil(WORKGROUP), job.count, 1),
+            }
         }
-        Ok(order.len())
+        Ok((objects_lit, order.len() - objects_lit))
     }
+}
+
+/// The vertices of one culled draw's Gouraud objects to light this frame ([`Prepared::partly`]): each as `r · V + v`
+/// (record r, mesh vertex v, V the mesh's positions-binding vertex count), as its culled list names them, once each.
+#[derive(Debug)]
+pub struct Listed {
+    /// The draw's mesh.
+    pub mesh: glint_scene::MeshHandle,
+    /// The draw's reflection model.
+    pub model: SpecularModel,
+    /// The vertices.
+    pub vertices: Vec<u32>,
 }
 
 /// What [`LightCache::prepare`] decided.
 #[derive(Debug, Default)]
 pub struct Prepared {
-    /// Record slots to light again this frame.
+    /// Record slots to light again this frame, whole.
     pub dirty: Vec<u32>,
+    /// Record slots of Gouraud objects in culled draws to light again this frame only at the vertices their draw's
+    /// list keeps ([`Listed`]).
+    pub partly: Vec<u32>,
     /// The objects were laid out anew: every record's cache slot changed.
     pub relaid: bool,
     /// Record slots whose cache field this frame rewrote (to upload, besides those the plan changed).

@@ -132,6 +132,11 @@ impl LightLists {
         self.lights.len() + 1
     }
 
+    /// How many lights record `slot`'s list holds (0 for a slot past the lists).
+    pub fn count(&self, slot: usize) -> u32 {
+        self.data.get(slot * self.stride()).copied().unwrap_or(0)
+    }
+
     /// Whether `lights` differ from those the lists were built for (then every list must be rebuilt).
     pub fn lights_changed(&self, lights: &[EyeLight]) -> bool {
         self.lights.as_slice() != lights

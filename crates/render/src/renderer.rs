@@ -16,7 +16,7 @@ use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{CacheBinding, FrameBindings, ObjectUpload};
 use crate::gpu_timer::PassTimer;
 use crate::gpu_types::{FrameUniform, LightData};
-use crate::light_cache::{FrameLighting, LightCache};
+use crate::light_cache::{FrameLighting, InCulledDraw, LIT_IN_PART_FROM_LIGHTS, LightCache, Listed};
 use crate::light_lists::{EyeSphere, LightLists};
 use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
@@ -369,7 +369,8 @@ impl Renderer {
             Upload::Slots(slots) => Some(slots.as_slice()),
             Upload::Nothing => Some(&[][..]),
         };
-        // Which draws are drawn from a culled list (triangle_culling); a moved Gouraud object in one is lit in it.
+        // Which draws are drawn from a culled list (triangle_culling); a moved Gouraud object in one is lit at the
+        // vertices its list keeps, by the cache pass where it has many lights, else in the draw.
         let viewport = into.viewport.map_or(into.size, |[_, _, w, h]| [w, h]);
         let cull_stats = self.culling.prepare(
             device,
@@ -380,10 +381,20 @@ impl Renderer {
             viewport,
             into.samples,
         );
-        let mut in_culled_draw = vec![false; plan.objects.len()];
+        let mut in_culled_draw = vec![InCulledDraw::No; plan.objects.len()];
         for (index, draw) in plan.draws.iter().enumerate() {
             if self.culling.is_culled(index) {
-                in_culled_draw[draw.first as usize..(draw.first + draw.count) as usize].fill(true);
+                let first = draw.first as usize;
+                for (slot, culled) in in_culled_draw[first..first + draw.count as usize]
+                    .iter_mut()
+                    .enumerate()
+                {
+                    *culled = if self.light_lists.count(first + slot) >= LIT_IN_PART_FROM_LIGHTS {
+                        InCulledDraw::InPart
+                    } else {
+                        InCulledDraw::InDraw
+                    };
+                }
             }
         }
         let prepared = self.light_cache.prepare(
@@ -455,7 +466,8 @@ impl Renderer {
 
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("glint") });
-        let objects_lit = match self.bindings.compute_group() {
+        let listed = listed_vertices(&self.culling, &plan, &prepared.partly);
+        let (objects_lit, listed_vertices_lit) = match self.bindings.compute_group() {
             Some(frame_group) => self.light_cache.encode(
                 device,
                 &self.context.queue,
@@ -464,8 +476,9 @@ impl Renderer {
                 &plan,
                 &self.meshes,
                 &prepared.dirty,
+                &listed,
             )?,
-            None => 0,
+            None => (0, 0),
         };
         let group = self.bindings.group().expect("uploaded above");
         {
@@ -576,6 +589,8 @@ impl Renderer {
             light_lists_rebuilt,
             lights_skipped,
             objects_lit,
+            objects_lit_in_part: prepared.partly.len(),
+            listed_vertices_lit,
             culled_draws: cull_stats.draws,
             triangles_culled: cull_stats.triangles_left_out,
             cull_lists_made: cull_stats.lists_made,
@@ -589,6 +604,34 @@ impl Renderer {
         });
         Ok((submission, submitted))
     }
+}
+
+/// The vertices of the culled Gouraud draws to light for the records `partly` ([`LightCache::prepare`]).
+fn listed_vertices(culling: &TriangleCulling, plan: &DrawPlan, partly: &[u32]) -> Vec<Listed> {
+    if partly.is_empty() {
+        return Vec::new();
+    }
+    let mut wanted = vec![false; plan.objects.len()];
+    for &slot in partly {
+        wanted[slot as usize] = true;
+    }
+    plan.draws
+        .iter()
+        .enumerate()
+        .filter(|(_, draw)| draw.key.mode == ShadingMode::Gouraud)
+        .filter_map(|(index, draw)| {
+            let records = &wanted[draw.first as usize..(draw.first + draw.count) as usize];
+            if !records.contains(&true) {
+                return None;
+            }
+            let vertices = culling.listed_vertices(index, draw.first, records);
+            (!vertices.is_empty()).then_some(Listed {
+                mesh: draw.mesh,
+                model: draw.key.model,
+                vertices,
+            })
+        })
+        .collect()
 }
 
 /// Rebuilds the light lists that this frame's changes touch: every list when a light changed or the plan is new,

@@ -95,6 +95,8 @@ struct DrawState {
     inputs: Inputs,
     /// The kept corners once made.
     list: Option<Vec<u32>>,
+    /// V of the list's `r · V + v` (the mesh's positions-binding vertex count).
+    stride: u32,
     /// The share of its triangles the draw's last list kept, if it had one.
     kept: Option<f32>,
 }
@@ -213,6 +215,7 @@ impl TriangleCulling {
                 self.draws[i] = Some(DrawState {
                     inputs: Inputs::of(draw, upload, plan, projection, viewport),
                     list: None,
+                    stride: mesh.positions.len() as u32,
                     kept,
                 });
                 let pays = kept.is_none_or(|k| k <= MOVING_KEEPS_AT_MOST);
@@ -270,6 +273,33 @@ impl TriangleCulling {
     /// Draw `index`'s culled list in [`Self::buffer`] (indices), or `None` where it is drawn whole this frame.
     pub fn list(&self, index: usize) -> Option<Range<u32>> {
         self.ranges.get(index).cloned().flatten()
+    }
+
+    /// The vertices draw `index`'s list names, once each, for the records `wanted` picks (`wanted[k]` for record
+    /// `first + k`, `first` being the draw's first record), as the list names them (`r · V + v`), in order of
+    /// first use: what a vertex stage would light for them. Empty where the draw is drawn whole this frame.
+    pub fn listed_vertices(&self, index: usize, first: u32, wanted: &[bool]) -> Vec<u32> {
+        let Some((Some(list), stride)) = self
+            .draws
+            .get(index)
+            .and_then(Option::as_ref)
+            .filter(|_| self.is_culled(index))
+            .map(|s| (s.list.as_ref(), s.stride as usize))
+        else {
+            return Vec::new();
+        };
+        let base = first as usize * stride;
+        let mut seen = vec![0u64; (wanted.len() * stride).div_ceil(64)];
+        let mut vertices = Vec::new();
+        for &corner in list {
+            let local = corner as usize - base;
+            let (word, bit) = (local / 64, local % 64);
+            if wanted[local / stride] && seen[word] & (1 << bit) == 0 {
+                seen[word] |= 1 << bit;
+                vertices.push(corner);
+            }
+        }
+        vertices
     }
 
     /// The index buffer of every list.
