@@ -307,8 +307,8 @@ impl LightCache {
     /// says it is in a culled draw this frame (`triangle_culling`), whose list keeps a few of its vertices where the
     /// cache pass would light them all: then only those are lit this frame, by the pass ([`Prepared::partly`], for
     /// [`Listed`] entries) or in the draw (uncached), and the whole object the first frame its inputs hold still, as
-    /// a stale flat object is (drawn uncached, lit per fragment, the frame its inputs change). Writes the [`CacheSlot`] of the records in [`Prepared::write`]
-    /// into `plan.objects`.
+    /// a stale flat object is (drawn uncached, lit per fragment, the frame its inputs change). Writes the
+    /// [`CacheSlot`] of the records in [`Prepared::write`] into `plan.objects`.
     #[allow(clippy::too_many_arguments)]
     pub fn prepare(
         &mut self,
