@@ -64,14 +64,13 @@ fn vertex_uv(object: Object, i: u32) -> vec2<f32> {
     return vec2<f32>(0.0);
 }
 
-#if CULLED
 // The object record and the vertex (mesh or flat-layout vertex) a culled draw's `index` names: the index is r * V + v,
-// V being the positions binding's vertex count (glint_render::triangle_culling).
+// V being the positions binding's vertex count (glint_render::triangle_culling). Read by culled draws and by the
+// cache pass's listed vertices.
 fn culled_corner(index: u32) -> vec2<u32> {
     let count = arrayLength(&positions) / 3u;
     return vec2<u32>(index / count, index % count);
 }
-#endif
 
 // The vertex colour, or 1 where the mesh has none.
 fn vertex_tint(object: Object, i: u32) -> vec4<f32> {

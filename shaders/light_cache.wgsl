@@ -41,29 +41,26 @@ fn cache_vertices(@builtin(global_invocation_id) id: vec3<u32>) {
     if id.x >= job.entries || id.y >= job.count {
         return;
     }
-    let slot = dirty[job.first + id.y];
+    cache_vertex(dirty[job.first + id.y], id.x);
+}
+
+// Vertex `vertex` of the object record `slot`, lit as shade_gouraud.wgsl's vertex stage lights it.
+fn cache_vertex(slot: u32, vertex: u32) {
     let object = objects[slot];
-    let eye = to_eye(object, vertex_position(id.x));
-    let normal = object.normal_matrix * vertex_normal(id.x);
-    store(object, id.x, shade_sides(eye, normal, object.material, vertex_tint(object, id.x), slot));
+    let eye = to_eye(object, vertex_position(vertex));
+    let normal = object.normal_matrix * vertex_normal(vertex);
+    store(object, vertex, shade_sides(eye, normal, object.material, vertex_tint(object, vertex), slot));
 }
 
 // Gouraud, only the vertices a culled draw keeps (glint_render::triangle_culling): dirty[first..first + count] holds
-// each as r * V + v, the object record r and the mesh vertex v, V being the positions binding's vertex count, the
-// encoding of the culled index lists.
+// each as the culled index lists name it (culled_corner).
 @compute @workgroup_size(64)
 fn cache_listed_vertices(@builtin(global_invocation_id) id: vec3<u32>) {
     if id.x >= job.count {
         return;
     }
-    let listed = dirty[job.first + id.x];
-    let count = arrayLength(&positions) / 3u;
-    let slot = listed / count;
-    let vertex = listed % count;
-    let object = objects[slot];
-    let eye = to_eye(object, vertex_position(vertex));
-    let normal = object.normal_matrix * vertex_normal(vertex);
-    store(object, vertex, shade_sides(eye, normal, object.material, vertex_tint(object, vertex), slot));
+    let at = culled_corner(dirty[job.first + id.x]);
+    cache_vertex(at.x, at.y);
 }
 
 // Flat: every triangle, lit at its centroid with its face normal and mean vertex colour, as shade_flat.wgsl does.
