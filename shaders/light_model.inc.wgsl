@@ -51,27 +51,56 @@ struct LightTerms {
     specular: vec3<f32>,
 }
 
-fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, light: Light) -> LightTerms {
-    var l: vec3<f32>;
-    var attenuation = 1.0;
-    if light.position.w == 0.0 {
-        l = safe_normalize(light.position.xyz);
-    } else {
-        let to_light = light.position.xyz - p;
-        let d = length(to_light);
-        let a = light.attenuation;
-        let denominator = a.x + a.y * d + a.z * d * d;
-        l = safe_normalize(to_light);
-        var window = 1.0;
-        if a.w > 0.0 {
-            // The range window clamp(1 - (d/range)^4, 0, 1)^2 (glint_scene::light_model::range_window).
-            let ratio = d / a.w;
-            let w = clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
-            window = w * w;
-        }
-        attenuation = window / max(denominator, MIN_ATTENUATION_DENOMINATOR);
+// The unit vector towards a light and its distance attenuation at a point.
+struct Towards {
+    l: vec3<f32>,
+    attenuation: f32,
+}
+
+// A light at infinity: its direction, no attenuation.
+fn towards_directional(light: Light) -> Towards {
+    return Towards(safe_normalize(light.position.xyz), 1.0);
+}
+
+// A point light seen from eye-space point p: towards it, 1/(a + b·d + c·d²) times the range window where the frame
+// has ranged lights (glint_render::light_kinds).
+fn towards_point(p: vec3<f32>, light: Light) -> Towards {
+    let to_light = light.position.xyz - p;
+    let d = length(to_light);
+    let a = light.attenuation;
+    let denominator = a.x + a.y * d + a.z * d * d;
+    var window = 1.0;
+#if RANGED_LIGHTS
+    if a.w > 0.0 {
+        // The range window clamp(1 - (d/range)^4, 0, 1)^2 (glint_scene::light_model::range_window).
+        let ratio = d / a.w;
+        let w = clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
+        window = w * w;
     }
+#endif
+    return Towards(safe_normalize(to_light), window / max(denominator, MIN_ATTENUATION_DENOMINATOR));
+}
+
+// One light's terms at eye-space point p. The shader is composed for the frame's kinds of light
+// (glint_render::light_kinds): only the branches they take are kept.
+fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, light: Light) -> LightTerms {
+#if DIRECTIONAL_LIGHTS
+#if POINT_LIGHTS
+    var towards: Towards;
+    if light.position.w == 0.0 {
+        towards = towards_directional(light);
+    } else {
+        towards = towards_point(p, light);
+    }
+#else
+    let towards = towards_directional(light);
+#endif
+#else
+    let towards = towards_point(p, light);
+#endif
+    let l = towards.l;
     var spot = 1.0;
+#if SPOT_LIGHTS
     if light.spot_params.y != 0.0 {
         let cos_angle = -dot(l, light.spot_direction.xyz);
         if cos_angle < light.spot_direction.w {
@@ -80,6 +109,7 @@ fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, lig
             spot = safe_pow(cos_angle, light.spot_params.x);
         }
     }
+#endif
     let reflected = reflect_with_model(
         u32(m.params.y),
         n,
@@ -88,7 +118,7 @@ fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, lig
         ReflectionLight(light.ambient.rgb, light.diffuse.rgb, light.specular.rgb),
         ReflectionMaterial(m.ambient.rgb, m.diffuse.rgb, m.specular.rgb, m.params.x, m.model_params),
     );
-    let factor = attenuation * spot;
+    let factor = towards.attenuation * spot;
     return LightTerms(factor * reflected.primary, factor * reflected.secondary);
 }
 

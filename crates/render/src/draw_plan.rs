@@ -60,8 +60,8 @@ pub struct DrawPlan {
     opaque_draws: usize,
 }
 
-/// The shader variant of a drawable. A vertex-lit mode's lighting is `Either` here; the renderer narrows it per
-/// draw and frame to what the lighting cache holds.
+/// The shader variant of a drawable. A vertex-lit mode's lighting is `Either` here and the lights are all kinds;
+/// the renderer narrows both per draw and frame, to what the lighting cache holds and the frame's lights are.
 fn variant(d: &Drawable) -> Variant {
     Variant {
         textured: d.texture.is_some(),
@@ -75,6 +75,7 @@ fn variant(d: &Drawable) -> Variant {
         },
         culled: false,
         exact_sphere: d.exact_sphere,
+        lights: crate::light_kinds::LightKinds::ALL,
     }
 }
 

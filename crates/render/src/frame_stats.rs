@@ -22,6 +22,9 @@ pub struct FrameStats {
     pub draws: usize,
     /// Lights evaluated.
     pub lights: usize,
+    /// The kinds of light among them, which the frame's shaders were composed for (`glint_render::light_kinds`):
+    /// only those kinds' branches run.
+    pub light_kinds: crate::light_kinds::LightKinds,
     /// Object records uploaded (all of them after a layout change, the changed ones otherwise, none when nothing
     /// changed).
     pub records_uploaded: usize,

@@ -11,6 +11,7 @@ mod gpu_memory;
 mod gpu_timer;
 pub mod gpu_types;
 pub mod light_cache;
+pub mod light_kinds;
 pub mod light_lists;
 pub mod limits;
 mod mesh_chunks;

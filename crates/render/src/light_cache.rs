@@ -25,6 +25,7 @@ use glint_scene::{Material, ShadingMode, SpecularModel};
 use crate::RenderError;
 use crate::draw_plan::DrawPlan;
 use crate::gpu_buffers::GrowBuffer;
+use crate::light_kinds::LightKinds;
 use crate::mesh_store::MeshStore;
 
 /// The most bytes the lighting cache takes (it may take less: the device's largest storage binding).
@@ -90,12 +91,13 @@ impl Entries {
     }
 }
 
-/// What a cache-pass pipeline is made for: what it lights, and the reflection model it is composed for (as the
-/// draws' are).
+/// What a cache-pass pipeline is made for: what it lights, and the reflection model and kinds of light it is
+/// composed for (as the draws' are).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 struct PassKey {
     entries: Entries,
     model: SpecularModel,
+    lights: LightKinds,
 }
 
 /// The compute side: the layouts of the pass's groups 0 and 3, and its pipelines by [`PassKey`], compiled on first
@@ -113,7 +115,8 @@ impl ComputeParts {
     /// The pipeline of `key`.
     fn pipeline(&mut self, device: &wgpu::Device, key: PassKey) -> Result<&wgpu::ComputePipeline, RenderError> {
         if !self.pipelines.contains_key(&key) {
-            let text = crate::shader::compose_for("light_cache.wgsl", key.model)?;
+            let defines: Vec<&str> = key.lights.defines().collect();
+            let text = crate::shader::compose_variant("light_cache.wgsl", key.model, &defines)?;
             let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
             let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some("light_cache.wgsl"),
@@ -211,6 +214,7 @@ impl LightCache {
                 let key = PassKey {
                     entries,
                     model: SpecularModel::Phong,
+                    lights: LightKinds::ALL,
                 };
                 parts.pipeline(device, key)?;
             }
@@ -451,7 +455,8 @@ impl LightCache {
 
     /// Records the cache pass for `dirty` (from [`Self::prepare`]) into `encoder`: one dispatch per run of dirty
     /// objects drawing the same mesh in the same mode, and per `listed` draw's vertices. `frame_group` is group 0
-    /// made with [`Self::frame_layout`]. Returns how many objects it lights whole, and how many vertices listed.
+    /// made with [`Self::frame_layout`]; `lights` are the frame's kinds of light. Returns how many objects it lights
+    /// whole, and how many vertices listed.
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
@@ -463,6 +468,7 @@ impl LightCache {
         meshes: &MeshStore,
         dirty: &[u32],
         listed: &[Listed],
+        lights: LightKinds,
     ) -> Result<(usize, usize), RenderError> {
         if self.compute.is_none() || (dirty.is_empty() && listed.is_empty()) {
             return Ok((0, 0));
@@ -485,6 +491,7 @@ impl LightCache {
             let key = PassKey {
                 entries: entries_of,
                 model: draw.key.model,
+                lights,
             };
             for slot in draw.first..draw.first + draw.count {
                 if !std::mem::take(&mut is_dirty[slot as usize]) {
@@ -520,6 +527,7 @@ impl LightCache {
                     key: PassKey {
                         entries: Entries::ListedVertices,
                         model: draw.model,
+                        lights,
                     },
                     mesh: draw.mesh,
                     first: order.len() as u32,

@@ -204,6 +204,7 @@ impl Pipelines {
             lighting: Lighting::Either,
             culled: false,
             exact_sphere: false,
+            lights: crate::light_kinds::LightKinds::ALL,
         };
         for mode in ShadingMode::ALL {
             let variant = Variant {

@@ -17,6 +17,7 @@ use crate::gpu_buffers::{CacheBinding, FrameBindings, ObjectUpload};
 use crate::gpu_timer::PassTimer;
 use crate::gpu_types::{FrameUniform, LightData};
 use crate::light_cache::{FrameLighting, InCulledDraw, LIT_IN_PART_FROM_LIGHTS, LightCache, Listed};
+use crate::light_kinds::LightKinds;
 use crate::light_lists::{EyeSphere, LightLists};
 use crate::mesh_store::MeshStore;
 use crate::pipelines::{Pass, Pipelines};
@@ -297,6 +298,7 @@ impl Renderer {
             _ => (DrawPlan::new(world, views, shells)?, Upload::All),
         };
         let light_data: Vec<LightData> = lights.0.iter().map(LightData::from).collect();
+        let light_kinds = LightKinds::of(&light_data);
         let frame = FrameUniform::new(matrices.projection, ambient.0, light_data.len() as u32, cam.viewer());
         let device_limits = self.context.device.limits();
         limits::check_buffer(
@@ -447,12 +449,14 @@ impl Renderer {
             },
         );
         let (format, samples) = (into.format, into.samples);
-        // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say.
+        // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say,
+        // and keeps the branches of the frame's kinds of light alone.
         let objects = &plan.objects;
         let culling = &self.culling;
         let key = |index: usize, draw: &crate::draw_plan::Draw| {
             let mut key = crate::pipelines::PipelineKey { samples, ..draw.key };
             key.variant.culled = culling.list(index).is_some();
+            key.variant.lights = light_kinds;
             if key.variant.lighting != Lighting::Lit {
                 let range = draw.first as usize..(draw.first + draw.count) as usize;
                 key.variant.lighting = Variant::lighting_of(objects[range].iter().map(|o| o.cache[2] != 0));
@@ -477,6 +481,7 @@ impl Renderer {
                 &self.meshes,
                 &prepared.dirty,
                 &listed,
+                light_kinds,
             )?,
             None => (0, 0),
         };
@@ -581,6 +586,7 @@ impl Renderer {
             objects: plan.objects.len(),
             draws: plan.draws.len(),
             lights: light_data.len(),
+            light_kinds,
             records_uploaded: match &upload {
                 Upload::All => plan.objects.len(),
                 Upload::Slots(slots) => slots.len(),

@@ -5,7 +5,8 @@
 //! `#else` / `#endif` are kept only where NAME is (is not, either is) one of the composition's defines: the draw shaders are
 //! composed per [`crate::variant::Variant`], so that a pipeline carries no vertex output and runs no branch its
 //! objects do not need (`TEXTURED`, `TINTED`, `TWO_SIDED`, `MASKED`, and `CACHED` / `LIT` for where the colours
-//! of a vertex-lit mode come from). Nothing else is rewritten.
+//! of a vertex-lit mode come from), and per frame for its kinds of light (`DIRECTIONAL_LIGHTS`, `POINT_LIGHTS`,
+//! `RANGED_LIGHTS`, `SPOT_LIGHTS`: [`crate::light_kinds`]). Nothing else is rewritten.
 //!
 //! Besides the files under `shaders/`, three kinds of name resolve to the registered reflection models
 //! (`glint_scene::reflection`): `reflection.inc.wgsl` is their fixed interface, `model/NAME.wgsl` is model NAME's
@@ -130,7 +131,18 @@ pub fn compose_with_models(name: &str, models_count: usize) -> Result<String, Re
 }
 
 /// Every define the draw shaders test: composing with all of them keeps every line (the fullest variant).
-pub const EVERY_DEFINE: [&str; 6] = ["TEXTURED", "TINTED", "TWO_SIDED", "MASKED", "CACHED", "LIT"];
+pub const EVERY_DEFINE: [&str; 10] = [
+    "TEXTURED",
+    "TINTED",
+    "TWO_SIDED",
+    "MASKED",
+    "CACHED",
+    "LIT",
+    "DIRECTIONAL_LIGHTS",
+    "POINT_LIGHTS",
+    "RANGED_LIGHTS",
+    "SPOT_LIGHTS",
+];
 
 /// The fully expanded text of shader `name` for materials of reflection model `model` alone.
 pub fn compose_for(name: &str, model: glint_scene::SpecularModel) -> Result<String, RenderError> {
@@ -240,8 +252,10 @@ mod tests {
             .unwrap_or_else(|e| panic!("{what}: {e:?}"));
     }
 
-    /// Every variant a draw can ask for: each feature on and off, and the lightings its mode may have.
+    /// Every variant a draw can ask for: each feature on and off, and the lightings its mode may have, for every
+    /// kind of light; and the plainest and fullest of them for each combination of kinds.
     fn variants(name: &str) -> Vec<crate::variant::Variant> {
+        use crate::light_kinds::LightKinds;
         use crate::variant::{Lighting, Variant};
         let lightings: &[Lighting] = match name {
             "shade_phong.wgsl" => &[Lighting::Lit],
@@ -259,6 +273,7 @@ mod tests {
                     lighting,
                     culled: false,
                     exact_sphere: false,
+                    lights: LightKinds::ALL,
                 };
                 all.push(variant);
                 all.push(Variant {
@@ -276,6 +291,10 @@ mod tests {
                 }
             }
         }
+        let ends = [all[0], all[all.len() - 1]];
+        for variant in ends {
+            all.extend(LightKinds::every().map(|lights| Variant { lights, ..variant }));
+        }
         all
     }
 
@@ -287,6 +306,11 @@ mod tests {
                 assert!(!text.contains("switch model"), "{name} {model}: no dispatch");
                 if name == "light_cache.wgsl" {
                     validate(&text, &format!("{name} {model}"));
+                    for lights in crate::light_kinds::LightKinds::every() {
+                        let defines: Vec<&str> = lights.defines().collect();
+                        let text = compose_variant(name, model, &defines).unwrap();
+                        validate(&text, &format!("{name} {model} {lights:?}"));
+                    }
                 }
                 for variant in variants(name) {
                     let text = compose_variant(name, model, &variant.defines()).unwrap();

@@ -9,6 +9,8 @@
 //! buffers instead of from storage buffers. gallivm executes both sides of a branch it cannot prove uniform, so a
 //! cached draw paid for the lighting code it skipped. `report/sphere_grid.md` has the whole table.
 
+use crate::light_kinds::LightKinds;
+
 /// Where a vertex-lit draw's colours come from this frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Lighting {
@@ -41,12 +43,15 @@ pub struct Variant {
     /// each fragment lit where its pixel's ray meets the sphere and given that point's depth, or discarded where
     /// the ray misses it.
     pub exact_sphere: bool,
+    /// The kinds of light the frame has: the lighting code keeps only their branches. A drawable's variant has
+    /// [`LightKinds::ALL`]; the renderer narrows it per frame.
+    pub lights: LightKinds,
 }
 
 impl Variant {
     /// The shader defines (`shader::compose_variant`) of this variant.
     pub fn defines(&self) -> Vec<&'static str> {
-        let mut defines = Vec::with_capacity(8);
+        let mut defines = Vec::with_capacity(12);
         for (on, name) in [
             (self.textured, "TEXTURED"),
             (self.tinted, "TINTED"),
@@ -61,6 +66,7 @@ impl Variant {
                 defines.push(name);
             }
         }
+        defines.extend(self.lights.defines());
         defines
     }
 
@@ -100,6 +106,7 @@ mod tests {
             lighting: Lighting::Either,
             culled: false,
             exact_sphere: false,
+            lights: LightKinds::default(),
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "LIT"]);
         let v = Variant {
@@ -114,5 +121,25 @@ mod tests {
             ..v
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "LIT", "CULLED", "EXACT_SPHERE"]);
+        let v = Variant {
+            lights: LightKinds {
+                point: true,
+                spot: true,
+                ..LightKinds::default()
+            },
+            ..v
+        };
+        assert_eq!(
+            v.defines(),
+            [
+                "TEXTURED",
+                "TWO_SIDED",
+                "LIT",
+                "CULLED",
+                "EXACT_SPHERE",
+                "POINT_LIGHTS",
+                "SPOT_LIGHTS"
+            ]
+        );
     }
 }
