@@ -1,7 +1,8 @@
 //! The shaders are composed for the frame's kinds of light (`glint_render::light_kinds`): a frame of point lights
 //! runs no spot cone, range window or directional branch. As lights of each kind come and go, every frame keeps
-//! matching the f64 reference in each shading mode (Gouraud from the lighting cache, flat, Phong), on each backend,
-//! and `FrameStats::light_kinds` names the kinds the frame was composed for.
+//! matching the f64 reference in each shading mode, on each backend: Gouraud and flat lit in their draws the frame
+//! the lights change and by the cache pass the next, and Phong. `FrameStats::light_kinds` names the kinds the frame
+//! was composed for.
 
 mod common;
 
@@ -9,6 +10,7 @@ use glam::{DVec3, DVec4};
 use glint::prelude::*;
 use glint::scene::mesh::primitives;
 use glint_reference::Mask;
+use glint_render::CullPolicy;
 use glint_render::light_kinds::LightKinds;
 
 /// A Gouraud sphere, a flat torus and a Phong sphere above a Phong floor, under one attenuated point light.
@@ -44,14 +46,23 @@ fn scene() -> (App, Entity, Entity) {
     (app, camera, point)
 }
 
-/// Renders a frame, checks it against the reference (silhouettes left out) and returns
-/// the kinds the frame was composed for.
-fn frame(renderer: &mut Renderer, app: &mut App, camera: Entity, label: &str) -> LightKinds {
-    app.update();
-    let (gpu, reference) = common::render_both(renderer, app, camera);
-    let diff = common::compare(label, &gpu, &reference, &Mask::object_interiors(&reference, 1));
-    assert!(diff.pixels > 3000 && diff.max <= 1.0, "{label}: {diff}");
-    renderer.last_stats().light_kinds
+/// Renders the scene twice, checks both frames against the reference (silhouettes left out) and returns the kinds
+/// they were composed for. The first frame, where the lights changed, lights the Gouraud and flat objects in their
+/// draws; the second lights them with the cache pass and draws them from the cache.
+fn frames(renderer: &mut Renderer, app: &mut App, camera: Entity, label: &str) -> LightKinds {
+    let mut kinds = Vec::new();
+    for (frame, lit) in [("in the draws", 0), ("from the cache", 2)] {
+        app.update();
+        let (gpu, reference) = common::render_both(renderer, app, camera);
+        let label = format!("{label}, {frame}");
+        let diff = common::compare(&label, &gpu, &reference, &Mask::object_interiors(&reference, 1));
+        assert!(diff.pixels > 3000 && diff.max <= 1.0, "{label}: {diff}");
+        let stats = renderer.last_stats();
+        assert_eq!(stats.objects_lit, lit, "{label}: objects lit by the cache pass");
+        kinds.push(stats.light_kinds);
+    }
+    assert_eq!(kinds[0], kinds[1], "{label}: the same lights");
+    kinds[0]
 }
 
 fn kinds(directional: bool, point: bool, ranged: bool, spot: bool) -> LightKinds {
@@ -65,8 +76,11 @@ fn kinds(directional: bool, point: bool, ranged: bool, spot: bool) -> LightKinds
 
 fn each_frame_is_composed_for_its_kinds_of_light_and_matches_the_reference() {
     let mut renderer = common::gpu();
+    // Every draw is culled (it holds still), so a frame whose lights changed lights the Gouraud and flat objects
+    // in their draws, and the next one with the cache pass.
+    renderer.set_triangle_culling(CullPolicy::EveryFrame);
     let (mut app, camera, point) = scene();
-    let mut frame = |app: &mut App, label: &str| frame(&mut renderer, app, camera, label);
+    let mut frame = |app: &mut App, label: &str| frames(&mut renderer, app, camera, label);
     assert_eq!(frame(&mut app, "one point light"), kinds(false, true, false, false));
 
     // A narrow spot on the floor, between the objects: lit only inside its cone.
