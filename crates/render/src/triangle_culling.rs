@@ -18,11 +18,12 @@
 //! Why: on a CPU rasteriser (lavapipe) a frame of many small objects costs what its triangles cost, covered or not:
 //! the benchmark's 10,000 spheres of 960 triangles cover under a pixel each at 64×64, and the draw module
 //! transforms and sets up 9.6 million triangles for them. The culled draw sends 2.3% of them. Making the list
-//! costs about 27 ns per triangle on one core (255–264 ms for those 9.6 million), split over the machine's cores
-//! for large draws: less than lavapipe spends on the triangles it leaves out, so on a CPU device even a moving draw
-//! is culled every frame (10,000 spheres rotating at 64×64, against the code before culling in the same run: Phong
-//! 717 → 176 ms, flat 1,355 → 185; `report/sphere_grid.md`). On a GPU the same list costs far more than drawing
-//! every triangle, so only draws that hold still are culled there, once.
+//! cost about 27 ns per triangle on one core (255–264 ms for those 9.6 million), and about half that since each
+//! vertex's screen bounds are rounded once for the triangles that share it (`Corner`), split over the machine's
+//! cores for large draws: less than lavapipe spends on the triangles it leaves out, so on a CPU device even a
+//! moving draw is culled every frame (10,000 spheres rotating at 64×64, against the code before culling in the
+//! same run: Phong 717 → 176 ms, flat 1,355 → 185; `report/sphere_grid.md`). On a GPU the same list costs far more
+//! than drawing every triangle, so only draws that hold still are culled there, once.
 //!
 //! A culled draw is one instance: each index names an object record and a vertex as `r · V + v`, V being the
 //! vertex count of the mesh's positions binding (with the flat layout's added vertices), and the vertex shader pulls
@@ -422,7 +423,7 @@ fn cull_object(
     viewport: [u32; 2],
     back: Option<bool>,
     base: u32,
-    clip: &mut Vec<Vec4>,
+    clip: &mut Vec<Corner>,
     out: &mut Vec<u32>,
 ) {
     let size = Vec2::new(viewport[0] as f32, viewport[1] as f32);
@@ -433,40 +434,100 @@ fn cull_object(
     // As the vertex shader does: to eye space, then projected.
     let used = if flat { mesh.positions.len() } else { mesh.mesh_vertices };
     clip.clear();
-    clip.extend(
-        mesh.positions[..used]
-            .iter()
-            .map(|p| projection * (model_view * p.extend(1.0)).xyz().extend(1.0)),
-    );
+    clip.extend(mesh.positions[..used].iter().map(|p| {
+        Corner::new(
+            projection * (model_view * p.extend(1.0)).xyz().extend(1.0),
+            size,
+            MARGIN,
+        )
+    }));
     let indices = if flat { &mesh.flat_indices } else { &mesh.indices };
     for t in indices.chunks_exact(3) {
         let corners = [clip[t[0] as usize], clip[t[1] as usize], clip[t[2] as usize]];
-        if may_cover_a_sample(corners, size, back) {
+        if triangle_may_cover_a_sample(corners, back) {
             out.extend(t.iter().map(|&v| base + v));
         }
     }
 }
 
-/// Whether points with clip-space `corners` may span a pixel centre of a `size` viewport, their screen box widened
-/// by `margin` pixels: true where a corner is at or behind the eye plane or not finite, false where all lie beyond
-/// the far plane or all before the near one.
-fn corners_may_cover_a_sample(corners: &[Vec4], size: Vec2, margin: f32) -> bool {
-    if !corners.iter().all(|c| c.is_finite() && c.w > 0.0) {
+/// A vertex as the tests read it, worked out once for every triangle that uses it: where it lies against the eye,
+/// near and far planes, its position on the viewport in pixels (y up; the pixel centres at k + 0.5 either way up),
+/// and the pixel centres a box reaching it may hold, widened by the margin.
+#[derive(Debug, Clone, Copy)]
+struct Corner {
+    screen: Vec2,
+    /// The first pixel centre index (x, y) a box whose least corner this is may hold: `ceil(max(p − margin, 0) −
+    /// 0.5)`. Each step is monotonic in p, so the least of a box's corners' is the box's own.
+    first: Vec2,
+    /// The last: `floor(min(p + margin, size) − 0.5)`, the greatest of a box's corners' being the box's.
+    last: Vec2,
+    /// Finite and in front of the eye plane (w > 0): only then do the others mean anything.
+    placed: bool,
+    /// Beyond the far plane (z > w).
+    beyond_far: bool,
+    /// Before the near plane (z < 0).
+    before_near: bool,
+}
+
+impl Corner {
+    /// The corner at clip-space `clip` on a `size` viewport, boxes through it widened by `margin` pixels.
+    ///
+    /// The centre bounds are clamped to −2 ..= size + 1 before rounding: a box whose least first centre passes the
+    /// viewport, or whose greatest last one falls before it, holds no centre either way, and one that holds a
+    /// centre takes its bounds from corners inside the clamp. So [`ceil_small`] and [`floor_small`] serve.
+    #[inline]
+    fn new(clip: Vec4, size: Vec2, margin: f32) -> Self {
+        let screen = (clip.xy() / clip.w * 0.5 + 0.5) * size;
+        let first = ((screen - margin).max(Vec2::ZERO) - 0.5).min(size + 1.0);
+        let last = ((screen + margin).min(size) - 0.5).max(Vec2::splat(-2.0));
+        Self {
+            screen,
+            first: ceil_small(first),
+            last: floor_small(last),
+            placed: clip.is_finite() && clip.w > 0.0,
+            beyond_far: clip.z > clip.w,
+            before_near: clip.z < 0.0,
+        }
+    }
+}
+
+/// 1.5 · 2²³: a float within ±2²² plus this, then minus it, comes out rounded to a whole number (to nearest, ties
+/// to even), without the `floorf` and `ceilf` calls that x86-64 without SSE 4.1 makes.
+const ROUNDER: f32 = 12_582_912.0;
+
+/// `v.ceil()` for coordinates within ±2²² (a zero may come out +0 where `ceil` gives −0, which no test here tells
+/// apart).
+fn ceil_small(v: Vec2) -> Vec2 {
+    let r = (v + ROUNDER) - ROUNDER;
+    r + Vec2::select(r.cmplt(v), Vec2::ONE, Vec2::ZERO)
+}
+
+/// `v.floor()` for coordinates within ±2²².
+fn floor_small(v: Vec2) -> Vec2 {
+    let r = (v + ROUNDER) - ROUNDER;
+    r - Vec2::select(r.cmpgt(v), Vec2::ONE, Vec2::ZERO)
+}
+
+/// The first and last pixel centre indices (x, y) the screen box of `corners` may hold (see [`Corner`]): none where
+/// a coordinate of the first passes the last's.
+fn centres(corners: &[Corner]) -> (Vec2, Vec2) {
+    corners.iter().fold(
+        (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY)),
+        |(first, last), c| (first.min(c.first), last.max(c.last)),
+    )
+}
+
+/// Whether `corners` may span a pixel centre of the viewport, their screen box widened by the margin they were made
+/// with: true where a corner is at or behind the eye plane or not finite, false where all lie beyond the far plane
+/// or all before the near one.
+fn corners_may_cover_a_sample(corners: &[Corner]) -> bool {
+    if !corners.iter().all(|c| c.placed) {
         return true;
     }
-    if corners.iter().all(|c| c.z > c.w) || corners.iter().all(|c| c.z < 0.0) {
+    if corners.iter().all(|c| c.beyond_far) || corners.iter().all(|c| c.before_near) {
         return false;
     }
-    // Pixels with y up; the pixel centres are at k + 0.5 either way up.
-    let (lo, hi) = corners.iter().fold(
-        (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY)),
-        |(lo, hi), c| {
-            let p = (c.xy() / c.w * 0.5 + 0.5) * size;
-            (lo.min(p), hi.max(p))
-        },
-    );
-    let first = ((lo - margin).max(Vec2::ZERO) - 0.5).ceil();
-    let last = ((hi + margin).min(size) - 0.5).floor();
+    let (first, last) = centres(corners);
     first.x <= last.x && first.y <= last.y
 }
 
@@ -476,27 +537,31 @@ fn corners_may_cover_a_sample(corners: &[Vec4], size: Vec2, margin: f32) -> bool
 /// the projected box holds every projected point inside it.
 fn box_may_cover_a_sample(bounds: [glam::Vec3; 2], projection: Mat4, model_view: Mat4, size: Vec2) -> bool {
     let [lo, hi] = bounds;
-    let corners: [Vec4; 8] = std::array::from_fn(|i| {
+    let corners: [Corner; 8] = std::array::from_fn(|i| {
         let p = glam::Vec3::new(
             if i & 1 == 0 { lo.x } else { hi.x },
             if i & 2 == 0 { lo.y } else { hi.y },
             if i & 4 == 0 { lo.z } else { hi.z },
         );
-        projection * (model_view * p.extend(1.0)).xyz().extend(1.0)
+        Corner::new(
+            projection * (model_view * p.extend(1.0)).xyz().extend(1.0),
+            size,
+            2.0 * MARGIN,
+        )
     });
-    corners_may_cover_a_sample(&corners, size, 2.0 * MARGIN)
+    corners_may_cover_a_sample(&corners)
 }
 
-/// Whether a triangle with clip-space `corners` may colour a pixel centre of a `size` viewport (see the module's
-/// rule). `back`: `Some(mirrored)` where back faces are culled.
-fn may_cover_a_sample(corners: [Vec4; 3], size: Vec2, back: Option<bool>) -> bool {
-    if !corners_may_cover_a_sample(&corners, size, MARGIN) {
+/// Whether a triangle with `corners` (made with [`MARGIN`]) may colour a pixel centre of the viewport (see the
+/// module's rule). `back`: `Some(mirrored)` where back faces are culled.
+fn triangle_may_cover_a_sample(corners: [Corner; 3], back: Option<bool>) -> bool {
+    if !corners_may_cover_a_sample(&corners) {
         return false;
     }
-    if !corners.iter().all(|c| c.is_finite() && c.w > 0.0) {
+    if !corners.iter().all(|c| c.placed) {
         return true;
     }
-    let [a, b, c] = corners.map(|c| (c.xy() / c.w * 0.5 + 0.5) * size);
+    let [a, b, c] = corners.map(|c| c.screen);
     let area = (b - a).perp_dot(c - a);
     if let Some(mirrored) = back {
         let front = if mirrored { area < 0.0 } else { area > 0.0 };
@@ -505,21 +570,19 @@ fn may_cover_a_sample(corners: [Vec4; 3], size: Vec2, back: Option<bool>) -> boo
             return false;
         }
     }
-    covers_a_listed_centre([a, b, c], area, size)
+    covers_a_listed_centre([a, b, c], area, centres(&corners))
 }
 
 /// How many pixel centres a triangle's box may hold for [`covers_a_listed_centre`] to test each of them.
 const CENTRES_TESTED: f32 = 4.0;
 
 /// For a small triangle (screen corners `corners`, twice its signed area `area`) whose widened box holds at most
-/// [`CENTRES_TESTED`] pixel centres, whether one of them lies inside the triangle widened by [`MARGIN`] along each
-/// edge's normal (which holds every point within the margin of it, so a snapped vertex cannot bring in a centre
-/// this leaves out); true for larger or degenerate triangles, which the box test alone decides. A sub-pixel
-/// triangle's box often holds a centre the triangle misses.
-fn covers_a_listed_centre(corners: [Vec2; 3], area: f32, size: Vec2) -> bool {
+/// [`CENTRES_TESTED`] pixel centres (`first..=last`, from [`centres`]), whether one of them lies inside the triangle
+/// widened by [`MARGIN`] along each edge's normal (which holds every point within the margin of it, so a snapped
+/// vertex cannot bring in a centre this leaves out); true for larger or degenerate triangles, which the box test
+/// alone decides. A sub-pixel triangle's box often holds a centre the triangle misses.
+fn covers_a_listed_centre(corners: [Vec2; 3], area: f32, (first, last): (Vec2, Vec2)) -> bool {
     let [a, b, c] = corners;
-    let first = ((a.min(b).min(c) - MARGIN).max(Vec2::ZERO) - 0.5).ceil();
-    let last = ((a.max(b).max(c) + MARGIN).min(size) - 0.5).floor();
     let count = last - first + 1.0;
     if count.x * count.y > CENTRES_TESTED || area == 0.0 || !area.is_finite() {
         return true;
@@ -550,6 +613,66 @@ fn covers_a_listed_centre(corners: [Vec2; 3], area: f32, size: Vec2) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The rule for a triangle of clip-space corners.
+    fn may_cover_a_sample(corners: [Vec4; 3], size: Vec2, back: Option<bool>) -> bool {
+        triangle_may_cover_a_sample(corners.map(|c| Corner::new(c, size, MARGIN)), back)
+    }
+
+    #[test]
+    fn the_corners_centre_bounds_are_their_boxes() {
+        // Each corner's first and last centre, reduced by min and max, hold a centre where the box itself does, and
+        // then are its rounded bounds.
+        let size = Vec2::new(64.0, 48.0);
+        let mut seed = 7u32;
+        let mut next = || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 8) as f32 / 16_777_216.0
+        };
+        for n in 0..20_000 {
+            let screens: [Vec2; 3] = std::array::from_fn(|_| {
+                let p = Vec2::new(next() * 80.0 - 8.0, next() * 64.0 - 8.0);
+                // A third of the triangles have their corners a margin from a pixel centre, where rounding ties, and a
+                // third reach far past the viewport, where the bounds are clamped.
+                match n % 3 {
+                    0 => p,
+                    1 => p.floor() + 0.5 + MARGIN * (next() - 0.5).signum(),
+                    _ => (p - 32.0) * 1e4,
+                }
+            });
+            let corners = screens.map(|s| {
+                let ndc = s / size * 2.0 - 1.0;
+                Corner::new(Vec4::new(ndc.x, ndc.y, 0.5, 1.0), size, MARGIN)
+            });
+            let [a, b, c] = corners.map(|c| c.screen);
+            let (lo, hi) = (a.min(b).min(c), a.max(b).max(c));
+            let first = ((lo - MARGIN).max(Vec2::ZERO) - 0.5).ceil();
+            let last = ((hi + MARGIN).min(size) - 0.5).floor();
+            let (f, l) = centres(&corners);
+            let empty = |first: Vec2, last: Vec2| first.x > last.x || first.y > last.y;
+            assert_eq!(empty(f, l), empty(first, last), "{screens:?}");
+            if !empty(first, last) {
+                assert_eq!((f, l), (first, last), "{screens:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn ceil_and_floor_are_the_standard_ones_within_their_range() {
+        let mut values = vec![0.0, -0.0, 0.5, -0.5, 1.5, 2.5, -1.5, -2.5, 4_194_303.5, -4_194_303.5];
+        values.extend((-40_000..40_000).map(|i| i as f32 * 0.0137));
+        values.extend([
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            1.0 - f32::EPSILON,
+            f32::EPSILON - 1.0,
+        ]);
+        for x in values {
+            let v = Vec2::new(x, -x);
+            assert_eq!(ceil_small(v), v.ceil(), "ceil {x}");
+            assert_eq!(floor_small(v), v.floor(), "floor {x}");
+        }
+    }
 
     fn px(x: f32, y: f32) -> Vec4 {
         // A corner at pixel (x, y) of a 64×64 viewport, at w = 2.
