@@ -450,9 +450,9 @@ fn cull_object(
     }
 }
 
-/// A vertex as the tests read it, worked out once for every triangle that uses it: where it lies against the eye,
-/// near and far planes, its position on the viewport in pixels (y up; the pixel centres at k + 0.5 either way up),
-/// and the pixel centres a box reaching it may hold, widened by the margin.
+/// A vertex as the culling rule reads it, worked out once for every triangle that uses it: where it lies against
+/// the eye, near and far planes, its position on the viewport in pixels (y up; the pixel centres at k + 0.5 either
+/// way up), and the pixel centres a box reaching it may hold, widened by the margin.
 #[derive(Debug, Clone, Copy)]
 struct Corner {
     screen: Vec2,
