@@ -64,8 +64,9 @@ impl LightKinds {
         .filter_map(|(on, name)| on.then_some(name))
     }
 
-    /// Every combination of kinds, for tests that compose each.
-    pub fn every() -> impl Iterator<Item = Self> {
+    /// Every combination of kinds, for the tests that compose each.
+    #[cfg(test)]
+    pub(crate) fn every() -> impl Iterator<Item = Self> {
         (0..16u32).map(|bits| Self {
             directional: bits & 1 != 0,
             point: bits & 2 != 0,
