@@ -93,22 +93,68 @@ fn exact_sphere(object: Object, p: vec3<f32>, front: bool) -> SpherePoint {
     return SpherePoint(p + t * ray, object.normal_matrix * (o + t * d), discriminant >= 0.0);
 }
 
+// Where a fragment's ray meets the exact sphere; a fragment whose ray misses it is discarded.
+fn exact_hit(in: VertexOut, front: bool) -> SpherePoint {
+    let exact = exact_sphere(objects[in.instance], in.eye, front);
+    if !exact.hit {
+        discard;
+    }
+    return exact;
+}
+
+// The depth of eye-space point p.
+fn depth_of(p: vec3<f32>) -> f32 {
+    let clip = frame.projection * vec4<f32>(p, 1.0);
+    return clamp(clip.z / clip.w, 0.0, 1.0);
+}
+#endif
+
+#if DEFERRED
+// A deferred draw's surface (glint_render::deferred): the eye-space point and normal its forward fragment would be
+// lit with, as their bits, and the object record. The resolve (resolve_phong.wgsl) lights it.
+struct Surface {
+    @location(0) position: vec4<u32>,
+    @location(1) normal: vec4<u32>,
+#if EXACT_SPHERE
+    @builtin(frag_depth) depth: f32,
+#endif
+}
+
+fn surface(in: VertexOut, front: bool, eye: vec3<f32>, surface_normal: vec3<f32>) -> Surface {
+    var out: Surface;
+    out.position = vec4<u32>(bitcast<vec3<u32>>(eye), in.instance);
+    out.normal = vec4<u32>(bitcast<vec3<u32>>(facing(surface_normal, front)), 0u);
+    return out;
+}
+
+#if EXACT_SPHERE
+@fragment
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> Surface {
+    let exact = exact_hit(in, front);
+    var out = surface(in, front, exact.position, exact.normal);
+    out.depth = depth_of(exact.position);
+    return out;
+}
+#else
+@fragment
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> Surface {
+    return surface(in, front, in.eye, in.normal);
+}
+#endif
+#else
+#if EXACT_SPHERE
 struct FragmentOut {
     @location(0) colour: vec4<f32>,
     @builtin(frag_depth) depth: f32,
 }
 
-// Lit on the exact sphere and given its depth; a fragment whose ray misses the sphere is discarded.
+// Lit on the exact sphere and given its depth.
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> FragmentOut {
-    let exact = exact_sphere(objects[in.instance], in.eye, front);
-    if !exact.hit {
-        discard;
-    }
-    let clip = frame.projection * vec4<f32>(exact.position, 1.0);
+    let exact = exact_hit(in, front);
     var out: FragmentOut;
     out.colour = shade_fragment(in, front, exact.position, exact.normal);
-    out.depth = clamp(clip.z / clip.w, 0.0, 1.0);
+    out.depth = depth_of(exact.position);
     return out;
 }
 #else
@@ -117,6 +163,17 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     return shade_fragment(in, front, in.eye, in.normal);
 }
 #endif
+#endif
+
+// The normal a fragment is lit with: flipped on the back of a two-sided material.
+fn facing(normal: vec3<f32>, front: bool) -> vec3<f32> {
+#if TWO_SIDED
+    if !front {
+        return -normal;
+    }
+#endif
+    return normal;
+}
 
 // The fragment's colour, lit at eye-space point `eye` with normal `surface_normal` (flipped on the back of a
 // two-sided material).
@@ -129,13 +186,7 @@ fn shade_fragment(in: VertexOut, front: bool, eye: vec3<f32>, surface_normal: ve
 #if TEXTURED
     tint *= texel(material, in.uv);
 #endif
-    var normal = surface_normal;
-#if TWO_SIDED
-    if !front {
-        normal = -normal;
-    }
-#endif
-    let lit = shade_parts(eye, normal, view_direction(eye), material, in.instance);
+    let lit = shade_parts(eye, facing(surface_normal, front), view_direction(eye), material, in.instance);
     var colour = clamp_colour(tinted(lit, tint));
 #if MASKED
     colour = masked(material, colour);

@@ -75,6 +75,7 @@ fn variant(d: &Drawable) -> Variant {
         },
         culled: false,
         exact_sphere: d.exact_sphere,
+        deferred: false,
         lights: crate::light_kinds::LightKinds::ALL,
     }
 }

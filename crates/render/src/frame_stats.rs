@@ -14,7 +14,8 @@ pub struct FrameStats {
     pub encode: Duration,
     /// Wall time from submission until the image was read back (the GPU's work plus the copy).
     pub gpu_and_readback: Duration,
-    /// GPU time of the render pass from timestamp queries, where the adapter has them.
+    /// GPU time of the render passes (the deferred surfaces' and the frame's) from timestamp queries, where the
+    /// adapter has them.
     pub gpu_pass: Option<Duration>,
     /// Objects drawn.
     pub objects: usize,
@@ -43,6 +44,9 @@ pub struct FrameStats {
     pub objects_lit_in_part: usize,
     /// The vertices lit for those objects (each once).
     pub listed_vertices_lit: usize,
+    /// Opaque Phong draws deferred (`glint_render::deferred`): their surfaces written to the G-buffer and lit once
+    /// per pixel by the resolve.
+    pub deferred_draws: usize,
     /// Draws drawn from a culled triangle list (`glint_render::triangle_culling`): draws that held still since the
     /// last frame, with only the triangles that can colour a pixel.
     pub culled_draws: usize,

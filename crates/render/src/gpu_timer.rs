@@ -1,4 +1,4 @@
-//! GPU time of the frame's render pass, from timestamp queries, where the adapter has them.
+//! GPU time of the frame's render passes, from timestamp queries, where the adapter has them.
 
 use std::time::Duration;
 
@@ -45,12 +45,13 @@ impl PassTimer {
         })
     }
 
-    /// Where the pass writes its begin and end timestamps.
-    pub fn writes(&self) -> wgpu::RenderPassTimestampWrites<'_> {
+    /// Where a pass writes the frame's begin timestamp (if it is the frame's `first` pass) and its end timestamp
+    /// (if it is the `last`).
+    pub fn writes(&self, first: bool, last: bool) -> wgpu::RenderPassTimestampWrites<'_> {
         wgpu::RenderPassTimestampWrites {
             query_set: &self.queries,
-            beginning_of_pass_write_index: Some(0),
-            end_of_pass_write_index: Some(1),
+            beginning_of_pass_write_index: first.then_some(0),
+            end_of_pass_write_index: last.then_some(1),
         }
     }
 

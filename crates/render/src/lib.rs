@@ -2,6 +2,7 @@
 //! the flat, Gouraud and Phong pipelines. It only reads the ECS.
 
 mod context;
+pub mod deferred;
 mod draw_plan;
 mod error;
 mod flat_layout;

@@ -204,6 +204,7 @@ impl Pipelines {
             lighting: Lighting::Either,
             culled: false,
             exact_sphere: false,
+            deferred: false,
             lights: crate::light_kinds::LightKinds::ALL,
         };
         for mode in ShadingMode::ALL {
@@ -257,6 +258,28 @@ impl Pipelines {
     ) -> Result<wgpu::RenderPipeline, RenderError> {
         let module = &self.modules[&(key.mode, key.model, key.variant)];
         let buffers = vertex_buffers(key.mode, key.variant);
+        // Translucent: colour = src·α + dst·(1 − α); alpha composites "over".
+        let blend = (key.pass != Pass::Opaque).then_some(wgpu::BlendState {
+            color: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::SrcAlpha,
+                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                operation: wgpu::BlendOperation::Add,
+            },
+            alpha: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::One,
+                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                operation: wgpu::BlendOperation::Add,
+            },
+        });
+        let targets = if key.variant.deferred {
+            crate::deferred::SURFACE_TARGETS.map(Some).to_vec()
+        } else {
+            vec![Some(wgpu::ColorTargetState {
+                format,
+                blend,
+                write_mask: wgpu::ColorWrites::ALL,
+            })]
+        };
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(shader_name(key.mode)),
@@ -296,23 +319,7 @@ impl Pipelines {
                 module,
                 entry_point: Some("fs_main"),
                 compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    // Translucent: colour = src·α + dst·(1 − α); alpha composites "over".
-                    blend: (key.pass != Pass::Opaque).then_some(wgpu::BlendState {
-                        color: wgpu::BlendComponent {
-                            src_factor: wgpu::BlendFactor::SrcAlpha,
-                            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-                            operation: wgpu::BlendOperation::Add,
-                        },
-                        alpha: wgpu::BlendComponent {
-                            src_factor: wgpu::BlendFactor::One,
-                            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-                            operation: wgpu::BlendOperation::Add,
-                        },
-                    }),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
+                targets: &targets,
             }),
             multiview_mask: None,
             cache: None,

@@ -10,7 +10,8 @@ use glint_motion::{EyeLights, ModelViews, TranslucentShells, ViewMatrices};
 use glint_scene::{Camera, GlobalAmbient, Meshes, ShadingMode, Textures};
 use image::RgbaImage;
 
-use crate::draw_plan::DrawPlan;
+use crate::deferred::Deferred;
+use crate::draw_plan::{Draw, DrawPlan};
 use crate::flat_layout::Provoking;
 use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{CacheBinding, FrameBindings, ObjectUpload};
@@ -20,7 +21,7 @@ use crate::light_cache::{FrameLighting, InCulledDraw, LIT_IN_PART_FROM_LIGHTS, L
 use crate::light_kinds::LightKinds;
 use crate::light_lists::{EyeSphere, LightLists};
 use crate::mesh_store::MeshStore;
-use crate::pipelines::{Pass, Pipelines};
+use crate::pipelines::{Pass, PipelineKey, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::texture_store::TextureStore;
 use crate::triangle_culling::{CullPolicy, TriangleCulling};
@@ -67,6 +68,8 @@ pub struct Renderer {
     culling: TriangleCulling,
     /// The device's provoking-vertex convention, which the meshes' flat layouts are built for.
     provoking: Provoking,
+    /// Deferred Phong: the G-buffer and the resolve.
+    deferred: Deferred,
 }
 
 /// A draw plan kept between frames, valid for one camera of one world.
@@ -118,6 +121,7 @@ impl Renderer {
             CullPolicy::for_device(context.adapter.get_info().device_type),
         );
         let provoking = Provoking::of(context.adapter.get_info().backend);
+        let deferred = Deferred::new(&context.device, &pipelines.frame_layout);
         Ok(Self {
             context,
             pipelines,
@@ -134,6 +138,7 @@ impl Renderer {
             light_cache,
             culling,
             provoking,
+            deferred,
         })
     }
 
@@ -144,7 +149,7 @@ impl Renderer {
             meshes: self.meshes.bytes(),
             textures: self.textures.bytes(),
             frame_buffers: self.bindings.bytes() + self.light_cache.bytes() + self.culling.bytes(),
-            target: self.target.as_ref().map_or(0, ImageTarget::gpu_bytes),
+            target: self.target.as_ref().map_or(0, ImageTarget::gpu_bytes) + self.deferred.bytes(),
         }
     }
 
@@ -196,6 +201,17 @@ impl Renderer {
     /// When draws are culled.
     pub fn triangle_culling(&self) -> CullPolicy {
         self.culling.policy()
+    }
+
+    /// Whether opaque Phong draws are deferred (`glint_render::deferred`: their surfaces written to a G-buffer and
+    /// lit once per pixel; on by default). The picture is the same either way; only the work differs.
+    pub fn set_deferred_phong(&mut self, on: bool) {
+        self.deferred.set_enabled(on);
+    }
+
+    /// Whether opaque Phong draws are deferred.
+    pub fn deferred_phong(&self) -> bool {
+        self.deferred.enabled()
     }
 
     /// Renders what `camera` sees, from the state the motion systems derived (run the app's systems first),
@@ -450,21 +466,34 @@ impl Renderer {
         );
         let (format, samples) = (into.format, into.samples);
         // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say,
-        // and keeps the branches of the frame's kinds of light alone.
-        let objects = &plan.objects;
-        let culling = &self.culling;
-        let key = |index: usize, draw: &crate::draw_plan::Draw| {
-            let mut key = crate::pipelines::PipelineKey { samples, ..draw.key };
-            key.variant.culled = culling.list(index).is_some();
-            key.variant.lights = light_kinds;
-            if key.variant.lighting != Lighting::Lit {
-                let range = draw.first as usize..(draw.first + draw.count) as usize;
-                key.variant.lighting = Variant::lighting_of(objects[range].iter().map(|o| o.cache[2] != 0));
-            }
-            key
-        };
-        for (index, draw) in plan.draws.iter().enumerate() {
-            self.pipelines.get(device, key(index, draw), format)?;
+        // and keeps the branches of the frame's kinds of light alone. An opaque Phong draw of the deferred model
+        // writes its surfaces to the G-buffer.
+        let deferred_model = self.deferred.model(
+            plan.draws.iter().map(|d| (PipelineKey { samples, ..d.key }, d.count)),
+            into.size,
+        );
+        let keys: Vec<PipelineKey> = plan
+            .draws
+            .iter()
+            .enumerate()
+            .map(|(index, draw)| {
+                let mut key = PipelineKey { samples, ..draw.key };
+                key.variant.culled = self.culling.list(index).is_some();
+                key.variant.lights = light_kinds;
+                if key.variant.lighting != Lighting::Lit {
+                    let range = draw.first as usize..(draw.first + draw.count) as usize;
+                    key.variant.lighting = Variant::lighting_of(plan.objects[range].iter().map(|o| o.cache[2] != 0));
+                }
+                key.variant.deferred = deferred_model == Some(key.model) && crate::deferred::eligible(&key);
+                key
+            })
+            .collect();
+        for &key in &keys {
+            self.pipelines.get(device, key, format)?;
+        }
+        let deferred_draws = keys.iter().filter(|k| k.variant.deferred).count();
+        if let Some(model) = deferred_model.filter(|_| deferred_draws > 0) {
+            self.deferred.prepare(device, into.size, model, light_kinds, format)?;
         }
         let uploaded = Instant::now();
 
@@ -486,6 +515,48 @@ impl Renderer {
             None => (0, 0),
         };
         let group = self.bindings.group().expect("uploaded above");
+        let draws = Recorder {
+            device,
+            format,
+            plan: &plan,
+            keys: &keys,
+            meshes: &self.meshes,
+            textures: &self.textures,
+            culling: &self.culling,
+            viewport: into.viewport,
+            group,
+        };
+        if deferred_draws > 0 {
+            let views = self.deferred.views().expect("prepared above");
+            let surfaces = views.each_ref().map(|view| {
+                Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    // Read only where this pass leaves a nearer depth, so never cleared.
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: wgpu::StoreOp::Store,
+                    },
+                })
+            });
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("glint surfaces"),
+                color_attachments: &surfaces,
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: into.depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: self.timer.as_ref().map(|t| t.writes(true, false)),
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            draws.record(&mut pass, &mut self.pipelines, |key| key.variant.deferred)?;
+        }
         {
             let bg = cam.background();
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -507,63 +578,37 @@ impl Renderer {
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: into.depth,
                     depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
+                        load: if deferred_draws > 0 {
+                            wgpu::LoadOp::Load
+                        } else {
+                            wgpu::LoadOp::Clear(1.0)
+                        },
                         store: wgpu::StoreOp::Discard,
                     }),
                     stencil_ops: None,
                 }),
-                timestamp_writes: self.timer.as_ref().map(PassTimer::writes),
+                timestamp_writes: self.timer.as_ref().map(|t| t.writes(deferred_draws == 0, true)),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            if let Some([x, y, w, h]) = into.viewport {
-                pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
-                pass.set_scissor_rect(x, y, w, h);
+            if let Some(model) = deferred_model.filter(|_| deferred_draws > 0) {
+                // The deferred draws' pixels lit first, once each; the forward draws test against their depth.
+                draws.begin(&mut pass);
+                pass.set_pipeline(
+                    self.deferred
+                        .resolve(model, light_kinds, format)
+                        .expect("prepared above"),
+                );
+                pass.set_bind_group(3, self.deferred.group().expect("prepared above"), &[]);
+                pass.draw(0..3, 0..1);
             }
-            pass.set_bind_group(0, group, &[]);
             // Opaque draws come first in the plan, translucent shells after them, farthest first.
             debug_assert!(
                 plan.draws
                     .windows(2)
                     .all(|w| w[0].key.pass == Pass::Opaque || w[1].key.pass != Pass::Opaque)
             );
-            for (index, draw) in plan.draws.iter().enumerate() {
-                let key = key(index, draw);
-                let pipeline = self.pipelines.get(device, key, format)?;
-                let mesh = self
-                    .meshes
-                    .get(draw.mesh)
-                    .expect("every mesh of the plan was uploaded above");
-                let instances = draw.first..draw.first + draw.count;
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
-                if let Some(list) = culling.list(index) {
-                    // One chunk; each index names its object record (module triangle_culling).
-                    if !list.is_empty() {
-                        pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);
-                        pass.set_index_buffer(culling.buffer().slice(..), wgpu::IndexFormat::Uint32);
-                        pass.draw_indexed(list, 0, 0..1);
-                    }
-                    continue;
-                }
-                for chunk in &mesh.chunks {
-                    pass.set_bind_group(1, &chunk.bind_group, &[]);
-                    if key.mode == ShadingMode::Flat {
-                        pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
-                        pass.set_vertex_buffer(1, chunk.flat[1].slice(..));
-                        pass.set_index_buffer(chunk.flat[0].slice(..), wgpu::IndexFormat::Uint32);
-                    } else {
-                        let used = [true, true, key.variant.textured, key.variant.tinted];
-                        for (slot, buffer) in chunk.vertex_buffers.iter().enumerate() {
-                            if used[slot] {
-                                pass.set_vertex_buffer(slot as u32, buffer.slice(..));
-                            }
-                        }
-                        pass.set_index_buffer(chunk.indices.slice(..), wgpu::IndexFormat::Uint32);
-                    }
-                    pass.draw_indexed(0..chunk.index_count, 0, instances.clone());
-                }
-            }
+            draws.record(&mut pass, &mut self.pipelines, |key| !key.variant.deferred)?;
         }
         after(&mut encoder);
         if let Some(timer) = &self.timer {
@@ -597,6 +642,7 @@ impl Renderer {
             objects_lit,
             objects_lit_in_part: prepared.partly.len(),
             listed_vertices_lit,
+            deferred_draws,
             culled_draws: cull_stats.draws,
             triangles_culled: cull_stats.triangles_left_out,
             cull_lists_made: cull_stats.lists_made,
@@ -609,6 +655,92 @@ impl Renderer {
             plan,
         });
         Ok((submission, submitted))
+    }
+}
+
+/// What recording a frame's draws into a pass reads.
+struct Recorder<'a> {
+    device: &'a wgpu::Device,
+    format: wgpu::TextureFormat,
+    plan: &'a DrawPlan,
+    /// The pipeline of each draw of the plan, this frame.
+    keys: &'a [PipelineKey],
+    meshes: &'a MeshStore,
+    textures: &'a TextureStore,
+    culling: &'a TriangleCulling,
+    viewport: Option<[u32; 4]>,
+    group: &'a wgpu::BindGroup,
+}
+
+impl Recorder<'_> {
+    /// Sets what every draw of a pass shares: the viewport and the frame's bind group.
+    fn begin(&self, pass: &mut wgpu::RenderPass<'_>) {
+        if let Some([x, y, w, h]) = self.viewport {
+            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+            pass.set_scissor_rect(x, y, w, h);
+        }
+        pass.set_bind_group(0, self.group, &[]);
+    }
+
+    /// Records the plan's draws whose pipeline `which` picks, in the plan's order (after [`Self::begin`]).
+    fn record(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        pipelines: &mut Pipelines,
+        which: impl Fn(&PipelineKey) -> bool,
+    ) -> Result<(), RenderError> {
+        self.begin(pass);
+        for (index, (draw, &key)) in self.plan.draws.iter().zip(self.keys).enumerate() {
+            if which(&key) {
+                self.record_one(pass, pipelines, index, draw, key)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn record_one(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        pipelines: &mut Pipelines,
+        index: usize,
+        draw: &Draw,
+        key: PipelineKey,
+    ) -> Result<(), RenderError> {
+        let pipeline = pipelines.get(self.device, key, self.format)?;
+        let mesh = self
+            .meshes
+            .get(draw.mesh)
+            .expect("every mesh of the plan was uploaded above");
+        let instances = draw.first..draw.first + draw.count;
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
+        if let Some(list) = self.culling.list(index) {
+            // One chunk; each index names its object record (module triangle_culling).
+            if !list.is_empty() {
+                pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);
+                pass.set_index_buffer(self.culling.buffer().slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(list, 0, 0..1);
+            }
+            return Ok(());
+        }
+        for chunk in &mesh.chunks {
+            pass.set_bind_group(1, &chunk.bind_group, &[]);
+            if key.mode == ShadingMode::Flat {
+                pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
+                pass.set_vertex_buffer(1, chunk.flat[1].slice(..));
+                pass.set_index_buffer(chunk.flat[0].slice(..), wgpu::IndexFormat::Uint32);
+            } else {
+                let used = [true, true, key.variant.textured, key.variant.tinted];
+                for (slot, buffer) in chunk.vertex_buffers.iter().enumerate() {
+                    if used[slot] {
+                        pass.set_vertex_buffer(slot as u32, buffer.slice(..));
+                    }
+                }
+                pass.set_index_buffer(chunk.indices.slice(..), wgpu::IndexFormat::Uint32);
+            }
+            pass.draw_indexed(0..chunk.index_count, 0, instances.clone());
+        }
+        Ok(())
     }
 }
 

@@ -5,7 +5,8 @@
 //! `#else` / `#endif` are kept only where NAME is (is not, either is) one of the composition's defines: the draw shaders are
 //! composed per [`crate::variant::Variant`], so that a pipeline carries no vertex output and runs no branch its
 //! objects do not need (`TEXTURED`, `TINTED`, `TWO_SIDED`, `MASKED`, and `CACHED` / `LIT` for where the colours
-//! of a vertex-lit mode come from), and per frame for its kinds of light (`DIRECTIONAL_LIGHTS`, `POINT_LIGHTS`,
+//! of a vertex-lit mode come from, `DEFERRED` for a Phong draw that writes its surfaces to the G-buffer:
+//! [`crate::deferred`]), and per frame for its kinds of light (`DIRECTIONAL_LIGHTS`, `POINT_LIGHTS`,
 //! `RANGED_LIGHTS`, `SPOT_LIGHTS`: [`crate::light_kinds`]). Nothing else is rewritten.
 //!
 //! Besides the files under `shaders/`, three kinds of name resolve to the registered reflection models
@@ -42,14 +43,19 @@ pub const SOURCES: &[(&str, &str)] = &[
     ),
     ("shade_phong.wgsl", include_str!("../../../shaders/shade_phong.wgsl")),
     ("light_cache.wgsl", include_str!("../../../shaders/light_cache.wgsl")),
+    (
+        "resolve_phong.wgsl",
+        include_str!("../../../shaders/resolve_phong.wgsl"),
+    ),
 ];
 
 /// The entry shaders (those that are not includes).
-pub const ENTRY_SHADERS: [&str; 4] = [
+pub const ENTRY_SHADERS: [&str; 5] = [
     "shade_flat.wgsl",
     "shade_gouraud.wgsl",
     "shade_phong.wgsl",
     "light_cache.wgsl",
+    "resolve_phong.wgsl",
 ];
 
 /// The first `count` registered reflection models, in id order.
@@ -259,7 +265,7 @@ mod tests {
         use crate::variant::{Lighting, Variant};
         let lightings: &[Lighting] = match name {
             "shade_phong.wgsl" => &[Lighting::Lit],
-            "light_cache.wgsl" => return Vec::new(),
+            "light_cache.wgsl" | "resolve_phong.wgsl" => return Vec::new(),
             _ => &[Lighting::Lit, Lighting::Cached, Lighting::Either],
         };
         let mut all = Vec::new();
@@ -273,6 +279,7 @@ mod tests {
                     lighting,
                     culled: false,
                     exact_sphere: false,
+                    deferred: false,
                     lights: LightKinds::ALL,
                 };
                 all.push(variant);
@@ -281,10 +288,18 @@ mod tests {
                     ..variant
                 });
                 if name == "shade_phong.wgsl" {
-                    for culled in [false, true] {
+                    for (culled, exact_sphere, deferred) in [
+                        (false, true, false),
+                        (true, true, false),
+                        (false, false, true),
+                        (true, false, true),
+                        (false, true, true),
+                        (true, true, true),
+                    ] {
                         all.push(Variant {
                             culled,
-                            exact_sphere: true,
+                            exact_sphere,
+                            deferred,
                             ..variant
                         });
                     }
@@ -304,7 +319,7 @@ mod tests {
             for model in glint_scene::SpecularModel::BUILT_IN {
                 let text = compose_for(name, model).unwrap();
                 assert!(!text.contains("switch model"), "{name} {model}: no dispatch");
-                if name == "light_cache.wgsl" {
+                if matches!(name, "light_cache.wgsl" | "resolve_phong.wgsl") {
                     validate(&text, &format!("{name} {model}"));
                     for lights in crate::light_kinds::LightKinds::every() {
                         let defines: Vec<&str> = lights.defines().collect();

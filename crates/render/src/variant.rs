@@ -43,6 +43,10 @@ pub struct Variant {
     /// each fragment lit where its pixel's ray meets the sphere and given that point's depth, or discarded where
     /// the ray misses it.
     pub exact_sphere: bool,
+    /// A Phong draw whose fragments write their surface (eye-space point, normal, object record) to the G-buffer
+    /// instead of being lit; the resolve lights each covered pixel once (`crate::deferred`). Set by the renderer
+    /// per frame.
+    pub deferred: bool,
     /// The kinds of light the frame has: the lighting code keeps only their branches. A drawable's variant has
     /// [`LightKinds::ALL`]; the renderer narrows it per frame.
     pub lights: LightKinds,
@@ -61,6 +65,7 @@ impl Variant {
             (self.lighting != Lighting::Cached, "LIT"),
             (self.culled, "CULLED"),
             (self.exact_sphere, "EXACT_SPHERE"),
+            (self.deferred, "DEFERRED"),
         ] {
             if on {
                 defines.push(name);
@@ -106,6 +111,7 @@ mod tests {
             lighting: Lighting::Either,
             culled: false,
             exact_sphere: false,
+            deferred: false,
             lights: LightKinds::default(),
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "LIT"]);
@@ -122,6 +128,7 @@ mod tests {
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "LIT", "CULLED", "EXACT_SPHERE"]);
         let v = Variant {
+            deferred: true,
             lights: LightKinds {
                 point: true,
                 spot: true,
@@ -137,6 +144,7 @@ mod tests {
                 "LIT",
                 "CULLED",
                 "EXACT_SPHERE",
+                "DEFERRED",
                 "POINT_LIGHTS",
                 "SPOT_LIGHTS"
             ]

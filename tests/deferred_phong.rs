@@ -1,0 +1,215 @@
+//! Deferred Phong (`glint_render::deferred`): the opaque Phong draws of one reflection model write their surfaces to
+//! a G-buffer, and the resolve lights each covered pixel once. Among forward draws of every other kind — Gouraud
+//! objects in front of and behind them, a Phong object of another model, a textured Phong floor, a translucent
+//! sphere blended over them — the picture matches the f64 reference and the same frame drawn forward, on each
+//! backend, as the camera moves and the image changes size; `FrameStats::deferred_draws` counts the deferred draws.
+
+mod common;
+
+use glam::{DQuat, DVec3, DVec4};
+use glint::prelude::*;
+use glint::scene::mesh::primitives;
+use glint_reference::{Mask, ReferenceImage};
+use glint_scene::{BaseColourTexture, Sampler};
+use image::RgbaImage;
+
+/// Phong objects of the Phong model (a sphere, a mirrored sphere, a two-sided plane seen from behind) with a Gouraud
+/// cube in front of the sphere, a Gouraud sphere behind it, a Blinn-Phong torus, a textured Phong floor and a
+/// translucent Phong sphere in front (left out without `glass`); two point lights.
+fn scene(glass: bool) -> (App, Entity) {
+    let (mut app, camera) = common::app_with_camera(DVec3::new(0.3, 1.6, 6.0));
+    let phong = common::shiny(SpecularModel::Phong, 30.0);
+    let sphere = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(primitives::uv_sphere(24, 12).unwrap());
+    let at = |x, y, z| Transform::from_xyz(x, y, z).with_scale(DVec3::splat(0.6));
+    let world = app.world_mut();
+    world.spawn((sphere, at(-0.9, 0.2, 0.0), phong, ShadingMode::Phong));
+    let mirrored = at(0.3, 1.1, -1.0)
+        .with_rotation(DQuat::from_rotation_y(0.7))
+        .with_scale(DVec3::new(-0.5, 0.5, 0.5));
+    world.spawn((sphere, mirrored, phong, ShadingMode::Phong));
+    world.spawn((sphere, at(-1.6, 0.6, -1.6), phong, ShadingMode::Gouraud));
+    let torus = common::spawn_object(
+        &mut app,
+        primitives::torus(0.6, 0.25, 24, 12).unwrap(),
+        Transform::from_xyz(1.3, 0.1, 0.0).with_rotation(DQuat::from_rotation_x(1.0)),
+        common::shiny(SpecularModel::BlinnPhong, 40.0),
+        ShadingMode::Phong,
+    );
+    assert!(app.world().get::<Material>(torus).is_some());
+    // Seen from behind: lit with the flipped normal.
+    let back = Transform::from_xyz(1.6, 1.2, -1.5).with_rotation(DQuat::from_rotation_x(-2.0));
+    common::spawn_object(
+        &mut app,
+        primitives::plane(1.4, 4).unwrap(),
+        back,
+        phong.with_faces(false, true),
+        ShadingMode::Phong,
+    );
+    let cube = Transform::from_xyz(-0.6, 0.0, 1.0)
+        .with_rotation(DQuat::from_rotation_y(0.5))
+        .with_scale(DVec3::splat(0.35));
+    common::spawn_object(&mut app, primitives::cube(), cube, phong, ShadingMode::Gouraud);
+    let texture = app
+        .world_mut()
+        .resource_mut::<Textures>()
+        .add(Texture::checkerboard(64, 8, [230, 200, 150, 255], [60, 90, 160, 255]).unwrap());
+    let floor = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(primitives::plane(6.0, 4).unwrap());
+    app.world_mut().spawn((
+        floor,
+        Transform::from_xyz(0.0, -0.7, 0.0),
+        phong,
+        ShadingMode::Phong,
+        BaseColourTexture {
+            texture,
+            sampler: Sampler::default(),
+        },
+    ));
+    let clear = Material::new(
+        DVec4::new(0.1, 0.1, 0.2, 0.4),
+        DVec4::new(0.3, 0.5, 0.9, 0.4),
+        DVec4::new(0.9, 0.9, 0.9, 1.0),
+        50.0,
+        SpecularModel::Phong,
+    )
+    .unwrap();
+    let world = app.world_mut();
+    if glass {
+        world.spawn((
+            sphere,
+            at(0.4, 0.3, 1.2).with_scale(DVec3::splat(0.35)),
+            clear,
+            ShadingMode::Phong,
+        ));
+    }
+    world.spawn((
+        Light::point().with_attenuation(Attenuation::new(1.0, 0.05, 0.01).unwrap()),
+        Transform::from_xyz(2.0, 3.0, 4.0),
+    ));
+    world.spawn((
+        Light::point()
+            .with_colours(DVec4::ZERO, DVec4::splat(0.4), DVec4::splat(0.5))
+            .unwrap(),
+        Transform::from_xyz(-3.0, 1.0, 2.0),
+    ));
+    (app, camera)
+}
+
+/// The largest difference of any channel between two images of one size.
+fn largest_difference(a: &RgbaImage, b: &RgbaImage) -> u8 {
+    assert_eq!(a.dimensions(), b.dimensions());
+    a.as_raw()
+        .iter()
+        .zip(b.as_raw())
+        .map(|(x, y)| x.abs_diff(*y))
+        .max()
+        .unwrap_or(0)
+}
+
+/// The pixels of `reference` inside an object and not on the glass sphere's outline: those whose 3×3 neighbourhood
+/// is covered by one object and is all inside or all outside the glass (where the image `without` it differs).
+fn interiors_off_the_glass(reference: &ReferenceImage, without: &ReferenceImage) -> Mask {
+    let (w, h) = (reference.width as usize, reference.height as usize);
+    let glass: Vec<bool> = reference
+        .colour
+        .iter()
+        .zip(&without.colour)
+        .map(|(a, b)| a != b)
+        .collect();
+    let interiors = Mask::object_interiors(reference, 1);
+    let bits = (0..w * h)
+        .map(|i| {
+            let (x, y) = (i % w, i / w);
+            let around = || {
+                let xs = x.saturating_sub(1)..(x + 2).min(w);
+                xs.flat_map(move |x| (y.saturating_sub(1)..(y + 2).min(h)).map(move |y| y * w + x))
+            };
+            interiors.bits()[i] && (around().all(|j| glass[j]) || around().all(|j| !glass[j]))
+        })
+        .collect();
+    Mask::new(reference.width, reference.height, bits).unwrap()
+}
+
+/// Renders the frame deferred, checks it against the reference (silhouettes and the glass sphere's outline left
+/// out; `without` is the scene without the glass, seen the same way) and against the same frame drawn forward
+/// (every pixel), and returns the deferred draws counted.
+fn check_frame(renderer: &mut Renderer, app: &App, without: &App, camera: Entity, label: &str) -> usize {
+    renderer.set_deferred_phong(true);
+    let (gpu, reference) = common::render_both(renderer, app, camera);
+    let deferred = renderer.last_stats().deferred_draws;
+    let plain = glint_reference::render(without.world(), camera).unwrap();
+    let mask = interiors_off_the_glass(&reference, &plain);
+    let diff = common::compare(label, &gpu, &reference, &mask);
+    assert!(diff.pixels > 4000 && diff.max <= 1.0, "{label}: {diff}");
+    renderer.set_deferred_phong(false);
+    let forward = renderer.render(app.world(), camera).unwrap();
+    assert_eq!(renderer.last_stats().deferred_draws, 0, "{label}: forward");
+    let largest = largest_difference(&gpu, &forward);
+    println!("{label}: deferred against forward, largest difference {largest}/255");
+    assert!(largest <= 1, "{label}: deferred against forward, {largest}/255");
+    deferred
+}
+
+fn deferred_phong_matches_the_reference_and_the_forward_frame() {
+    let mut renderer = common::gpu();
+    let (mut app, camera) = scene(true);
+    let (mut without, same_camera) = scene(false);
+    assert_eq!(camera, same_camera);
+    // The sphere, the mirrored sphere and the two-sided plane (three draws: their windings and culling differ); the
+    // Blinn-Phong torus, the textured floor and the translucent sphere are drawn forward.
+    let mut frame = |app: &mut App, change: &dyn Fn(&mut App), label: &str| {
+        for app in [&mut *app, &mut without] {
+            change(app);
+            app.update();
+        }
+        check_frame(&mut renderer, app, &without, camera, label)
+    };
+    assert_eq!(frame(&mut app, &|_| {}, "first frame"), 3);
+
+    let pose = Transform::looking_at(DVec3::new(-2.5, 2.5, 5.0), DVec3::ZERO, DVec3::Y).unwrap();
+    let moved = |app: &mut App| {
+        app.world_mut().entity_mut(camera).insert(pose);
+    };
+    assert_eq!(frame(&mut app, &moved, "camera moved"), 3);
+
+    // Another image size: a G-buffer of that size.
+    let resized = |app: &mut App| {
+        let lens = Camera::perspective(0.7, 0.5, 20.0, 128, 96).unwrap();
+        app.world_mut().entity_mut(camera).insert(lens);
+    };
+    assert_eq!(frame(&mut app, &resized, "128x96"), 3);
+
+    // Multisampled targets are drawn forward (their edges are smoothed, so the reference is not compared).
+    let lens = Camera::perspective(0.7, 0.5, 20.0, 128, 96)
+        .unwrap()
+        .with_msaa(4)
+        .unwrap();
+    app.world_mut().entity_mut(camera).insert(lens);
+    app.update();
+    renderer.set_deferred_phong(true);
+    renderer.render(app.world(), camera).unwrap();
+    assert_eq!(renderer.last_stats().deferred_draws, 0, "4x MSAA");
+}
+
+fn the_g_buffer_is_held_only_while_phong_is_deferred() {
+    let mut renderer = common::gpu();
+    let (mut app, camera) = scene(true);
+    app.update();
+    renderer.render(app.world(), camera).unwrap();
+    let with = renderer.gpu_memory().target;
+    renderer.set_deferred_phong(false);
+    renderer.render(app.world(), camera).unwrap();
+    let without = renderer.gpu_memory().target;
+    let pixels = u64::from(common::WIDTH * common::HEIGHT);
+    assert_eq!(with - without, pixels * glint_render::deferred::BYTES_PER_PIXEL);
+}
+
+common::on_each_backend!(
+    deferred_phong_matches_the_reference_and_the_forward_frame,
+    the_g_buffer_is_held_only_while_phong_is_deferred
+);
