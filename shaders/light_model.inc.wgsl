@@ -130,27 +130,34 @@ struct LitColour {
     alpha: f32,
 }
 
+// What a point shows before any light: the emission and the global ambient term, split into the primary and
+// secondary parts.
+fn unlit_parts(m: Material) -> LitColour {
+    let ambient = frame.global_ambient.rgb * m.ambient.rgb;
+    if has_flag(m, FLAG_TINTED_EMISSION) {
+        return LitColour(m.emission.rgb + ambient, vec3<f32>(0.0), m.diffuse.a);
+    }
+    return LitColour(ambient, m.emission.rgb, m.diffuse.a);
+}
+
+// The parts with one more light's terms added.
+fn with_light(lit: LitColour, terms: LightTerms) -> LitColour {
+    return LitColour(lit.primary + terms.ambient_diffuse, lit.secondary + terms.specular, lit.alpha);
+}
+
 // Emission + ambient + diffuse + specular at eye-space point p with normal `normal` seen from direction `view`, split
 // into the primary and secondary parts. Reads the lights in the light list of object record `object`
 // (frame.inc.wgsl): those that can change its colour.
 fn shade_parts(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material, object: u32) -> LitColour {
     let n = safe_normalize(normal);
     let v = safe_normalize(view);
-    let ambient = frame.global_ambient.rgb * m.ambient.rgb;
-    var primary = ambient;
-    var secondary = m.emission.rgb;
-    if has_flag(m, FLAG_TINTED_EMISSION) {
-        primary = m.emission.rgb + ambient;
-        secondary = vec3<f32>(0.0);
-    }
+    var lit = unlit_parts(m);
     let list = object * (frame.light_count + 1u);
     let count = light_lists[list];
     for (var k = 0u; k < count; k++) {
-        let terms = light_contribution(p, n, v, m, lights[light_lists[list + 1u + k]]);
-        primary += terms.ambient_diffuse;
-        secondary += terms.specular;
+        lit = with_light(lit, light_contribution(p, n, v, m, lights[light_lists[list + 1u + k]]));
     }
-    return LitColour(primary, secondary, m.diffuse.a);
+    return lit;
 }
 
 // The colour under a tint (vertex colour times texture sample): tint.rgb * primary + secondary, alpha tint.a * alpha.

@@ -2,7 +2,8 @@
 //! a G-buffer, and the resolve lights each covered pixel once. Among forward draws of every other kind — Gouraud
 //! objects in front of and behind them, a Phong object of another model, a textured Phong floor, a translucent
 //! sphere blended over them — the picture matches the f64 reference and the same frame drawn forward, on each
-//! backend, as the camera moves and the image changes size; `FrameStats::deferred_draws` counts the deferred draws.
+//! backend, as the camera moves, the image changes size, and lights come that not every object is lit by or that are
+//! more than the resolve unrolls. `FrameStats` counts the deferred draws and says which resolve ran.
 
 mod common;
 
@@ -137,11 +138,14 @@ fn interiors_off_the_glass(reference: &ReferenceImage, without: &ReferenceImage)
 
 /// Renders the frame deferred, checks it against the reference (silhouettes and the glass sphere's outline left
 /// out; `without` is the scene without the glass, seen the same way) and against the same frame drawn forward
-/// (every pixel), and returns the deferred draws counted.
-fn check_frame(renderer: &mut Renderer, app: &App, without: &App, camera: Entity, label: &str) -> usize {
+/// (every pixel). Returns the deferred draws counted and whether the resolve read the lights at constant indices.
+fn check_frame(renderer: &mut Renderer, app: &App, without: &App, camera: Entity, label: &str) -> (usize, bool) {
     renderer.set_deferred_phong(true);
     let (gpu, reference) = common::render_both(renderer, app, camera);
-    let deferred = renderer.last_stats().deferred_draws;
+    let deferred = (
+        renderer.last_stats().deferred_draws,
+        renderer.last_stats().resolve_unrolled,
+    );
     let plain = glint_reference::render(without.world(), camera).unwrap();
     let mask = interiors_off_the_glass(&reference, &plain);
     let diff = common::compare(label, &gpu, &reference, &mask);
@@ -169,20 +173,42 @@ fn deferred_phong_matches_the_reference_and_the_forward_frame() {
         }
         check_frame(&mut renderer, app, &without, camera, label)
     };
-    assert_eq!(frame(&mut app, &|_| {}, "first frame"), 3);
+    // Every deferred object is lit by both lights: the resolve reads them at constant indices.
+    assert_eq!(frame(&mut app, &|_| {}, "first frame"), (3, true));
 
     let pose = Transform::looking_at(DVec3::new(-2.5, 2.5, 5.0), DVec3::ZERO, DVec3::Y).unwrap();
     let moved = |app: &mut App| {
         app.world_mut().entity_mut(camera).insert(pose);
     };
-    assert_eq!(frame(&mut app, &moved, "camera moved"), 3);
+    assert_eq!(frame(&mut app, &moved, "camera moved"), (3, true));
 
     // Another image size: a G-buffer of that size.
     let resized = |app: &mut App| {
         let lens = Camera::perspective(0.7, 0.5, 20.0, 128, 96).unwrap();
         app.world_mut().entity_mut(camera).insert(lens);
     };
-    assert_eq!(frame(&mut app, &resized, "128x96"), 3);
+    assert_eq!(frame(&mut app, &resized, "128x96"), (3, true));
+
+    // A ranged light by the sphere that the others are out of reach of: their light lists leave it out, and the
+    // resolve reads each pixel's object's list.
+    let ranged = |app: &mut App| {
+        let light = Light::point().with_range(Some(1.2)).unwrap();
+        app.world_mut().spawn((light, Transform::from_xyz(-1.3, 0.9, 0.6)));
+    };
+    assert_eq!(frame(&mut app, &ranged, "a ranged light"), (3, false));
+
+    // More lights than the resolve unrolls: the lists again.
+    let many = |app: &mut App| {
+        for k in 0..glint_render::deferred::UNROLLED_LIGHTS_MAX {
+            let angle = k as f64 * 0.1;
+            let dim = Light::point()
+                .with_colours(DVec4::ZERO, DVec4::splat(0.004), DVec4::splat(0.004))
+                .unwrap();
+            app.world_mut()
+                .spawn((dim, Transform::from_xyz(4.0 * angle.cos(), 2.0, 4.0 * angle.sin())));
+        }
+    };
+    assert_eq!(frame(&mut app, &many, "67 lights"), (3, false));
 
     // Multisampled targets are drawn forward (their edges are smoothed, so the reference is not compared).
     let lens = Camera::perspective(0.7, 0.5, 20.0, 128, 96)

@@ -20,6 +20,7 @@ use std::collections::HashMap;
 use glint_scene::{ShadingMode, SpecularModel};
 
 use crate::RenderError;
+use crate::gpu_types::LightData;
 use crate::light_kinds::LightKinds;
 use crate::pipelines::{DEPTH_FORMAT, Pass, PipelineKey};
 
@@ -37,6 +38,33 @@ pub const BYTES_PER_PIXEL: u64 = 32;
 
 /// The largest G-buffer the renderer makes (a 3840×2160 target takes 253 MiB); a larger target is drawn forward.
 pub const MEMORY_CAP: u64 = 256 << 20;
+
+/// The most lights the resolve reads at constant indices (`UNROLLED_LIGHTS`); over it, it reads the objects' lists.
+pub const UNROLLED_LIGHTS_MAX: usize = 64;
+
+/// The line of `resolve_phong.wgsl` that [`unrolled`] replaces with one call per light.
+const EACH_LIGHT: &str = "    // EACH LIGHT\n";
+
+/// The composed resolve `text` with its light marker replaced by `count` calls, one per light in order.
+fn unrolled(text: &str, count: usize) -> String {
+    let calls: String = (0..count)
+        .map(|k| format!("    lit = with_light(lit, light_contribution(p, n, v, m, frame_lights[{k}]));\n"))
+        .collect();
+    text.replacen(EACH_LIGHT, &calls, 1)
+}
+
+/// Which resolve a frame draws with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Resolve {
+    /// The reflection model of the deferred draws.
+    pub model: SpecularModel,
+    /// The frame's kinds of light.
+    pub lights: LightKinds,
+    /// The frame's light count, where every deferred object is lit by every light (at most
+    /// [`UNROLLED_LIGHTS_MAX`]): the lights are read at constant indices, in a loop unrolled that many times.
+    /// `None`: each pixel's object's light list is read, as the forward shader does.
+    pub unrolled: Option<u32>,
+}
 
 /// Whether a draw of `key` may be deferred (before the one-model rule).
 pub fn eligible(key: &PipelineKey) -> bool {
@@ -59,9 +87,11 @@ pub struct Deferred {
     enabled: bool,
     layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
-    resolves: HashMap<(SpecularModel, LightKinds, wgpu::TextureFormat), wgpu::RenderPipeline>,
-    modules: HashMap<(SpecularModel, LightKinds), wgpu::ShaderModule>,
+    resolves: HashMap<(Resolve, wgpu::TextureFormat), wgpu::RenderPipeline>,
+    modules: HashMap<Resolve, wgpu::ShaderModule>,
     gbuffer: Option<GBuffer>,
+    /// The frame's lights for an unrolled resolve (binding 2 of group 3).
+    lights: wgpu::Buffer,
 }
 
 impl Deferred {
@@ -77,9 +107,25 @@ impl Deferred {
             },
             count: None,
         };
+        let uniform = wgpu::BindGroupLayoutEntry {
+            binding: 2,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("glint G-buffer"),
-            entries: &[entry(0), entry(1)],
+            entries: &[entry(0), entry(1), uniform],
+        });
+        let lights = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("glint resolve lights"),
+            size: (UNROLLED_LIGHTS_MAX * size_of::<LightData>()) as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("glint resolve"),
@@ -93,6 +139,7 @@ impl Deferred {
             resolves: HashMap::new(),
             modules: HashMap::new(),
             gbuffer: None,
+            lights,
         }
     }
 
@@ -134,18 +181,22 @@ impl Deferred {
             .map_or(0, |g| u64::from(g.size[0]) * u64::from(g.size[1]) * BYTES_PER_PIXEL)
     }
 
-    /// Makes what a frame that defers draws of `model` needs: the G-buffer for its target's `size`, and the resolve
-    /// for its kinds of light and colour `format`.
+    /// Makes what a frame that defers draws needs: the G-buffer for its target's `size`, and `resolve` drawing into
+    /// colour `format`; an unrolled resolve gets the frame's `lights`.
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
+        queue: &wgpu::Queue,
         size: [u32; 2],
-        model: SpecularModel,
-        lights: LightKinds,
+        resolve: Resolve,
         format: wgpu::TextureFormat,
+        lights: &[LightData],
     ) -> Result<(), RenderError> {
         self.ensure_gbuffer(device, size);
-        self.ensure_resolve(device, model, lights, format)
+        if resolve.unrolled.is_some() && !lights.is_empty() {
+            queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(lights));
+        }
+        self.ensure_resolve(device, resolve, format)
     }
 
     /// The G-buffer's views, once prepared.
@@ -158,14 +209,9 @@ impl Deferred {
         self.gbuffer.as_ref().map(|g| &g.group)
     }
 
-    /// The resolve prepared for `model`, `lights` and `format`.
-    pub fn resolve(
-        &self,
-        model: SpecularModel,
-        lights: LightKinds,
-        format: wgpu::TextureFormat,
-    ) -> Option<&wgpu::RenderPipeline> {
-        self.resolves.get(&(model, lights, format))
+    /// The pipeline prepared for `resolve` and `format`.
+    pub fn resolve(&self, resolve: Resolve, format: wgpu::TextureFormat) -> Option<&wgpu::RenderPipeline> {
+        self.resolves.get(&(resolve, format))
     }
 
     /// Makes the G-buffer for a target of `size` when the size changed.
@@ -202,26 +248,33 @@ impl Deferred {
                         binding: 1,
                         resource: wgpu::BindingResource::TextureView(&views[1]),
                     },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: self.lights.as_entire_binding(),
+                    },
                 ],
             });
             self.gbuffer = Some(GBuffer { size, views, group });
         }
     }
 
-    /// Makes the resolve for reflection model `model` and the frame's kinds of light, drawing into `format`, on
-    /// first use.
+    /// Makes the pipeline for `resolve` drawing into `format` on first use.
     fn ensure_resolve(
         &mut self,
         device: &wgpu::Device,
-        model: SpecularModel,
-        lights: LightKinds,
+        resolve: Resolve,
         format: wgpu::TextureFormat,
     ) -> Result<(), RenderError> {
-        if !self.resolves.contains_key(&(model, lights, format)) {
+        if !self.resolves.contains_key(&(resolve, format)) {
             let name = "resolve_phong.wgsl";
-            if let std::collections::hash_map::Entry::Vacant(entry) = self.modules.entry((model, lights)) {
-                let defines: Vec<&str> = lights.defines().collect();
-                let text = crate::shader::compose_variant(name, model, &defines)?;
+            if let std::collections::hash_map::Entry::Vacant(entry) = self.modules.entry(resolve) {
+                let mut defines: Vec<&str> = resolve.lights.defines().collect();
+                defines.extend(resolve.unrolled.map(|_| "UNROLLED_LIGHTS"));
+                let text = crate::shader::compose_variant(name, resolve.model, &defines)?;
+                let text = match resolve.unrolled {
+                    Some(count) => unrolled(&text, count as usize),
+                    None => text,
+                };
                 let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
                 let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
                     label: Some(name),
@@ -229,13 +282,13 @@ impl Deferred {
                 });
                 if let Some(e) = pollster::block_on(scope.pop()) {
                     return Err(RenderError::Shader {
-                        name: format!("{name} for reflection model {model}, {lights:?}"),
+                        name: format!("{name} for {resolve:?}"),
                         reason: e.to_string(),
                     });
                 }
                 entry.insert(module);
             }
-            let module = &self.modules[&(model, lights)];
+            let module = &self.modules[&resolve];
             let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
             let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(name),
@@ -275,8 +328,36 @@ impl Deferred {
                     reason: e.to_string(),
                 });
             }
-            self.resolves.insert((model, lights, format), pipeline);
+            self.resolves.insert((resolve, format), pipeline);
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_unrolled_resolve_calls_each_light_once_in_order_and_validates() {
+        let text = crate::shader::compose_variant(
+            "resolve_phong.wgsl",
+            SpecularModel::Phong,
+            &["UNROLLED_LIGHTS", "POINT_LIGHTS"],
+        )
+        .unwrap();
+        assert_eq!(text.matches(EACH_LIGHT).count(), 1);
+        let three = unrolled(&text, 3);
+        assert!(!three.contains(EACH_LIGHT));
+        let calls: Vec<&str> = three.lines().filter(|l| l.contains("frame_lights[")).collect();
+        assert_eq!(calls.len(), 3, "{calls:?}");
+        for (k, call) in calls.iter().enumerate() {
+            assert!(call.contains(&format!("frame_lights[{k}]")), "{call}");
+        }
+        let all = unrolled(&text, UNROLLED_LIGHTS_MAX);
+        let module = naga::front::wgsl::parse_str(&all).unwrap_or_else(|e| panic!("{}", e.emit_to_string(&all)));
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+            .validate(&module)
+            .unwrap();
     }
 }

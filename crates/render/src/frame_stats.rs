@@ -47,6 +47,9 @@ pub struct FrameStats {
     /// Opaque Phong draws deferred (`glint_render::deferred`): their surfaces written to the G-buffer and lit once
     /// per pixel by the resolve.
     pub deferred_draws: usize,
+    /// The resolve read the frame's lights at constant indices (`glint_render::deferred::Resolve::unrolled`): every
+    /// deferred object was lit by every light. Otherwise it read each pixel's object's light list.
+    pub resolve_unrolled: bool,
     /// Draws drawn from a culled triangle list (`glint_render::triangle_culling`): draws that held still since the
     /// last frame, with only the triangles that can colour a pixel.
     pub culled_draws: usize,

@@ -492,8 +492,27 @@ impl Renderer {
             self.pipelines.get(device, key, format)?;
         }
         let deferred_draws = keys.iter().filter(|k| k.variant.deferred).count();
-        if let Some(model) = deferred_model.filter(|_| deferred_draws > 0) {
-            self.deferred.prepare(device, into.size, model, light_kinds, format)?;
+        // Where every deferred object is lit by every light, the resolve reads the lights at constant indices.
+        let every_light = |draw: &Draw| {
+            (draw.first..draw.first + draw.count)
+                .all(|slot| self.light_lists.count(slot as usize) as usize == light_data.len())
+        };
+        let unrolled = light_data.len() <= crate::deferred::UNROLLED_LIGHTS_MAX
+            && plan
+                .draws
+                .iter()
+                .zip(&keys)
+                .all(|(draw, key)| !key.variant.deferred || every_light(draw));
+        let resolve = deferred_model
+            .filter(|_| deferred_draws > 0)
+            .map(|model| crate::deferred::Resolve {
+                model,
+                lights: light_kinds,
+                unrolled: unrolled.then_some(light_data.len() as u32),
+            });
+        if let Some(resolve) = resolve {
+            self.deferred
+                .prepare(device, &self.context.queue, into.size, resolve, format, &light_data)?;
         }
         let uploaded = Instant::now();
 
@@ -591,14 +610,10 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            if let Some(model) = deferred_model.filter(|_| deferred_draws > 0) {
+            if let Some(resolve) = resolve {
                 // The deferred draws' pixels lit first, once each; the forward draws test against their depth.
                 draws.begin(&mut pass);
-                pass.set_pipeline(
-                    self.deferred
-                        .resolve(model, light_kinds, format)
-                        .expect("prepared above"),
-                );
+                pass.set_pipeline(self.deferred.resolve(resolve, format).expect("prepared above"));
                 pass.set_bind_group(3, self.deferred.group().expect("prepared above"), &[]);
                 pass.draw(0..3, 0..1);
             }
@@ -643,6 +658,7 @@ impl Renderer {
             objects_lit_in_part: prepared.partly.len(),
             listed_vertices_lit,
             deferred_draws,
+            resolve_unrolled: resolve.is_some_and(|r| r.unrolled.is_some()),
             culled_draws: cull_stats.draws,
             triangles_culled: cull_stats.triangles_left_out,
             cull_lists_made: cull_stats.lists_made,
