@@ -9,7 +9,7 @@
 //! `size` (1280x720, 64x64), `motion` (static, rotate) and `mode` (flat, gouraud, phong), e.g.
 //! `GLINT_GRID="n=1000 size=64x64 mode=phong,gouraud"`. Prints one Markdown row per case, with Bevy's figure (the
 //! lower of the page's range) and the ratio. `GLINT_GRID_CULLING=off|still|every` sets the triangle culling policy
-//! (`glint::render::CullPolicy`; the device's default otherwise), and `GLINT_GRID_DEFERRED=off` draws Phong forward
+//! (`glint::render::CullPolicy`; the device's default otherwise), and `GLINT_GRID_DEFERRED=off` draws Phong and lit flat draws forward
 //! instead of deferred (`glint::render::deferred`).
 //!
 //! `GLINT_GRID_DETAIL=E` draws the spheres as analytic primitives (glint's unit 32×16 UV sphere scaled by 0.4, the
@@ -264,12 +264,12 @@ fn main() {
         Err(_) => {}
     }
     match std::env::var("GLINT_GRID_DEFERRED").as_deref() {
-        Ok("off") => renderer.set_deferred_phong(false),
+        Ok("off") => renderer.set_deferred_lighting(false),
         Ok("on") | Err(_) => {}
         Ok(other) => panic!("GLINT_GRID_DEFERRED={other}: expected on or off"),
     }
     eprintln!("triangle culling: {:?}", renderer.triangle_culling());
-    eprintln!("deferred Phong: {}", renderer.deferred_phong());
+    eprintln!("deferred lighting: {}", renderer.deferred_lighting());
     eprintln!("adapter: {}", renderer.context().describe());
     println!("| N × M | image | motion | mode | glint ms | frames | Bevy ms | glint / Bevy |");
     println!("|---|---|---|---|---|---|---|---|");

@@ -140,19 +140,23 @@ fn lit_triangle(partial: VertexOut, object: Object, triangle: u32) -> VertexOut 
     return out;
 }
 
-// The triangle lit here, on the side shown: back faces of a two-sided material are lit with the flipped normal
-// (shade_sides' rule, for the side shown).
+// The face normal of the side shown: flipped on the back of a two-sided material (shade_sides' rule, for the side
+// shown).
+fn shown_normal(in: VertexOut, material: Material, front: bool) -> vec3<f32> {
+    if is_two_sided(material) && !front {
+        return -in.face_normal;
+    }
+    return in.face_normal;
+}
+
+// The triangle lit here, on the side shown.
 fn lit_here(in: VertexOut, front: bool) -> VertexLit {
     let material = objects[in.instance].material;
-    var normal = in.face_normal;
-    if is_two_sided(material) && !front {
-        normal = -normal;
-    }
     var tint = vec4<f32>(1.0);
 #if TINTED
     tint = in.tint;
 #endif
-    return vertex_lit(in.centroid, normal, material, tint, in.instance);
+    return vertex_lit(in.centroid, shown_normal(in, material, front), material, tint, in.instance);
 }
 #endif
 
@@ -175,6 +179,16 @@ fn from_cache(in: VertexOut, front: bool) -> VertexLit {
 }
 #endif
 
+#if DEFERRED
+#include "surface.inc.wgsl"
+
+// A deferred draw (lit, untextured, untinted, unmasked: glint_render::deferred) leaves its triangle's centroid and
+// the face normal of the side shown; the resolve lights them as lit_here would.
+@fragment
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> Surface {
+    return surface_of(in.centroid, shown_normal(in, objects[in.instance].material, front), in.instance);
+}
+#else
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     var lit: VertexLit;
@@ -201,3 +215,4 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
 #endif
     return vertex_lit_colour(lit, instance, uv);
 }
+#endif

@@ -110,21 +110,10 @@ fn depth_of(p: vec3<f32>) -> f32 {
 #endif
 
 #if DEFERRED
-// A deferred draw's surface (glint_render::deferred): the eye-space point and normal its forward fragment would be
-// lit with, as their bits, and the object record. The resolve (resolve_phong.wgsl) lights it.
-struct Surface {
-    @location(0) position: vec4<u32>,
-    @location(1) normal: vec4<u32>,
-#if EXACT_SPHERE
-    @builtin(frag_depth) depth: f32,
-#endif
-}
+#include "surface.inc.wgsl"
 
 fn surface(in: VertexOut, front: bool, eye: vec3<f32>, surface_normal: vec3<f32>) -> Surface {
-    var out: Surface;
-    out.position = vec4<u32>(bitcast<vec3<u32>>(eye), in.instance);
-    out.normal = vec4<u32>(bitcast<vec3<u32>>(facing(surface_normal, front)), 0u);
-    return out;
+    return surface_of(eye, facing(surface_normal, front), in.instance);
 }
 
 #if EXACT_SPHERE

@@ -1,19 +1,21 @@
-//! Deferred Phong: the frame's opaque Phong draws write their surfaces — the eye-space point, the normal and the
-//! object record of each pixel's nearest fragment — to a G-buffer in a pass of their own, and one full-screen
-//! resolve (`shaders/resolve_phong.wgsl`) then lights each covered pixel once, in the frame's pass, before the
-//! other draws.
+//! Deferred lighting: the frame's opaque draws that are lit per fragment — Phong draws, and flat draws none of whose
+//! objects is cached — write their surfaces (the eye-space point, the normal and the object record of each pixel's
+//! nearest fragment) to a G-buffer in a pass of their own. One full-screen resolve
+//! (`shaders/deferred_resolve.wgsl`) then lights each covered pixel once, in the frame's pass, before the other draws.
 //!
 //! Why: a GPU shades a triangle's fragments in groups (2×2 quads on hardware, 4×4 blocks of 8-lane vectors on
 //! lavapipe), every lane running the whole light loop whether or not its pixel is covered. The sphere grid's spheres
-//! at 1280×720 are about 1 pixel per triangle, so most lanes of a forward Phong fragment shader lit nothing, and a
-//! fragment hidden behind a nearer one was lit too. The resolve lights whole blocks of covered pixels, each once.
-//! The measurements are in `report/sphere_grid.md` ("Deferred Phong").
+//! at 1280×720 are about 1 pixel per triangle, so most lanes of a forward fragment shader lit nothing, and a fragment
+//! hidden behind a nearer one was lit too. The resolve lights whole blocks of covered pixels, each once. Where every
+//! deferred object is lit by every light, and there are at most [`UNROLLED_LIGHTS_MAX`], it reads the lights at
+//! constant indices ([`Resolve::unrolled`]). The measurements are in `report/sphere_grid.md` ("Deferred lighting").
 //!
-//! What is deferred: opaque Phong draws with no base-colour texture, vertex colours or alpha mask (their tint is 1,
-//! so the surface is all the resolve needs), of one reflection model (the one with the most such objects: the
-//! resolve is composed for one model, as every shader is), into a single-sampled target whose G-buffer fits
-//! [`MEMORY_CAP`]. Every other draw is drawn forward as before. The resolve computes the forward shader's
-//! colour from the same point, normal and object, with the same code, so the picture does not change.
+//! What is deferred: those draws with no base-colour texture, vertex colours or alpha mask (their tint is 1, so the
+//! surface is all the resolve needs), of one reflection model (the one with the most such objects: the resolve is
+//! composed for one model, as every shader is), into a single-sampled target whose G-buffer fits [`MEMORY_CAP`].
+//! Every other draw is drawn forward as before. A Phong surface is the fragment's interpolated (or exact-sphere)
+//! point and normal, a flat one its triangle's centroid and face normal; the resolve computes the forward shader's
+//! colour from them with the same code, so the picture does not change.
 
 use std::collections::HashMap;
 
@@ -23,6 +25,7 @@ use crate::RenderError;
 use crate::gpu_types::LightData;
 use crate::light_kinds::LightKinds;
 use crate::pipelines::{DEPTH_FORMAT, Pass, PipelineKey};
+use crate::variant::Lighting;
 
 /// The G-buffer's two targets: the eye-space point's bits and the object record; the normal's bits.
 pub const SURFACE_TARGETS: [wgpu::ColorTargetState; 2] = [TARGET, TARGET];
@@ -42,7 +45,7 @@ pub const MEMORY_CAP: u64 = 256 << 20;
 /// The most lights the resolve reads at constant indices (`UNROLLED_LIGHTS`); over it, it reads the objects' lists.
 pub const UNROLLED_LIGHTS_MAX: usize = 64;
 
-/// The line of `resolve_phong.wgsl` that [`unrolled`] replaces with one call per light.
+/// The line of `deferred_resolve.wgsl` that [`unrolled`] replaces with one call per light.
 const EACH_LIGHT: &str = "    // EACH LIGHT\n";
 
 /// The composed resolve `text` with its light marker replaced by `count` calls, one per light in order.
@@ -66,13 +69,16 @@ pub struct Resolve {
     pub unrolled: Option<u32>,
 }
 
-/// Whether a draw of `key` may be deferred (before the one-model rule).
+/// Whether a draw of `key` may be deferred (before the one-model rule): an opaque Phong draw, or a flat one lit in
+/// the draw (none of its objects cached), untextured, untinted and unmasked, into a single-sampled target.
 pub fn eligible(key: &PipelineKey) -> bool {
     let v = key.variant;
-    key.mode == ShadingMode::Phong
-        && key.pass == Pass::Opaque
-        && key.samples == 1
-        && !(v.textured || v.tinted || v.masked)
+    let lit_per_fragment = match key.mode {
+        ShadingMode::Phong => true,
+        ShadingMode::Flat => v.lighting == Lighting::Lit,
+        ShadingMode::Gouraud => false,
+    };
+    lit_per_fragment && key.pass == Pass::Opaque && key.samples == 1 && !(v.textured || v.tinted || v.masked)
 }
 
 /// A target's G-buffer and its bind group.
@@ -95,7 +101,7 @@ pub struct Deferred {
 }
 
 impl Deferred {
-    /// Deferred Phong on, with the frame's bind group layout (group 0 of the resolve).
+    /// Deferred lighting on, with the frame's bind group layout (group 0 of the resolve).
     pub fn new(device: &wgpu::Device, frame_layout: &wgpu::BindGroupLayout) -> Self {
         let entry = |binding| wgpu::BindGroupLayoutEntry {
             binding,
@@ -143,12 +149,13 @@ impl Deferred {
         }
     }
 
-    /// Whether Phong draws are deferred (on by default). Off, every draw is drawn forward; the picture is the same.
+    /// Whether draws lit per fragment are deferred (on by default). Off, every draw is drawn forward; the picture is
+    /// the same.
     pub fn enabled(&self) -> bool {
         self.enabled
     }
 
-    /// Turns deferred Phong on or off.
+    /// Turns deferred lighting on or off.
     pub fn set_enabled(&mut self, on: bool) {
         self.enabled = on;
         if !on {
@@ -157,7 +164,7 @@ impl Deferred {
     }
 
     /// The reflection model the frame defers, from its draws' keys and object counts: the eligible model with the
-    /// most objects (the first of them on a tie), if deferred Phong is on and a G-buffer of `size` fits the cap.
+    /// most objects (the first of them on a tie), if deferred lighting is on and a G-buffer of `size` fits the cap.
     pub fn model(&self, draws: impl Iterator<Item = (PipelineKey, u32)>, size: [u32; 2]) -> Option<SpecularModel> {
         let bytes = u64::from(size[0]) * u64::from(size[1]) * BYTES_PER_PIXEL;
         if !self.enabled || bytes > MEMORY_CAP {
@@ -266,7 +273,7 @@ impl Deferred {
         format: wgpu::TextureFormat,
     ) -> Result<(), RenderError> {
         if !self.resolves.contains_key(&(resolve, format)) {
-            let name = "resolve_phong.wgsl";
+            let name = "deferred_resolve.wgsl";
             if let std::collections::hash_map::Entry::Vacant(entry) = self.modules.entry(resolve) {
                 let mut defines: Vec<&str> = resolve.lights.defines().collect();
                 defines.extend(resolve.unrolled.map(|_| "UNROLLED_LIGHTS"));
@@ -341,7 +348,7 @@ mod tests {
     #[test]
     fn the_unrolled_resolve_calls_each_light_once_in_order_and_validates() {
         let text = crate::shader::compose_variant(
-            "resolve_phong.wgsl",
+            "deferred_resolve.wgsl",
             SpecularModel::Phong,
             &["UNROLLED_LIGHTS", "POINT_LIGHTS"],
         )

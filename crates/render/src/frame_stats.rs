@@ -44,8 +44,8 @@ pub struct FrameStats {
     pub objects_lit_in_part: usize,
     /// The vertices lit for those objects (each once).
     pub listed_vertices_lit: usize,
-    /// Opaque Phong draws deferred (`glint_render::deferred`): their surfaces written to the G-buffer and lit once
-    /// per pixel by the resolve.
+    /// Draws deferred (`glint_render::deferred`: opaque Phong draws and flat draws lit per fragment): their surfaces
+    /// written to the G-buffer and lit once per pixel by the resolve.
     pub deferred_draws: usize,
     /// The resolve read the frame's lights at constant indices (`glint_render::deferred::Resolve::unrolled`): every
     /// deferred object was lit by every light. Otherwise it read each pixel's object's light list.

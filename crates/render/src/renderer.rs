@@ -68,7 +68,7 @@ pub struct Renderer {
     culling: TriangleCulling,
     /// The device's provoking-vertex convention, which the meshes' flat layouts are built for.
     provoking: Provoking,
-    /// Deferred Phong: the G-buffer and the resolve.
+    /// Deferred lighting: the G-buffer and the resolve.
     deferred: Deferred,
 }
 
@@ -203,14 +203,15 @@ impl Renderer {
         self.culling.policy()
     }
 
-    /// Whether opaque Phong draws are deferred (`glint_render::deferred`: their surfaces written to a G-buffer and
-    /// lit once per pixel; on by default). The picture is the same either way; only the work differs.
-    pub fn set_deferred_phong(&mut self, on: bool) {
+    /// Whether the opaque draws lit per fragment — Phong, and flat draws of moving objects — are deferred
+    /// (`glint_render::deferred`: their surfaces written to a G-buffer and lit once per pixel; on by default). The
+    /// picture is the same either way; only the work differs.
+    pub fn set_deferred_lighting(&mut self, on: bool) {
         self.deferred.set_enabled(on);
     }
 
-    /// Whether opaque Phong draws are deferred.
-    pub fn deferred_phong(&self) -> bool {
+    /// Whether the draws lit per fragment are deferred.
+    pub fn deferred_lighting(&self) -> bool {
         self.deferred.enabled()
     }
 

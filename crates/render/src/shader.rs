@@ -5,7 +5,7 @@
 //! `#else` / `#endif` are kept only where NAME is (is not, either is) one of the composition's defines: the draw shaders are
 //! composed per [`crate::variant::Variant`], so that a pipeline carries no vertex output and runs no branch its
 //! objects do not need (`TEXTURED`, `TINTED`, `TWO_SIDED`, `MASKED`, and `CACHED` / `LIT` for where the colours
-//! of a vertex-lit mode come from, `DEFERRED` for a Phong draw that writes its surfaces to the G-buffer:
+//! of a vertex-lit mode come from, `DEFERRED` for a Phong or flat draw that writes its surfaces to the G-buffer:
 //! [`crate::deferred`]), and per frame for its kinds of light (`DIRECTIONAL_LIGHTS`, `POINT_LIGHTS`,
 //! `RANGED_LIGHTS`, `SPOT_LIGHTS`: [`crate::light_kinds`]). Nothing else is rewritten.
 //!
@@ -43,9 +43,10 @@ pub const SOURCES: &[(&str, &str)] = &[
     ),
     ("shade_phong.wgsl", include_str!("../../../shaders/shade_phong.wgsl")),
     ("light_cache.wgsl", include_str!("../../../shaders/light_cache.wgsl")),
+    ("surface.inc.wgsl", include_str!("../../../shaders/surface.inc.wgsl")),
     (
-        "resolve_phong.wgsl",
-        include_str!("../../../shaders/resolve_phong.wgsl"),
+        "deferred_resolve.wgsl",
+        include_str!("../../../shaders/deferred_resolve.wgsl"),
     ),
 ];
 
@@ -55,7 +56,7 @@ pub const ENTRY_SHADERS: [&str; 5] = [
     "shade_gouraud.wgsl",
     "shade_phong.wgsl",
     "light_cache.wgsl",
-    "resolve_phong.wgsl",
+    "deferred_resolve.wgsl",
 ];
 
 /// The first `count` registered reflection models, in id order.
@@ -265,7 +266,7 @@ mod tests {
         use crate::variant::{Lighting, Variant};
         let lightings: &[Lighting] = match name {
             "shade_phong.wgsl" => &[Lighting::Lit],
-            "light_cache.wgsl" | "resolve_phong.wgsl" => return Vec::new(),
+            "light_cache.wgsl" | "deferred_resolve.wgsl" => return Vec::new(),
             _ => &[Lighting::Lit, Lighting::Cached, Lighting::Either],
         };
         let mut all = Vec::new();
@@ -287,6 +288,15 @@ mod tests {
                     culled: true,
                     ..variant
                 });
+                if name == "shade_flat.wgsl" && lighting == Lighting::Lit {
+                    for culled in [false, true] {
+                        all.push(Variant {
+                            culled,
+                            deferred: true,
+                            ..variant
+                        });
+                    }
+                }
                 if name == "shade_phong.wgsl" {
                     for (culled, exact_sphere, deferred) in [
                         (false, true, false),
@@ -319,7 +329,7 @@ mod tests {
             for model in glint_scene::SpecularModel::BUILT_IN {
                 let text = compose_for(name, model).unwrap();
                 assert!(!text.contains("switch model"), "{name} {model}: no dispatch");
-                if matches!(name, "light_cache.wgsl" | "resolve_phong.wgsl") {
+                if matches!(name, "light_cache.wgsl" | "deferred_resolve.wgsl") {
                     validate(&text, &format!("{name} {model}"));
                     for lights in crate::light_kinds::LightKinds::every() {
                         let defines: Vec<&str> = lights.defines().collect();

@@ -43,9 +43,9 @@ pub struct Variant {
     /// each fragment lit where its pixel's ray meets the sphere and given that point's depth, or discarded where
     /// the ray misses it.
     pub exact_sphere: bool,
-    /// A Phong draw whose fragments write their surface (eye-space point, normal, object record) to the G-buffer
-    /// instead of being lit; the resolve lights each covered pixel once (`crate::deferred`). Set by the renderer
-    /// per frame.
+    /// A Phong or lit flat draw whose fragments write their surface (eye-space point, normal, object record) to the
+    /// G-buffer instead of being lit; the resolve lights each covered pixel once (`crate::deferred`). Set by the
+    /// renderer per frame.
     pub deferred: bool,
     /// The kinds of light the frame has: the lighting code keeps only their branches. A drawable's variant has
     /// [`LightKinds::ALL`]; the renderer narrows it per frame.

@@ -1,8 +1,9 @@
-// Deferred Phong's resolve (glint_render::deferred): one full-screen triangle lights each pixel that a deferred
-// Phong draw covered, once, from the surface it left in the G-buffer. Its depth is the far plane's, tested `Greater`
-// against the frame's depth, so it runs only where a deferred draw wrote a nearer depth. The colour is what
-// shade_phong.wgsl's forward fragment gives the same point, normal and object: a deferred draw is untextured and has
-// no vertex colours or alpha mask, so its tint is 1.
+// Deferred lighting's resolve (glint_render::deferred): one full-screen triangle lights each pixel that a deferred
+// draw covered, once, from the surface it left in the G-buffer (surface.inc.wgsl). Its depth is the far plane's,
+// tested `Greater` against the frame's depth, so it runs only where a deferred draw wrote a nearer depth. The colour
+// is what the forward fragment gives the same point, normal and object — shade_phong.wgsl's shade_fragment,
+// shade_flat.wgsl's lit_here — since a deferred draw is untextured and has no vertex colours or alpha mask: its tint
+// is 1.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 

@@ -1,6 +1,6 @@
-//! Deferred Phong (`glint_render::deferred`): the opaque Phong draws of one reflection model write their surfaces to
-//! a G-buffer, and the resolve lights each covered pixel once. Among forward draws of every other kind — Gouraud
-//! objects in front of and behind them, a Phong object of another model, a textured Phong floor, a translucent
+//! Deferred lighting (`glint_render::deferred`): the opaque Phong draws, and the flat draws lit per fragment, of one
+//! reflection model write their surfaces to a G-buffer, and the resolve lights each covered pixel once. Among
+//! forward draws of every other kind — Gouraud objects in front of and behind them, a Phong object of another model, a textured Phong floor, a translucent
 //! sphere blended over them — the picture matches the f64 reference and the same frame drawn forward, on each
 //! backend, as the camera moves, the image changes size, and lights come that not every object is lit by or that are
 //! more than the resolve unrolls. `FrameStats` counts the deferred draws and says which resolve ran.
@@ -49,6 +49,15 @@ fn scene(glass: bool) -> (App, Entity) {
         phong.with_faces(false, true),
         ShadingMode::Phong,
     );
+    // Two flat tori in one draw, turned every frame, so lit in their draw (per fragment) and deferred.
+    let ring = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(primitives::torus(0.5, 0.2, 20, 10).unwrap());
+    for x in [-2.2, 2.4] {
+        let spun = Transform::from_xyz(x, -0.2, 0.3).with_rotation(DQuat::from_rotation_x(1.1));
+        app.world_mut().spawn((ring, spun, phong, ShadingMode::Flat, Turned));
+    }
     let cube = Transform::from_xyz(-0.6, 0.0, 1.0)
         .with_rotation(DQuat::from_rotation_y(0.5))
         .with_scale(DVec3::splat(0.35));
@@ -101,6 +110,19 @@ fn scene(glass: bool) -> (App, Entity) {
     (app, camera)
 }
 
+/// The flat tori, turned a little before every frame.
+#[derive(bevy_ecs::component::Component)]
+struct Turned;
+
+fn turn(app: &mut App) {
+    let mut query = app
+        .world_mut()
+        .query_filtered::<&mut Transform, bevy_ecs::query::With<Turned>>();
+    for mut t in query.iter_mut(app.world_mut()) {
+        t.rotation = DQuat::from_rotation_y(0.15) * t.rotation;
+    }
+}
+
 /// The largest difference of any channel between two images of one size.
 fn largest_difference(a: &RgbaImage, b: &RgbaImage) -> u8 {
     assert_eq!(a.dimensions(), b.dimensions());
@@ -112,9 +134,15 @@ fn largest_difference(a: &RgbaImage, b: &RgbaImage) -> u8 {
         .unwrap_or(0)
 }
 
-/// The pixels of `reference` inside an object and not on the glass sphere's outline: those whose 3×3 neighbourhood
-/// is covered by one object and is all inside or all outside the glass (where the image `without` it differs).
-fn interiors_off_the_glass(reference: &ReferenceImage, without: &ReferenceImage) -> Mask {
+/// The pixels of `reference` inside an object (inside a triangle of a flat one: GPU and reference may give a pixel on
+/// a shared edge to different triangles) and not on the glass sphere's outline: those whose 3×3 neighbourhood is
+/// covered by one object and is all inside or all outside the glass (where the image `without` it differs).
+fn interiors_off_the_glass(app: &App, camera: Entity, reference: &ReferenceImage, without: &ReferenceImage) -> Mask {
+    let views = app.world().get::<glint_motion::ModelViews>(camera).unwrap().views();
+    let flat = |object: Option<u32>| {
+        object.is_some_and(|o| app.world().get::<ShadingMode>(views[o as usize].entity) == Some(&ShadingMode::Flat))
+    };
+    let triangles = Mask::triangle_interiors(reference, 1);
     let (w, h) = (reference.width as usize, reference.height as usize);
     let glass: Vec<bool> = reference
         .colour
@@ -130,7 +158,8 @@ fn interiors_off_the_glass(reference: &ReferenceImage, without: &ReferenceImage)
                 let xs = x.saturating_sub(1)..(x + 2).min(w);
                 xs.flat_map(move |x| (y.saturating_sub(1)..(y + 2).min(h)).map(move |y| y * w + x))
             };
-            interiors.bits()[i] && (around().all(|j| glass[j]) || around().all(|j| !glass[j]))
+            let inside = interiors.bits()[i] && (!flat(reference.object[i]) || triangles.bits()[i]);
+            inside && (around().all(|j| glass[j]) || around().all(|j| !glass[j]))
         })
         .collect();
     Mask::new(reference.width, reference.height, bits).unwrap()
@@ -140,17 +169,17 @@ fn interiors_off_the_glass(reference: &ReferenceImage, without: &ReferenceImage)
 /// out; `without` is the scene without the glass, seen the same way) and against the same frame drawn forward
 /// (every pixel). Returns the deferred draws counted and whether the resolve read the lights at constant indices.
 fn check_frame(renderer: &mut Renderer, app: &App, without: &App, camera: Entity, label: &str) -> (usize, bool) {
-    renderer.set_deferred_phong(true);
+    renderer.set_deferred_lighting(true);
     let (gpu, reference) = common::render_both(renderer, app, camera);
     let deferred = (
         renderer.last_stats().deferred_draws,
         renderer.last_stats().resolve_unrolled,
     );
     let plain = glint_reference::render(without.world(), camera).unwrap();
-    let mask = interiors_off_the_glass(&reference, &plain);
+    let mask = interiors_off_the_glass(app, camera, &reference, &plain);
     let diff = common::compare(label, &gpu, &reference, &mask);
     assert!(diff.pixels > 4000 && diff.max <= 1.0, "{label}: {diff}");
-    renderer.set_deferred_phong(false);
+    renderer.set_deferred_lighting(false);
     let forward = renderer.render(app.world(), camera).unwrap();
     assert_eq!(renderer.last_stats().deferred_draws, 0, "{label}: forward");
     let largest = largest_difference(&gpu, &forward);
@@ -159,35 +188,36 @@ fn check_frame(renderer: &mut Renderer, app: &App, without: &App, camera: Entity
     deferred
 }
 
-fn deferred_phong_matches_the_reference_and_the_forward_frame() {
+fn deferred_lighting_matches_the_reference_and_the_forward_frame() {
     let mut renderer = common::gpu();
     let (mut app, camera) = scene(true);
     let (mut without, same_camera) = scene(false);
     assert_eq!(camera, same_camera);
-    // The sphere, the mirrored sphere and the two-sided plane (three draws: their windings and culling differ); the
-    // Blinn-Phong torus, the textured floor and the translucent sphere are drawn forward.
+    // The Phong sphere, mirrored sphere and two-sided plane (three draws: their windings and culling differ) and the
+    // flat tori; the Blinn-Phong torus, the textured floor and the translucent sphere are drawn forward.
     let mut frame = |app: &mut App, change: &dyn Fn(&mut App), label: &str| {
         for app in [&mut *app, &mut without] {
             change(app);
+            turn(app);
             app.update();
         }
         check_frame(&mut renderer, app, &without, camera, label)
     };
     // Every deferred object is lit by both lights: the resolve reads them at constant indices.
-    assert_eq!(frame(&mut app, &|_| {}, "first frame"), (3, true));
+    assert_eq!(frame(&mut app, &|_| {}, "first frame"), (4, true));
 
     let pose = Transform::looking_at(DVec3::new(-2.5, 2.5, 5.0), DVec3::ZERO, DVec3::Y).unwrap();
     let moved = |app: &mut App| {
         app.world_mut().entity_mut(camera).insert(pose);
     };
-    assert_eq!(frame(&mut app, &moved, "camera moved"), (3, true));
+    assert_eq!(frame(&mut app, &moved, "camera moved"), (4, true));
 
     // Another image size: a G-buffer of that size.
     let resized = |app: &mut App| {
         let lens = Camera::perspective(0.7, 0.5, 20.0, 128, 96).unwrap();
         app.world_mut().entity_mut(camera).insert(lens);
     };
-    assert_eq!(frame(&mut app, &resized, "128x96"), (3, true));
+    assert_eq!(frame(&mut app, &resized, "128x96"), (4, true));
 
     // A ranged light by the sphere that the others are out of reach of: their light lists leave it out, and the
     // resolve reads each pixel's object's list.
@@ -195,7 +225,7 @@ fn deferred_phong_matches_the_reference_and_the_forward_frame() {
         let light = Light::point().with_range(Some(1.2)).unwrap();
         app.world_mut().spawn((light, Transform::from_xyz(-1.3, 0.9, 0.6)));
     };
-    assert_eq!(frame(&mut app, &ranged, "a ranged light"), (3, false));
+    assert_eq!(frame(&mut app, &ranged, "a ranged light"), (4, false));
 
     // More lights than the resolve unrolls: the lists again.
     let many = |app: &mut App| {
@@ -208,7 +238,7 @@ fn deferred_phong_matches_the_reference_and_the_forward_frame() {
                 .spawn((dim, Transform::from_xyz(4.0 * angle.cos(), 2.0, 4.0 * angle.sin())));
         }
     };
-    assert_eq!(frame(&mut app, &many, "67 lights"), (3, false));
+    assert_eq!(frame(&mut app, &many, "67 lights"), (4, false));
 
     // Multisampled targets are drawn forward (their edges are smoothed, so the reference is not compared).
     let lens = Camera::perspective(0.7, 0.5, 20.0, 128, 96)
@@ -217,18 +247,18 @@ fn deferred_phong_matches_the_reference_and_the_forward_frame() {
         .unwrap();
     app.world_mut().entity_mut(camera).insert(lens);
     app.update();
-    renderer.set_deferred_phong(true);
+    renderer.set_deferred_lighting(true);
     renderer.render(app.world(), camera).unwrap();
     assert_eq!(renderer.last_stats().deferred_draws, 0, "4x MSAA");
 }
 
-fn the_g_buffer_is_held_only_while_phong_is_deferred() {
+fn the_g_buffer_is_held_only_while_lighting_is_deferred() {
     let mut renderer = common::gpu();
     let (mut app, camera) = scene(true);
     app.update();
     renderer.render(app.world(), camera).unwrap();
     let with = renderer.gpu_memory().target;
-    renderer.set_deferred_phong(false);
+    renderer.set_deferred_lighting(false);
     renderer.render(app.world(), camera).unwrap();
     let without = renderer.gpu_memory().target;
     let pixels = u64::from(common::WIDTH * common::HEIGHT);
@@ -236,6 +266,6 @@ fn the_g_buffer_is_held_only_while_phong_is_deferred() {
 }
 
 common::on_each_backend!(
-    deferred_phong_matches_the_reference_and_the_forward_frame,
-    the_g_buffer_is_held_only_while_phong_is_deferred
+    deferred_lighting_matches_the_reference_and_the_forward_frame,
+    the_g_buffer_is_held_only_while_lighting_is_deferred
 );
