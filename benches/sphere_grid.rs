@@ -210,6 +210,10 @@ fn measure(renderer: &mut Renderer, case: &Case) -> (f64, usize) {
         last.gpu_pass
             .map_or("not timed".to_string(), |d| format!("{:.1}", ms(d)))
     );
+    eprintln!(
+        "  deferred: {} draws in the last frame, resolve unrolled: {}",
+        last.deferred_draws, last.resolve_unrolled
+    );
     if let Some(detail) = case.detail {
         let triangles = app.world().resource::<DetailStats>().triangles;
         let started = Instant::now();

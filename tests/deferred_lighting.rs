@@ -265,7 +265,36 @@ fn the_g_buffer_is_held_only_while_lighting_is_deferred() {
     assert_eq!(with - without, pixels * glint_render::deferred::BYTES_PER_PIXEL);
 }
 
+fn moving_flat_objects_alone_are_deferred() {
+    let mut renderer = common::gpu();
+    let (mut app, camera) = common::app_with_camera(DVec3::new(0.0, 1.0, 5.0));
+    let ring = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(primitives::torus(0.6, 0.25, 20, 10).unwrap());
+    let material = common::shiny(SpecularModel::BlinnPhong, 30.0);
+    for x in [-0.9, 0.9] {
+        let at = Transform::from_xyz(x, 0.0, 0.0).with_rotation(DQuat::from_rotation_x(1.0));
+        app.world_mut().spawn((ring, at, material, ShadingMode::Flat, Turned));
+    }
+    app.world_mut()
+        .spawn((Light::point(), Transform::from_xyz(1.0, 3.0, 3.0)));
+    for frame in 0..2 {
+        turn(&mut app);
+        app.update();
+        renderer.set_deferred_lighting(true);
+        let (gpu, reference) = common::render_both(&mut renderer, &app, camera);
+        assert_eq!(renderer.last_stats().deferred_draws, 1, "frame {frame}");
+        let diff = common::compare("flat alone", &gpu, &reference, &Mask::triangle_interiors(&reference, 1));
+        assert!(diff.pixels > 1000 && diff.max <= 1.0, "frame {frame}: {diff}");
+        renderer.set_deferred_lighting(false);
+        let forward = renderer.render(app.world(), camera).unwrap();
+        assert!(largest_difference(&gpu, &forward) <= 1, "frame {frame}");
+    }
+}
+
 common::on_each_backend!(
+    moving_flat_objects_alone_are_deferred,
     deferred_lighting_matches_the_reference_and_the_forward_frame,
     the_g_buffer_is_held_only_while_lighting_is_deferred
 );

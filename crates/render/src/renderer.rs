@@ -469,11 +469,7 @@ impl Renderer {
         // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say,
         // and keeps the branches of the frame's kinds of light alone. An opaque Phong draw of the deferred model
         // writes its surfaces to the G-buffer.
-        let deferred_model = self.deferred.model(
-            plan.draws.iter().map(|d| (PipelineKey { samples, ..d.key }, d.count)),
-            into.size,
-        );
-        let keys: Vec<PipelineKey> = plan
+        let mut keys: Vec<PipelineKey> = plan
             .draws
             .iter()
             .enumerate()
@@ -485,10 +481,15 @@ impl Renderer {
                     let range = draw.first as usize..(draw.first + draw.count) as usize;
                     key.variant.lighting = Variant::lighting_of(plan.objects[range].iter().map(|o| o.cache[2] != 0));
                 }
-                key.variant.deferred = deferred_model == Some(key.model) && crate::deferred::eligible(&key);
                 key
             })
             .collect();
+        let deferred_model = self
+            .deferred
+            .model(keys.iter().zip(&plan.draws).map(|(&key, d)| (key, d.count)), into.size);
+        for key in &mut keys {
+            key.variant.deferred = deferred_model == Some(key.model) && crate::deferred::eligible(key);
+        }
         for &key in &keys {
             self.pipelines.get(device, key, format)?;
         }
