@@ -22,6 +22,7 @@ use std::collections::HashMap;
 use glint_scene::{ShadingMode, SpecularModel};
 
 use crate::RenderError;
+use crate::draw_plan::Draw;
 use crate::gpu_types::LightData;
 use crate::light_kinds::LightKinds;
 use crate::pipelines::{DEPTH_FORMAT, Pass, PipelineKey};
@@ -163,9 +164,41 @@ impl Deferred {
         }
     }
 
+    /// Marks the frame's deferred draws among `keys` (one per draw of `draws`, lighting and kinds of light already
+    /// narrowed) and returns the resolve that lights them, or `None` where none is deferred. `listed(slot)` is the
+    /// number of lights in object record `slot`'s light list, of the frame's `light_count`.
+    pub fn choose(
+        &self,
+        keys: &mut [PipelineKey],
+        draws: &[Draw],
+        size: [u32; 2],
+        lights: LightKinds,
+        light_count: usize,
+        listed: impl Fn(usize) -> u32,
+    ) -> Option<Resolve> {
+        let model = self.model(keys.iter().zip(draws).map(|(&key, d)| (key, d.count)), size)?;
+        for key in keys.iter_mut() {
+            key.variant.deferred = key.model == model && eligible(key);
+        }
+        let mut deferred = keys
+            .iter()
+            .zip(draws)
+            .filter(|(key, _)| key.variant.deferred)
+            .peekable();
+        deferred.peek()?;
+        let mut records = deferred.flat_map(|(_, d)| d.first as usize..(d.first + d.count) as usize);
+        let every_light =
+            light_count <= UNROLLED_LIGHTS_MAX && records.all(|slot| listed(slot) as usize == light_count);
+        Some(Resolve {
+            model,
+            lights,
+            unrolled: every_light.then_some(light_count as u32),
+        })
+    }
+
     /// The reflection model the frame defers, from its draws' keys and object counts: the eligible model with the
     /// most objects (the first of them on a tie), if deferred lighting is on and a G-buffer of `size` fits the cap.
-    pub fn model(&self, draws: impl Iterator<Item = (PipelineKey, u32)>, size: [u32; 2]) -> Option<SpecularModel> {
+    fn model(&self, draws: impl Iterator<Item = (PipelineKey, u32)>, size: [u32; 2]) -> Option<SpecularModel> {
         let bytes = u64::from(size[0]) * u64::from(size[1]) * BYTES_PER_PIXEL;
         if !self.enabled || bytes > MEMORY_CAP {
             return None;

@@ -4,6 +4,7 @@
 mod context;
 pub mod deferred;
 mod draw_plan;
+mod draw_recorder;
 mod error;
 mod flat_layout;
 mod frame_stats;

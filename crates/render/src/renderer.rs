@@ -11,7 +11,8 @@ use glint_scene::{Camera, GlobalAmbient, Meshes, ShadingMode, Textures};
 use image::RgbaImage;
 
 use crate::deferred::Deferred;
-use crate::draw_plan::{Draw, DrawPlan};
+use crate::draw_plan::DrawPlan;
+use crate::draw_recorder::Recorder;
 use crate::flat_layout::Provoking;
 use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{CacheBinding, FrameBindings, ObjectUpload};
@@ -467,8 +468,8 @@ impl Renderer {
         );
         let (format, samples) = (into.format, into.samples);
         // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say,
-        // and keeps the branches of the frame's kinds of light alone. An opaque Phong draw of the deferred model
-        // writes its surfaces to the G-buffer.
+        // and keeps the branches of the frame's kinds of light alone. A draw lit per fragment may be deferred: it
+        // then writes its surfaces to the G-buffer.
         let mut keys: Vec<PipelineKey> = plan
             .draws
             .iter()
@@ -484,34 +485,18 @@ impl Renderer {
                 key
             })
             .collect();
-        let deferred_model = self
-            .deferred
-            .model(keys.iter().zip(&plan.draws).map(|(&key, d)| (key, d.count)), into.size);
-        for key in &mut keys {
-            key.variant.deferred = deferred_model == Some(key.model) && crate::deferred::eligible(key);
-        }
+        let resolve = self.deferred.choose(
+            &mut keys,
+            &plan.draws,
+            into.size,
+            light_kinds,
+            light_data.len(),
+            |slot| self.light_lists.count(slot),
+        );
+        let deferred_draws = keys.iter().filter(|k| k.variant.deferred).count();
         for &key in &keys {
             self.pipelines.get(device, key, format)?;
         }
-        let deferred_draws = keys.iter().filter(|k| k.variant.deferred).count();
-        // Where every deferred object is lit by every light, the resolve reads the lights at constant indices.
-        let every_light = |draw: &Draw| {
-            (draw.first..draw.first + draw.count)
-                .all(|slot| self.light_lists.count(slot as usize) as usize == light_data.len())
-        };
-        let unrolled = light_data.len() <= crate::deferred::UNROLLED_LIGHTS_MAX
-            && plan
-                .draws
-                .iter()
-                .zip(&keys)
-                .all(|(draw, key)| !key.variant.deferred || every_light(draw));
-        let resolve = deferred_model
-            .filter(|_| deferred_draws > 0)
-            .map(|model| crate::deferred::Resolve {
-                model,
-                lights: light_kinds,
-                unrolled: unrolled.then_some(light_data.len() as u32),
-            });
         if let Some(resolve) = resolve {
             self.deferred
                 .prepare(device, &self.context.queue, into.size, resolve, format, &light_data)?;
@@ -673,92 +658,6 @@ impl Renderer {
             plan,
         });
         Ok((submission, submitted))
-    }
-}
-
-/// What recording a frame's draws into a pass reads.
-struct Recorder<'a> {
-    device: &'a wgpu::Device,
-    format: wgpu::TextureFormat,
-    plan: &'a DrawPlan,
-    /// The pipeline of each draw of the plan, this frame.
-    keys: &'a [PipelineKey],
-    meshes: &'a MeshStore,
-    textures: &'a TextureStore,
-    culling: &'a TriangleCulling,
-    viewport: Option<[u32; 4]>,
-    group: &'a wgpu::BindGroup,
-}
-
-impl Recorder<'_> {
-    /// Sets what every draw of a pass shares: the viewport and the frame's bind group.
-    fn begin(&self, pass: &mut wgpu::RenderPass<'_>) {
-        if let Some([x, y, w, h]) = self.viewport {
-            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
-            pass.set_scissor_rect(x, y, w, h);
-        }
-        pass.set_bind_group(0, self.group, &[]);
-    }
-
-    /// Records the plan's draws whose pipeline `which` picks, in the plan's order (after [`Self::begin`]).
-    fn record(
-        &self,
-        pass: &mut wgpu::RenderPass<'_>,
-        pipelines: &mut Pipelines,
-        which: impl Fn(&PipelineKey) -> bool,
-    ) -> Result<(), RenderError> {
-        self.begin(pass);
-        for (index, (draw, &key)) in self.plan.draws.iter().zip(self.keys).enumerate() {
-            if which(&key) {
-                self.record_one(pass, pipelines, index, draw, key)?;
-            }
-        }
-        Ok(())
-    }
-
-    fn record_one(
-        &self,
-        pass: &mut wgpu::RenderPass<'_>,
-        pipelines: &mut Pipelines,
-        index: usize,
-        draw: &Draw,
-        key: PipelineKey,
-    ) -> Result<(), RenderError> {
-        let pipeline = pipelines.get(self.device, key, self.format)?;
-        let mesh = self
-            .meshes
-            .get(draw.mesh)
-            .expect("every mesh of the plan was uploaded above");
-        let instances = draw.first..draw.first + draw.count;
-        pass.set_pipeline(pipeline);
-        pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
-        if let Some(list) = self.culling.list(index) {
-            // One chunk; each index names its object record (module triangle_culling).
-            if !list.is_empty() {
-                pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);
-                pass.set_index_buffer(self.culling.buffer().slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(list, 0, 0..1);
-            }
-            return Ok(());
-        }
-        for chunk in &mesh.chunks {
-            pass.set_bind_group(1, &chunk.bind_group, &[]);
-            if key.mode == ShadingMode::Flat {
-                pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
-                pass.set_vertex_buffer(1, chunk.flat[1].slice(..));
-                pass.set_index_buffer(chunk.flat[0].slice(..), wgpu::IndexFormat::Uint32);
-            } else {
-                let used = [true, true, key.variant.textured, key.variant.tinted];
-                for (slot, buffer) in chunk.vertex_buffers.iter().enumerate() {
-                    if used[slot] {
-                        pass.set_vertex_buffer(slot as u32, buffer.slice(..));
-                    }
-                }
-                pass.set_index_buffer(chunk.indices.slice(..), wgpu::IndexFormat::Uint32);
-            }
-            pass.draw_indexed(0..chunk.index_count, 0, instances.clone());
-        }
-        Ok(())
     }
 }
 

@@ -1,0 +1,105 @@
+//! Recording a frame's draws into a render pass: the pipeline, bind groups, buffers and draw call of each, from its
+//! mesh's chunks or its culled list.
+
+use glint_scene::ShadingMode;
+
+use crate::RenderError;
+use crate::draw_plan::{Draw, DrawPlan};
+use crate::mesh_store::MeshStore;
+use crate::pipelines::{PipelineKey, Pipelines};
+use crate::texture_store::TextureStore;
+use crate::triangle_culling::TriangleCulling;
+
+/// What recording a frame's draws into a pass reads.
+pub(crate) struct Recorder<'a> {
+    /// The device the pipelines are made on.
+    pub device: &'a wgpu::Device,
+    /// The target's colour format.
+    pub format: wgpu::TextureFormat,
+    /// The frame's plan.
+    pub plan: &'a DrawPlan,
+    /// The pipeline of each draw of the plan, this frame.
+    pub keys: &'a [PipelineKey],
+    /// The uploaded meshes.
+    pub meshes: &'a MeshStore,
+    /// The uploaded textures' bind groups.
+    pub textures: &'a TextureStore,
+    /// The draws' culled lists.
+    pub culling: &'a TriangleCulling,
+    /// The rectangle drawn into (`FrameViews::viewport`).
+    pub viewport: Option<[u32; 4]>,
+    /// The frame's bind group (group 0).
+    pub group: &'a wgpu::BindGroup,
+}
+
+impl Recorder<'_> {
+    /// Sets what every draw of a pass shares: the viewport and the frame's bind group.
+    pub fn begin(&self, pass: &mut wgpu::RenderPass<'_>) {
+        if let Some([x, y, w, h]) = self.viewport {
+            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+            pass.set_scissor_rect(x, y, w, h);
+        }
+        pass.set_bind_group(0, self.group, &[]);
+    }
+
+    /// Records the plan's draws whose pipeline `which` picks, in the plan's order (after [`Self::begin`]).
+    pub fn record(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        pipelines: &mut Pipelines,
+        which: impl Fn(&PipelineKey) -> bool,
+    ) -> Result<(), RenderError> {
+        self.begin(pass);
+        for (index, (draw, &key)) in self.plan.draws.iter().zip(self.keys).enumerate() {
+            if which(&key) {
+                self.record_one(pass, pipelines, index, draw, key)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn record_one(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        pipelines: &mut Pipelines,
+        index: usize,
+        draw: &Draw,
+        key: PipelineKey,
+    ) -> Result<(), RenderError> {
+        let pipeline = pipelines.get(self.device, key, self.format)?;
+        let mesh = self
+            .meshes
+            .get(draw.mesh)
+            .expect("every mesh of the plan was uploaded above");
+        let instances = draw.first..draw.first + draw.count;
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
+        if let Some(list) = self.culling.list(index) {
+            // One chunk; each index names its object record (module triangle_culling).
+            if !list.is_empty() {
+                pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);
+                pass.set_index_buffer(self.culling.buffer().slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(list, 0, 0..1);
+            }
+            return Ok(());
+        }
+        for chunk in &mesh.chunks {
+            pass.set_bind_group(1, &chunk.bind_group, &[]);
+            if key.mode == ShadingMode::Flat {
+                pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
+                pass.set_vertex_buffer(1, chunk.flat[1].slice(..));
+                pass.set_index_buffer(chunk.flat[0].slice(..), wgpu::IndexFormat::Uint32);
+            } else {
+                let used = [true, true, key.variant.textured, key.variant.tinted];
+                for (slot, buffer) in chunk.vertex_buffers.iter().enumerate() {
+                    if used[slot] {
+                        pass.set_vertex_buffer(slot as u32, buffer.slice(..));
+                    }
+                }
+                pass.set_index_buffer(chunk.indices.slice(..), wgpu::IndexFormat::Uint32);
+            }
+            pass.draw_indexed(0..chunk.index_count, 0, instances.clone());
+        }
+        Ok(())
+    }
+}
