@@ -12,7 +12,6 @@ use glint::prelude::*;
 use glint::scene::mesh::primitives;
 use glint_reference::{Mask, ReferenceImage};
 use glint_scene::{BaseColourTexture, Sampler};
-use image::RgbaImage;
 
 /// Phong objects of the Phong model (a sphere, a mirrored sphere, a two-sided plane seen from behind) with a Gouraud
 /// cube in front of the sphere, a Gouraud sphere behind it, a Blinn-Phong torus, a textured Phong floor and a
@@ -123,17 +122,6 @@ fn turn(app: &mut App) {
     }
 }
 
-/// The largest difference of any channel between two images of one size.
-fn largest_difference(a: &RgbaImage, b: &RgbaImage) -> u8 {
-    assert_eq!(a.dimensions(), b.dimensions());
-    a.as_raw()
-        .iter()
-        .zip(b.as_raw())
-        .map(|(x, y)| x.abs_diff(*y))
-        .max()
-        .unwrap_or(0)
-}
-
 /// The pixels of `reference` inside an object (inside a triangle of a flat one: GPU and reference may give a pixel on
 /// a shared edge to different triangles) and not on the glass sphere's outline: those whose 3×3 neighbourhood is
 /// covered by one object and is all inside or all outside the glass (where the image `without` it differs).
@@ -182,7 +170,7 @@ fn check_frame(renderer: &mut Renderer, app: &App, without: &App, camera: Entity
     renderer.set_deferred_lighting(false);
     let forward = renderer.render(app.world(), camera).unwrap();
     assert_eq!(renderer.last_stats().deferred_draws, 0, "{label}: forward");
-    let largest = largest_difference(&gpu, &forward);
+    let largest = common::max_difference(&gpu, &forward);
     println!("{label}: deferred against forward, largest difference {largest}/255");
     assert!(largest <= 1, "{label}: deferred against forward, {largest}/255");
     deferred
@@ -289,7 +277,7 @@ fn moving_flat_objects_alone_are_deferred() {
         assert!(diff.pixels > 1000 && diff.max <= 1.0, "frame {frame}: {diff}");
         renderer.set_deferred_lighting(false);
         let forward = renderer.render(app.world(), camera).unwrap();
-        assert!(largest_difference(&gpu, &forward) <= 1, "frame {frame}");
+        assert!(common::max_difference(&gpu, &forward) <= 1, "frame {frame}");
     }
 }
 

@@ -150,3 +150,14 @@ pub fn compare(label: &str, gpu: &RgbaImage, reference: &ReferenceImage, mask: &
     println!("{label}: {stats}");
     stats
 }
+
+/// The largest per-channel difference between two images of the same size, in 1/255.
+pub fn max_difference(a: &RgbaImage, b: &RgbaImage) -> u8 {
+    assert_eq!(a.dimensions(), b.dimensions());
+    a.as_raw()
+        .iter()
+        .zip(b.as_raw())
+        .map(|(x, y)| x.abs_diff(*y))
+        .max()
+        .unwrap_or(0)
+}

@@ -239,9 +239,42 @@ impl Deferred {
         self.ensure_resolve(device, resolve, format)
     }
 
-    /// The G-buffer's views, once prepared.
-    pub fn views(&self) -> Option<&[wgpu::TextureView; 2]> {
-        self.gbuffer.as_ref().map(|g| &g.views)
+    /// Begins the pass the deferred draws write their surfaces in (once prepared): into the G-buffer, which is not
+    /// cleared (the resolve reads only where this pass leaves a nearer depth), and the frame's `depth`, cleared and
+    /// kept for the frame's pass.
+    pub fn begin_surfaces<'e>(
+        &self,
+        encoder: &'e mut wgpu::CommandEncoder,
+        depth: &wgpu::TextureView,
+        timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) -> wgpu::RenderPass<'e> {
+        let views = &self.gbuffer.as_ref().expect("prepared before the pass").views;
+        let surfaces = views.each_ref().map(|view| {
+            Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Load,
+                    store: wgpu::StoreOp::Store,
+                },
+            })
+        });
+        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("glint surfaces"),
+            color_attachments: &surfaces,
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Store,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        })
     }
 
     /// The G-buffer's bind group (group 3 of the resolve), once prepared.
@@ -315,18 +348,9 @@ impl Deferred {
                     Some(count) => unrolled(&text, count as usize),
                     None => text,
                 };
-                let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-                let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                    label: Some(name),
-                    source: wgpu::ShaderSource::Wgsl(text.into()),
-                });
-                if let Some(e) = pollster::block_on(scope.pop()) {
-                    return Err(RenderError::Shader {
-                        name: format!("{name} for {resolve:?}"),
-                        reason: e.to_string(),
-                    });
-                }
-                entry.insert(module);
+                entry.insert(crate::shader::create_module(device, name, text, || {
+                    format!("{name} for {resolve:?}")
+                })?);
             }
             let module = &self.modules[&resolve];
             let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);

@@ -116,18 +116,9 @@ fn compile_module(
 ) -> Result<wgpu::ShaderModule, RenderError> {
     let name = shader_name(mode);
     let text = shader::compose_variant(name, model, &variant.defines())?;
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(name),
-        source: wgpu::ShaderSource::Wgsl(text.into()),
-    });
-    if let Some(e) = pollster::block_on(scope.pop()) {
-        return Err(RenderError::Shader {
-            name: format!("{name} for reflection model {model}, {variant:?}"),
-            reason: e.to_string(),
-        });
-    }
-    Ok(module)
+    shader::create_module(device, name, text, || {
+        format!("{name} for reflection model {model}, {variant:?}")
+    })
 }
 
 impl Pipelines {

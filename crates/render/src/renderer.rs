@@ -533,34 +533,8 @@ impl Renderer {
             group,
         };
         if deferred_draws > 0 {
-            let views = self.deferred.views().expect("prepared above");
-            let surfaces = views.each_ref().map(|view| {
-                Some(wgpu::RenderPassColorAttachment {
-                    view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    // Read only where this pass leaves a nearer depth, so never cleared.
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })
-            });
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("glint surfaces"),
-                color_attachments: &surfaces,
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: into.depth,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Store,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: self.timer.as_ref().map(|t| t.writes(true, false)),
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let timestamps = self.timer.as_ref().map(|t| t.writes(true, false));
+            let mut pass = self.deferred.begin_surfaces(&mut encoder, into.depth, timestamps);
             draws.record(&mut pass, &mut self.pipelines, |key| key.variant.deferred)?;
         }
         {

@@ -161,6 +161,28 @@ pub fn compose_variant(name: &str, model: glint_scene::SpecularModel, defines: &
     expand_all(name, Models::One(model), defines)
 }
 
+/// The shader module of composed `text`, labelled `name`. A validation error is returned as a
+/// [`RenderError::Shader`] named by `what` (the shader and what it was composed for).
+pub(crate) fn create_module(
+    device: &wgpu::Device,
+    name: &'static str,
+    text: String,
+    what: impl FnOnce() -> String,
+) -> Result<wgpu::ShaderModule, RenderError> {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(name),
+        source: wgpu::ShaderSource::Wgsl(text.into()),
+    });
+    match pollster::block_on(scope.pop()) {
+        Some(e) => Err(RenderError::Shader {
+            name: what(),
+            reason: e.to_string(),
+        }),
+        None => Ok(module),
+    }
+}
+
 fn expand_all(name: &str, models: Models, defines: &[&str]) -> Result<String, RenderError> {
     let mut out = String::new();
     let mut included = Vec::new();
