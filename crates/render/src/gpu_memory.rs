@@ -9,7 +9,8 @@ pub struct GpuMemory {
     pub textures: u64,
     /// The frame uniform, light and object buffers.
     pub frame_buffers: u64,
-    /// The headless image target: image, read-back buffer, depth and MSAA attachments.
+    /// The headless image target: image, read-back buffer, depth and MSAA attachments, and deferred lighting's
+    /// G-buffer.
     pub target: u64,
 }
 
