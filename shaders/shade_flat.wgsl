@@ -16,6 +16,9 @@
 //
 // CULLED (glint_render::triangle_culling): a culled draw is drawn from a list of only the layout triangles
 // that can colour a pixel, as one instance; each index names the object record and the layout vertex.
+//
+// DEFERRED (glint_render::deferred): a lit draw's fragments write their triangle's centroid and face normal to the
+// G-buffer (surface.inc.wgsl) instead of lighting them, and deferred_resolve.wgsl lights them, once per pixel.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 

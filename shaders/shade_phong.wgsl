@@ -1,7 +1,8 @@
 // Phong shading: eye-space positions, normals, vertex colours and texture coordinates interpolated
 // (perspective-correct), the normal re-normalised, lighting per fragment with the vertex colour times the texture
 // sample tinting the primary part. Composed per variant (glint_render::variant): texture coordinates and vertex
-// colours are carried only where the objects have them.
+// colours are carried only where the objects have them. A DEFERRED draw's fragments write their point and normal to the
+// G-buffer instead (surface.inc.wgsl), and deferred_resolve.wgsl lights them, once per pixel (glint_render::deferred).
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 #include "mesh_vertex.inc.wgsl"
