@@ -99,6 +99,8 @@ pub struct Deferred {
     gbuffer: Option<GBuffer>,
     /// The frame's lights for an unrolled resolve (binding 2 of group 3).
     lights: wgpu::Buffer,
+    /// What `lights` holds, so that lights that did not change are not uploaded again.
+    lights_written: Vec<u8>,
 }
 
 impl Deferred {
@@ -147,6 +149,7 @@ impl Deferred {
             modules: HashMap::new(),
             gbuffer: None,
             lights,
+            lights_written: Vec::new(),
         }
     }
 
@@ -233,8 +236,10 @@ impl Deferred {
         lights: &[LightData],
     ) -> Result<(), RenderError> {
         self.ensure_gbuffer(device, size);
-        if resolve.unrolled.is_some() && !lights.is_empty() {
-            queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(lights));
+        let bytes: &[u8] = bytemuck::cast_slice(lights);
+        if resolve.unrolled.is_some() && !lights.is_empty() && bytes != self.lights_written.as_slice() {
+            queue.write_buffer(&self.lights, 0, bytes);
+            self.lights_written = bytes.to_vec();
         }
         self.ensure_resolve(device, resolve, format)
     }
