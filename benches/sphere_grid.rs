@@ -10,7 +10,9 @@
 //! `GLINT_GRID="n=1000 size=64x64 mode=phong,gouraud"`. Prints one Markdown row per case, with Bevy's figure (the
 //! lower of the page's range) and the ratio. `GLINT_GRID_CULLING=off|still|every` sets the triangle culling policy
 //! (`glint::render::CullPolicy`; the device's default otherwise), and `GLINT_GRID_DEFERRED=off` draws Phong and lit flat draws forward
-//! instead of deferred (`glint::render::deferred`).
+//! instead of deferred (`glint::render::deferred`). `GLINT_GRID_ROTATING=K` makes only every K-th sphere rotate
+//! in the `rotate` cases, the rest holding still (a scene the page has no Bevy figure for: the row says `rotate 1/K`
+//! and leaves Bevy's columns empty); it prints how many objects the triangle culling tested in the last frame.
 //!
 //! `GLINT_GRID_DETAIL=E` draws the spheres as analytic primitives (glint's unit 32×16 UV sphere scaled by 0.4, the
 //! zero-area pole triangles kept) under `Detail::MaxError(E / 255)`, or `GLINT_GRID_DETAIL=fixed` at their authored
@@ -44,6 +46,8 @@ struct Case {
     m: usize,
     size: (u32, u32),
     rotate: bool,
+    /// In a rotating case, every `rotating`-th sphere rotates (1: all).
+    rotating: usize,
     mode: ShadingMode,
     /// Analytic spheres under this detail setting (`GLINT_GRID_DETAIL`), or the benchmark's own mesh.
     detail: Option<Detail>,
@@ -127,7 +131,7 @@ fn scene(case: &Case) -> (App, Entity) {
                 glint::reference::ExactSurface::Sphere { radius: 1.0 },
             ));
         }
-        if case.rotate {
+        if case.rotate && i % case.rotating == 0 {
             // 0.02 rad a frame at 60 frames a second.
             app.world_mut()
                 .entity_mut(entity)
@@ -192,10 +196,11 @@ fn measure(renderer: &mut Renderer, case: &Case) -> (f64, usize) {
         .collect();
     times.sort();
     eprintln!(
-        "  culling: {} of {} draws culled in the last frame, {} triangles left out, {} vertices of moved Gouraud objects lit at what the lists keep; upload of a list-making frame {:.1} ms",
+        "  culling: {} of {} draws culled in the last frame, {} triangles left out, {} objects tested, {} vertices of moved Gouraud objects lit at what the lists keep; upload of a list-making frame {:.1} ms",
         culling.last.culled_draws,
         culling.last.draws,
         culling.last.triangles_culled,
+        culling.last.cull_objects_tested,
         culling.last.listed_vertices_lit,
         culling.making.as_secs_f64() * 1e3
     );
@@ -258,6 +263,14 @@ fn main() {
                 / 255.0,
         )),
     };
+    let rotating = match std::env::var("GLINT_GRID_ROTATING") {
+        Err(_) => 1,
+        Ok(k) => k
+            .parse::<usize>()
+            .ok()
+            .filter(|&k| k > 0)
+            .unwrap_or_else(|| panic!("GLINT_GRID_ROTATING={k}: expected a whole number from 1")),
+    };
     let mut renderer =
         Renderer::new(AdapterPreference::Cpu).expect("a GPU adapter (lavapipe: apt-get install mesa-vulkan-drivers)");
     match std::env::var("GLINT_GRID_CULLING").as_deref() {
@@ -287,10 +300,15 @@ fn main() {
                             m,
                             size,
                             rotate,
+                            rotating,
                             mode,
                             detail,
                         };
                         let motion = if rotate { "rotate" } else { "static" };
+                        let shown = match (rotate, rotating) {
+                            (true, k) if k > 1 => format!("rotate 1/{k}"),
+                            _ => motion.to_string(),
+                        };
                         let size_name = format!("{}x{}", size.0, size.1);
                         if !(wanted(&filters, "n", &n.to_string())
                             && wanted(&filters, "m", &m.to_string())
@@ -301,13 +319,15 @@ fn main() {
                             continue;
                         }
                         let (ms, frames) = measure(&mut renderer, &case);
-                        let bevy = case.bevy_ms();
+                        let bevy = match (rotate, rotating) {
+                            (true, k) if k > 1 => " | ".to_string(),
+                            _ => format!("{:.0} | {:.2}", case.bevy_ms(), ms / case.bevy_ms()),
+                        };
                         println!(
-                            "| {n} × {m} | {}×{} | {motion} | {} | {ms:.0} | {frames} | {bevy:.0} | {:.2} |",
+                            "| {n} × {m} | {}×{} | {shown} | {} | {ms:.0} | {frames} | {bevy} |",
                             size.0,
                             size.1,
                             mode.name(),
-                            ms / bevy
                         );
                     }
                 }

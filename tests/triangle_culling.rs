@@ -1,7 +1,8 @@
 //! Triangle culling (`glint_render::CullPolicy`): a draw is drawn from a list of only the triangles that can colour
-//! a pixel, made the first frame it held still (`WhenStill`) or every frame it moves (`EveryFrame`). The picture is
-//! the same as with culling off, in every frame and mode, with mirrored objects and back faces kept; which draws
-//! are culled and which lists are made again as objects and the camera move is counted (`FrameStats`).
+//! a pixel, made the first frame it held still (`WhenStill`) or every frame it moves (`EveryFrame`), of its
+//! objects' parts: only a moved object's part is made again. The picture is the same as with culling off, in every
+//! frame and mode, with mirrored objects and back faces kept; which draws are culled, which lists are made again
+//! and how many objects are tested as objects and the camera move is counted (`FrameStats`).
 
 mod common;
 
@@ -10,6 +11,11 @@ use glam::{DQuat, DVec3};
 use glint_render::{CullPolicy, Renderer};
 use glint_scene::mesh::primitives;
 use glint_scene::prelude::*;
+
+/// The scene's objects: eight in each of three rows.
+const OBJECTS: usize = 24;
+/// Objects in each of its draws: two of each kind in a row.
+const PER_DRAW: usize = 2;
 
 struct Scene {
     app: bevy_app::App,
@@ -76,9 +82,9 @@ fn frame(on: &mut Renderer, off: &mut Renderer, s: &mut Scene, what: &str) -> gl
         .count();
     let stats = on.last_stats();
     println!(
-        "{what}: {} culled draws of {}, {} triangles left out, {} lists made, {differing} pixels differ \
-         ({off_by_more} by more than 1/255)",
-        stats.culled_draws, stats.draws, stats.triangles_culled, stats.cull_lists_made
+        "{what}: {} culled draws of {}, {} triangles left out, {} lists made, {} objects tested, {differing} \
+         pixels differ ({off_by_more} by more than 1/255)",
+        stats.culled_draws, stats.draws, stats.triangles_culled, stats.cull_lists_made, stats.cull_objects_tested
     );
     assert_eq!(off_by_more, 0, "{what}: culling changed the picture");
     assert_eq!(off.last_stats().culled_draws, 0);
@@ -96,6 +102,7 @@ fn draws_culled_when_still_give_the_same_picture_and_follow_what_moves() {
     let still = frame(&mut on, &mut off, &mut s, "held still");
     assert_eq!(still.culled_draws, still.draws, "every draw held still");
     assert_eq!(still.cull_lists_made, still.draws);
+    assert_eq!(still.cull_objects_tested, OBJECTS);
     assert!(still.triangles_culled > 0);
     let again = frame(&mut on, &mut off, &mut s, "static");
     assert_eq!(
@@ -105,13 +112,21 @@ fn draws_culled_when_still_give_the_same_picture_and_follow_what_moves() {
     );
     assert_eq!(again.triangles_culled, still.triangles_culled);
 
-    // One object moves: its draw is drawn whole, the others keep their lists; then it is culled again.
+    // One object moves: its draw is drawn whole, the others keep their lists; then it is culled again, and only the
+    // moved object is tested.
     s.app.world_mut().get_mut::<Transform>(s.mover).unwrap().translation.y += 0.1;
     let moved = frame(&mut on, &mut off, &mut s, "one object moved");
     assert_eq!(moved.culled_draws, still.draws - 1);
     assert_eq!(moved.cull_lists_made, 0);
     let settled = frame(&mut on, &mut off, &mut s, "it held still");
-    assert_eq!((settled.culled_draws, settled.cull_lists_made), (still.draws, 1));
+    assert_eq!(
+        (
+            settled.culled_draws,
+            settled.cull_lists_made,
+            settled.cull_objects_tested
+        ),
+        (still.draws, 1, 1)
+    );
 
     // The camera moves: every draw is drawn whole, then culled again.
     *s.app.world_mut().get_mut::<Transform>(s.camera).unwrap() =
@@ -119,11 +134,15 @@ fn draws_culled_when_still_give_the_same_picture_and_follow_what_moves() {
     let turned = frame(&mut on, &mut off, &mut s, "camera moved");
     assert_eq!(turned.culled_draws, 0);
     let after = frame(&mut on, &mut off, &mut s, "camera held still");
-    assert_eq!((after.culled_draws, after.cull_lists_made), (still.draws, still.draws));
+    assert_eq!(
+        (after.culled_draws, after.cull_lists_made, after.cull_objects_tested),
+        (still.draws, still.draws, OBJECTS)
+    );
 }
 
 /// Culled every frame: the first frame is culled already, a static frame makes no list, and a moved object's draw
-/// (or every draw, when the camera moves) gets its list again that frame, where its lists keep few triangles.
+/// gets that object's part again that frame (every object's, when the camera moves), where its lists keep few
+/// triangles.
 fn draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved() {
     let mut on = gpu();
     on.set_triangle_culling(CullPolicy::EveryFrame);
@@ -137,18 +156,22 @@ fn draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved() {
     assert_eq!((again.culled_draws, again.cull_lists_made), (first.draws, 0));
     s.app.world_mut().get_mut::<Transform>(s.mover).unwrap().translation.y += 0.1;
     let moved = frame(&mut on, &mut off, &mut s, "one object moved");
-    assert_eq!((moved.culled_draws, moved.cull_lists_made), (first.draws, 1));
+    assert_eq!(
+        (moved.culled_draws, moved.cull_lists_made, moved.cull_objects_tested),
+        (first.draws, 1, 1)
+    );
     *s.app.world_mut().get_mut::<Transform>(s.camera).unwrap() =
         Transform::looking_at(DVec3::new(1.0, 0.0, 18.0), DVec3::ZERO, DVec3::Y).unwrap();
     let turned = frame(&mut on, &mut off, &mut s, "camera moved");
     assert_eq!(
-        (turned.culled_draws, turned.cull_lists_made),
-        (first.draws, first.draws)
+        (turned.culled_draws, turned.cull_lists_made, turned.cull_objects_tested),
+        (first.draws, first.draws, OBJECTS)
     );
 }
 
 /// Culled every frame, but a draw whose list kept more than `MOVING_KEEPS_AT_MOST` of its triangles is drawn whole
-/// while it moves (the list would cost more than it saves) and culled again once it holds still.
+/// while all its objects move (testing them all would cost more than it saves) and culled again once they hold
+/// still. One moved object of two is tested again where that pays.
 fn draws_that_keep_most_triangles_are_drawn_whole_while_they_move() {
     let mut on = gpu();
     on.set_triangle_culling(CullPolicy::EveryFrame);
@@ -160,15 +183,106 @@ fn draws_that_keep_most_triangles_are_drawn_whole_while_they_move() {
         first.culled_draws, first.draws,
         "no list yet: every draw is culled to learn its share"
     );
+    // The mover's draw (two one-sided spheres) keeps about half its triangles: testing one of the two again pays.
     s.app.world_mut().get_mut::<Transform>(s.mover).unwrap().translation.y += 0.1;
     let moved = frame(&mut on, &mut off, &mut s, "one object moved");
-    assert_eq!((moved.culled_draws, moved.cull_lists_made), (first.draws - 1, 0));
+    assert_eq!(
+        (moved.culled_draws, moved.cull_lists_made, moved.cull_objects_tested),
+        (first.draws, 1, 1)
+    );
+    // The camera moves every object: only draws that keep at most a quarter are tested again, each whole.
+    *s.app.world_mut().get_mut::<Transform>(s.camera).unwrap() =
+        Transform::looking_at(DVec3::new(0.5, 0.4, 8.5), DVec3::ZERO, DVec3::Y).unwrap();
+    let turned = frame(&mut on, &mut off, &mut s, "camera moved");
+    assert!(
+        turned.culled_draws < first.draws,
+        "draws that keep most are drawn whole"
+    );
+    assert_eq!(
+        (turned.cull_lists_made, turned.cull_objects_tested),
+        (turned.culled_draws, PER_DRAW * turned.culled_draws)
+    );
     let settled = frame(&mut on, &mut off, &mut s, "it held still");
-    assert_eq!((settled.culled_draws, settled.cull_lists_made), (first.draws, 1));
+    let rest = first.draws - turned.culled_draws;
+    assert_eq!(
+        (
+            settled.culled_draws,
+            settled.cull_lists_made,
+            settled.cull_objects_tested
+        ),
+        (first.draws, rest, PER_DRAW * rest)
+    );
+}
+
+/// A draw of many objects, one of which turns every frame: culled every frame, only the turning object is tested
+/// again, and the picture stays the unculled one; culled when still, the draw is drawn whole while the object
+/// turns, and only its part is made again once it stops.
+fn one_moving_object_among_many_is_the_only_one_tested_again() {
+    for policy in [CullPolicy::EveryFrame, CullPolicy::WhenStill] {
+        let mut on = gpu();
+        on.set_triangle_culling(policy);
+        let mut off = gpu();
+        off.set_triangle_culling(CullPolicy::Off);
+        let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.0, 9.0));
+        let sphere = app
+            .world_mut()
+            .resource_mut::<Meshes>()
+            .add(primitives::uv_sphere(24, 12).unwrap());
+        let material = shiny(SpecularModel::Phong, 30.0);
+        let mut spinner = None;
+        for k in 0..30 {
+            let at = Transform::from_xyz((k % 6) as f64 * 0.9 - 2.25, (k / 6) as f64 * 0.9 - 1.8, 0.0)
+                .with_scale(DVec3::splat(0.35));
+            let entity = app.world_mut().spawn((sphere, at, material, ShadingMode::Gouraud)).id();
+            if k == 13 {
+                spinner = Some(entity);
+            }
+        }
+        app.world_mut()
+            .spawn((Light::point(), Transform::from_xyz(2.0, 2.0, 5.0)));
+        let mut s = Scene {
+            app,
+            camera,
+            mover: spinner.unwrap(),
+        };
+        let what = format!("{policy:?}");
+        frame(&mut on, &mut off, &mut s, &format!("{what}: first frame"));
+        let still = frame(&mut on, &mut off, &mut s, &format!("{what}: held still"));
+        assert_eq!((still.draws, still.culled_draws), (1, 1), "{what}");
+        for turn in 0..3 {
+            let mut at = s.app.world_mut().get_mut::<Transform>(s.mover).unwrap();
+            at.rotation *= DQuat::from_rotation_x(0.4);
+            let turned = frame(&mut on, &mut off, &mut s, &format!("{what}: turn {turn}"));
+            let expected = match policy {
+                CullPolicy::EveryFrame => (1, 1, 1),
+                _ => (0, 0, 0),
+            };
+            assert_eq!(
+                (turned.culled_draws, turned.cull_lists_made, turned.cull_objects_tested),
+                expected,
+                "{what}: turn {turn}"
+            );
+        }
+        let stopped = frame(&mut on, &mut off, &mut s, &format!("{what}: stopped"));
+        let expected = match policy {
+            CullPolicy::EveryFrame => (1, 0, 0),
+            _ => (1, 1, 1),
+        };
+        assert_eq!(
+            (
+                stopped.culled_draws,
+                stopped.cull_lists_made,
+                stopped.cull_objects_tested
+            ),
+            expected,
+            "{what}: stopped"
+        );
+    }
 }
 
 common::on_each_backend!(
     draws_culled_when_still_give_the_same_picture_and_follow_what_moves,
     draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved,
     draws_that_keep_most_triangles_are_drawn_whole_while_they_move,
+    one_moving_object_among_many_is_the_only_one_tested_again,
 );

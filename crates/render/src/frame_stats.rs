@@ -55,8 +55,12 @@ pub struct FrameStats {
     pub culled_draws: usize,
     /// Triangles those draws left out.
     pub triangles_culled: u64,
-    /// Draws whose culled list was made this frame (the first frame they held still).
+    /// Draws whose culled list was made this frame: whole (the first frame they are culled), or in part, for the
+    /// objects that moved.
     pub cull_lists_made: usize,
+    /// Objects whose triangles were tested for those lists this frame; an object that held still since its part of
+    /// the list was made keeps it.
+    pub cull_objects_tested: usize,
 }
 
 impl FrameStats {

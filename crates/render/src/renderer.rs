@@ -623,6 +623,7 @@ impl Renderer {
             culled_draws: cull_stats.draws,
             triangles_culled: cull_stats.triangles_left_out,
             cull_lists_made: cull_stats.lists_made,
+            cull_objects_tested: cull_stats.objects_tested,
         };
         self.cached = Some(CachedPlan {
             world: world.id(),

@@ -1,9 +1,11 @@
 //! Triangle culling: the CPU works out which of a draw's triangles can colour a pixel at all, and the draw sends
-//! only those to the GPU. When ([`CullPolicy`]): for a draw whose objects, projection and viewport held still since
-//! the last frame, its list made once and kept while they hold (`WhenStill`, the default on a GPU); or, besides,
-//! for a moving draw, its list made again each frame it moves while its lists keep at most
-//! [`MOVING_KEEPS_AT_MOST`] of its triangles (`EveryFrame`, the default where the device is the CPU itself,
-//! lavapipe or llvmpipe).
+//! only those to the GPU. When ([`CullPolicy`]): a draw whose objects, projection and viewport held still since the
+//! last frame is drawn from its list (`WhenStill`, the default on a GPU); besides, a moving draw is drawn from its
+//! list each frame it moves while testing its moved objects again costs less than the triangles the list leaves
+//! out ([`MOVING_KEEPS_AT_MOST`]; `EveryFrame`, the default where the device is the CPU itself, lavapipe or
+//! llvmpipe). A draw's list is made of its objects' parts, and an object's part is made again only when its
+//! model-view differs from the one it was made for: one object moving among a thousand still ones costs that
+//! object's tests, not the draw's. A new projection, viewport, mesh or record range makes every part again.
 //!
 //! A triangle is left out when it cannot cover a sample: its screen bounding box, widened by [`MARGIN`], holds no
 //! pixel centre inside the viewport; or that box holds a few (at most four) and none lies inside the triangle
@@ -78,7 +80,8 @@ impl CullMesh {
     }
 }
 
-/// What a draw's list depends on; a draw holds still while this stays the same.
+/// What a draw's list depends on besides its objects' model-views; every object's part of the list is made again
+/// when this changes.
 #[derive(PartialEq)]
 struct Inputs {
     /// The mesh's handle and upload (`GpuMesh::upload`: another world's handle is another mesh).
@@ -87,25 +90,57 @@ struct Inputs {
     mirrored: bool,
     cull_back_faces: bool,
     first: u32,
+    count: u32,
     projection: [[f32; 4]; 4],
     viewport: [u32; 2],
-    model_views: Vec<[[f32; 4]; 4]>,
 }
 
 struct DrawState {
     inputs: Inputs,
-    /// The kept corners once made.
-    list: Option<Vec<u32>>,
+    /// The objects' model-views in the last frame that drew the draw.
+    model_views: Vec<[[f32; 4]; 4]>,
+    /// The objects' parts of the list, kept while the inputs hold: an object's part is made again only when its
+    /// model-view differs from the one it was made for.
+    made: Option<Parts>,
+    /// Drawn from `made` this frame (else whole).
+    culled: bool,
     /// V of the list's `r · V + v` (the mesh's positions-binding vertex count).
     stride: u32,
     /// The share of its triangles the draw's last list kept, if it had one.
     kept: Option<f32>,
 }
 
-/// Under [`CullPolicy::EveryFrame`], a moving draw is culled only while its last list kept at most this share of its
-/// triangles. Past it the list costs more than the triangles it leaves out: 1,000 spheres at 1280×720 keep 54%
-/// (about the front faces, which the rasteriser's own back-face culling already skips cheaply).
+/// A list made of objects' parts: their kept corners one after the other.
+struct Parts {
+    list: Vec<u32>,
+    /// Per object, where its corners end in `list`.
+    ends: Vec<u32>,
+    /// Per object, the model-view its corners were made for (in the draw's parts; empty in [`Job::run`]'s).
+    model_views: Vec<[[f32; 4]; 4]>,
+}
+
+impl Parts {
+    /// Object `k`'s corners.
+    fn part(&self, k: usize) -> &[u32] {
+        let start = if k == 0 { 0 } else { self.ends[k - 1] as usize };
+        &self.list[start..self.ends[k] as usize]
+    }
+}
+
+/// Under [`CullPolicy::EveryFrame`], a draw whose objects all moved is culled only while its last list kept at most
+/// this share of its triangles. Past it the list costs more than the triangles it leaves out: 1,000 spheres at
+/// 1280×720 keep 54% (about the front faces, which the rasteriser's own back-face culling already skips cheaply).
+/// Testing a triangle then costs about `1 − MOVING_KEEPS_AT_MOST` of drawing one, so a draw of which a share `m` of
+/// the objects moved is culled while `m · (1 − MOVING_KEEPS_AT_MOST) ≤ 1 − kept` ([`moved_share_pays`]): the
+/// objects that held still keep their parts of the list, and only the moved ones are tested again.
 pub const MOVING_KEEPS_AT_MOST: f32 = 0.25;
+
+/// Whether testing again the triangles of a draw of which the share `moved` of the objects moved costs less than
+/// drawing the triangles its list leaves out, its last list having kept the share `kept` (see
+/// [`MOVING_KEEPS_AT_MOST`]).
+fn moved_share_pays(moved: f32, kept: f32) -> bool {
+    moved * (1.0 - MOVING_KEEPS_AT_MOST) <= 1.0 - kept
+}
 
 /// The culled lists of the plan's draws, and the index buffer they are drawn from.
 pub struct TriangleCulling {
@@ -122,10 +157,12 @@ pub struct TriangleCulling {
 pub enum CullPolicy {
     /// Never: every draw sends all its triangles.
     Off,
-    /// A draw whose inputs held still since the last frame (made once, kept while they hold).
+    /// A draw whose inputs held still since the last frame (its list made once, and after that the parts of the
+    /// objects that moved since; kept while they hold).
     WhenStill,
-    /// Every draw, every frame: a moving draw's list is made again each frame it moves. Pays where the device is
-    /// the CPU itself, for which the list costs less than the triangles it leaves out.
+    /// Every draw, every frame: a moving draw's moved objects are tested again each frame, while that costs less
+    /// than the triangles its list leaves out. Pays where the device is the CPU itself, for which a list costs less
+    /// than the triangles it leaves out.
     EveryFrame,
 }
 
@@ -148,8 +185,10 @@ pub struct CullStats {
     pub draws: usize,
     /// Triangles of those draws left out.
     pub triangles_left_out: u64,
-    /// Draws whose list was made this frame.
+    /// Draws whose list was made this frame (whole, or in part for the objects that moved).
     pub lists_made: usize,
+    /// Objects whose triangles were tested this frame, for those lists; the others kept their parts.
+    pub objects_tested: usize,
 }
 
 impl TriangleCulling {
@@ -200,32 +239,45 @@ impl TriangleCulling {
                     u64::from(draw.first + draw.count) * m.positions.len() as u64 <= u64::from(u32::MAX)
                 });
             let (Some(mesh), true) = (mesh, eligible) else {
-                changed |= self.draws[i].take().is_some_and(|s| s.list.is_some());
+                changed |= self.draws[i].take().is_some_and(|s| s.culled);
                 continue;
             };
-            let still = self.draws[i]
+            let same = self.draws[i]
                 .as_ref()
-                .is_some_and(|s| s.inputs.matches(draw, upload, plan, projection, viewport));
-            if !still {
+                .is_some_and(|s| s.inputs == Inputs::of(draw, upload, projection, viewport));
+            if !same {
                 let last = self.draws[i].take();
-                changed |= last.as_ref().is_some_and(|s| s.list.is_some());
+                changed |= last.as_ref().is_some_and(|s| s.culled);
                 // What the same mesh's last list kept, to judge whether culling the moving draw pays.
                 let kept = last
                     .filter(|s| s.inputs.mesh == (draw.mesh, upload))
                     .and_then(|s| s.kept);
                 self.draws[i] = Some(DrawState {
-                    inputs: Inputs::of(draw, upload, plan, projection, viewport),
-                    list: None,
+                    inputs: Inputs::of(draw, upload, projection, viewport),
+                    model_views: Vec::new(),
+                    made: None,
+                    culled: false,
                     stride: mesh.positions.len() as u32,
                     kept,
                 });
-                let pays = kept.is_none_or(|k| k <= MOVING_KEEPS_AT_MOST);
-                if self.policy == CullPolicy::WhenStill || !pays {
-                    continue;
-                }
             }
             let state = self.draws[i].as_mut().expect("set above");
-            if state.list.is_none() {
+            let still = same && state.model_views.iter().eq(records(draw, plan).map(|o| &o.model_view));
+            if !still {
+                state.model_views.clear();
+                state.model_views.extend(records(draw, plan).map(|o| o.model_view));
+            }
+            // The objects whose parts are to be made: all, or those whose model-view changed since theirs was.
+            let stale: Vec<usize> = match &state.made {
+                None => (0..draw.count as usize).collect(),
+                Some(made) => (0..draw.count as usize)
+                    .filter(|&k| made.model_views[k] != state.model_views[k])
+                    .collect(),
+            };
+            let moved = stale.len() as f32 / draw.count.max(1) as f32;
+            let cull = still
+                || (self.policy == CullPolicy::EveryFrame && state.kept.is_none_or(|k| moved_share_pays(moved, k)));
+            if cull && !stale.is_empty() {
                 let job = Job {
                     mesh,
                     flat: draw.key.mode == ShadingMode::Flat,
@@ -233,13 +285,21 @@ impl TriangleCulling {
                     viewport,
                     back: (draw.key.cull_back_faces).then_some(draw.key.mirrored),
                 };
-                let list = job.run(draw.first, &state.inputs.model_views);
+                let objects: Vec<(u32, &[[f32; 4]; 4])> = stale
+                    .iter()
+                    .map(|&k| (draw.first + k as u32, &state.model_views[k]))
+                    .collect();
+                let fresh = job.run(&objects);
+                let made = splice(state.made.as_ref(), &stale, &fresh, &state.model_views);
                 let corners = mesh.indices.len() * draw.count as usize;
-                state.kept = Some(list.len() as f32 / corners.max(1) as f32);
-                state.list = Some(list);
+                state.kept = Some(made.list.len() as f32 / corners.max(1) as f32);
+                state.made = Some(made);
                 stats.lists_made += 1;
+                stats.objects_tested += stale.len();
                 changed = true;
             }
+            changed |= cull != state.culled;
+            state.culled = cull;
         }
         if changed {
             let mut all = Vec::new();
@@ -247,11 +307,14 @@ impl TriangleCulling {
                 .draws
                 .iter()
                 .map(|s| {
-                    s.as_ref().and_then(|s| s.list.as_ref()).map(|list| {
-                        let start = all.len() as u32;
-                        all.extend_from_slice(list);
-                        start..all.len() as u32
-                    })
+                    s.as_ref()
+                        .filter(|s| s.culled)
+                        .and_then(|s| s.made.as_ref())
+                        .map(|made| {
+                            let start = all.len() as u32;
+                            all.extend_from_slice(&made.list);
+                            start..all.len() as u32
+                        })
                 })
                 .collect();
             self.buffer.write(device, queue, bytemuck::cast_slice(&all));
@@ -280,19 +343,19 @@ impl TriangleCulling {
     /// `first + k`, `first` being the draw's first record), as the list names them (`r · V + v`), in order of
     /// first use: what a vertex stage would light for them. Empty where the draw is drawn whole this frame.
     pub fn listed_vertices(&self, index: usize, first: u32, wanted: &[bool]) -> Vec<u32> {
-        let Some((Some(list), stride)) = self
+        let Some((Some(made), stride)) = self
             .draws
             .get(index)
             .and_then(Option::as_ref)
             .filter(|_| self.is_culled(index))
-            .map(|s| (s.list.as_ref(), s.stride as usize))
+            .map(|s| (s.made.as_ref(), s.stride as usize))
         else {
             return Vec::new();
         };
         let base = first as usize * stride;
         let mut seen = vec![0u64; (wanted.len() * stride).div_ceil(64)];
         let mut vertices = Vec::new();
-        for &corner in list {
+        for &corner in &made.list {
             let local = corner as usize - base;
             let (word, bit) = (local / 64, local % 64);
             if wanted[local / stride] && seen[word] & (1 << bit) == 0 {
@@ -315,39 +378,40 @@ impl TriangleCulling {
 }
 
 impl Inputs {
-    fn of(draw: &Draw, upload: u64, plan: &DrawPlan, projection: [[f32; 4]; 4], viewport: [u32; 2]) -> Self {
+    fn of(draw: &Draw, upload: u64, projection: [[f32; 4]; 4], viewport: [u32; 2]) -> Self {
         Self {
             mesh: (draw.mesh, upload),
             mode: draw.key.mode,
             mirrored: draw.key.mirrored,
             cull_back_faces: draw.key.cull_back_faces,
             first: draw.first,
+            count: draw.count,
             projection,
             viewport,
-            model_views: records(draw, plan).map(|o| o.model_view).collect(),
         }
     }
+}
 
-    fn matches(
-        &self,
-        draw: &Draw,
-        upload: u64,
-        plan: &DrawPlan,
-        projection: [[f32; 4]; 4],
-        viewport: [u32; 2],
-    ) -> bool {
-        self.mesh == (draw.mesh, upload)
-            && self.mode == draw.key.mode
-            && self.mirrored == draw.key.mirrored
-            && self.cull_back_faces == draw.key.cull_back_faces
-            && self.first == draw.first
-            && self.model_views.len() == draw.count as usize
-            && self.projection == projection
-            && self.viewport == viewport
-            && records(draw, plan)
-                .zip(&self.model_views)
-                .all(|(o, m)| &o.model_view == m)
+/// The draw's parts with those of the objects `stale` (indices into the draw, ascending) replaced by `fresh`'s
+/// (in that order), all made for `model_views`.
+fn splice(last: Option<&Parts>, stale: &[usize], fresh: &Parts, model_views: &[[[f32; 4]; 4]]) -> Parts {
+    let count = model_views.len();
+    let mut made = Parts {
+        list: Vec::with_capacity(last.map_or(0, |l| l.list.len()).max(fresh.list.len())),
+        ends: Vec::with_capacity(count),
+        model_views: model_views.to_vec(),
+    };
+    let mut next = stale.iter().enumerate().peekable();
+    for k in 0..count {
+        match next.next_if(|&(_, &s)| s == k) {
+            Some((j, _)) => made.list.extend_from_slice(fresh.part(j)),
+            None => made
+                .list
+                .extend_from_slice(last.expect("an object not made again has a part").part(k)),
+        }
+        made.ends.push(made.list.len() as u32);
     }
+    made
 }
 
 /// What making one draw's list needs besides its objects' model-views.
@@ -359,23 +423,30 @@ struct Job<'a> {
     back: Option<bool>,
 }
 
+/// Objects to test: each one's record and model-view.
+type Objects<'a> = [(u32, &'a [[f32; 4]; 4])];
+
 impl Job<'_> {
-    /// The list of the records from `first` on with `model_views`, made on every core the machine has in
-    /// consecutive runs of objects, joined in record order.
-    fn run(&self, first: u32, model_views: &[[[f32; 4]; 4]]) -> Vec<u32> {
+    /// The parts of `objects` (their `model_views` left empty), made on every core the machine has in consecutive
+    /// runs of objects, joined in the objects' order.
+    fn run(&self, objects: &Objects) -> Parts {
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
         // Below a few hundred thousand triangles a thread costs more than it saves.
-        let triangles = model_views.len() * self.mesh.indices.len() / 3;
-        self.run_in(threads.min(triangles / 200_000).max(1), first, model_views)
+        let triangles = objects.len() * self.mesh.indices.len() / 3;
+        self.run_in(threads.min(triangles / 200_000).max(1), objects)
     }
 
-    /// [`Self::run`] in `parts` threads.
-    fn run_in(&self, parts: usize, first: u32, model_views: &[[[f32; 4]; 4]]) -> Vec<u32> {
-        let per_part = model_views.len().div_ceil(parts).max(1);
-        let part = |start: usize, views: &[[[f32; 4]; 4]]| {
-            let (mut clip, mut list) = (Vec::new(), Vec::new());
-            for (k, model_view) in views.iter().enumerate() {
-                let record = first + (start + k) as u32;
+    /// [`Self::run`] in `threads` threads.
+    fn run_in(&self, threads: usize, objects: &Objects) -> Parts {
+        let per_thread = objects.len().div_ceil(threads).max(1);
+        let part = |objects: &Objects| {
+            let mut clip = Vec::new();
+            let mut parts = Parts {
+                list: Vec::new(),
+                ends: Vec::with_capacity(objects.len()),
+                model_views: Vec::new(),
+            };
+            for &(record, model_view) in objects {
                 cull_object(
                     self.mesh,
                     self.flat,
@@ -385,30 +456,37 @@ impl Job<'_> {
                     self.back,
                     record * self.mesh.positions.len() as u32,
                     &mut clip,
-                    &mut list,
+                    &mut parts.list,
                 );
+                parts.ends.push(parts.list.len() as u32);
             }
-            list
+            parts
         };
-        if parts == 1 {
-            return part(0, model_views);
+        if threads == 1 {
+            return part(objects);
         }
         std::thread::scope(|scope| {
-            let handles: Vec<_> = model_views
-                .chunks(per_part)
-                .enumerate()
-                .map(|(p, views)| scope.spawn(move || part(p * per_part, views)))
+            let handles: Vec<_> = objects
+                .chunks(per_thread)
+                .map(|objects| scope.spawn(move || part(objects)))
                 .collect();
-            let lists: Vec<Vec<u32>> = handles
-                .into_iter()
-                .map(|h| h.join().expect("a culling thread does not panic"))
-                .collect();
-            lists.concat()
+            let mut joined = Parts {
+                list: Vec::new(),
+                ends: Vec::with_capacity(objects.len()),
+                model_views: Vec::new(),
+            };
+            for handle in handles {
+                let parts = handle.join().expect("a culling thread does not panic");
+                let base = joined.list.len() as u32;
+                joined.ends.extend(parts.ends.iter().map(|e| base + e));
+                joined.list.extend_from_slice(&parts.list);
+            }
+            joined
         })
     }
 }
 
-fn records<'a>(draw: &Draw, plan: &'a DrawPlan) -> impl Iterator<Item = &'a crate::gpu_types::ObjectData> {
+fn records<'a>(draw: &Draw, plan: &'a DrawPlan) -> impl Iterator<Item = &'a crate::gpu_types::ObjectData> + Clone {
     plan.objects[draw.first as usize..(draw.first + draw.count) as usize].iter()
 }
 
@@ -781,6 +859,39 @@ mod tests {
     }
 
     #[test]
+    fn a_spliced_list_takes_the_fresh_parts_of_the_objects_made_again_and_keeps_the_others() {
+        let view = |x: f32| Mat4::from_translation(glam::Vec3::new(x, 0.0, 0.0)).to_cols_array_2d();
+        let last = Parts {
+            list: vec![1, 2, 3, 4, 5, 6, 7, 8, 9],
+            ends: vec![3, 3, 6, 9],
+            model_views: (0..4).map(|k| view(k as f32)).collect(),
+        };
+        let fresh = Parts {
+            list: vec![20, 21, 22, 40, 41, 42, 43, 44, 45],
+            ends: vec![3, 3, 9],
+            model_views: Vec::new(),
+        };
+        let views: Vec<_> = [0.0, 5.0, 6.0, 7.0].map(view).into();
+        let made = splice(Some(&last), &[1, 2, 3], &fresh, &views);
+        assert_eq!(made.list, [1, 2, 3, 20, 21, 22, 40, 41, 42, 43, 44, 45]);
+        assert_eq!(made.ends, [3, 6, 6, 12]);
+        assert_eq!(made.model_views, views);
+        let first = splice(None, &[0, 1, 2], &fresh, &views[..3]);
+        assert_eq!((first.list, first.ends), (fresh.list.clone(), fresh.ends.clone()));
+    }
+
+    #[test]
+    fn testing_moved_objects_again_pays_while_they_cost_less_than_what_the_list_leaves_out() {
+        // All moved: the old rule, a quarter kept at most.
+        assert!(moved_share_pays(1.0, MOVING_KEEPS_AT_MOST));
+        assert!(!moved_share_pays(1.0, 0.54));
+        // One object in a hundred moved: pays even where the list keeps most.
+        assert!(moved_share_pays(0.01, 0.54));
+        assert!(moved_share_pays(0.01, 0.99));
+        assert!(!moved_share_pays(0.5, 0.9));
+    }
+
+    #[test]
     fn a_list_made_in_several_threads_is_the_one_made_in_one() {
         let mesh = sphere_mesh();
         let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.0, 0.1, 100.0);
@@ -797,13 +908,32 @@ mod tests {
             viewport: [16, 16],
             back: Some(false),
         };
-        let one = job.run_in(1, 5, &views);
+        let objects: Vec<(u32, &[[f32; 4]; 4])> = views.iter().enumerate().map(|(k, m)| (5 + k as u32, m)).collect();
+        let one = job.run_in(1, &objects);
         let all = views.len() * mesh.indices.len();
-        assert!(!one.is_empty() && one.len() < all / 2, "{} of {all}", one.len());
-        assert_eq!(one, job.run_in(3, 5, &views));
-        assert_eq!(one, job.run_in(7, 5, &views));
+        assert!(
+            !one.list.is_empty() && one.list.len() < all / 2,
+            "{} of {all}",
+            one.list.len()
+        );
+        assert_eq!(one.ends.len(), views.len());
+        assert_eq!(*one.ends.last().unwrap() as usize, one.list.len());
+        for threads in [3, 7] {
+            let several = job.run_in(threads, &objects);
+            assert_eq!(
+                (&one.list, &one.ends),
+                (&several.list, &several.ends),
+                "{threads} threads"
+            );
+        }
         let v = mesh.positions.len() as u32;
-        assert!(one.iter().all(|&i| (5 * v..45 * v).contains(&i)), "records 5 to 44");
+        for k in 0..views.len() {
+            let record = 5 + k as u32;
+            assert!(
+                one.part(k).iter().all(|&i| (record * v..(record + 1) * v).contains(&i)),
+                "object {k}'s part names record {record}"
+            );
+        }
     }
 
     #[test]
