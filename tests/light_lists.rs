@@ -84,31 +84,36 @@ fn skipping_lights_changes_no_pixel_by_more_than_1_255_in_any_mode() {
 fn exactly_the_lists_a_change_touches_are_rebuilt() {
     let mut renderer = common::gpu();
     let (mut app, camera, spheres, lights) = scene(ShadingMode::Phong);
-    let mut frame = |app: &mut App| {
+    let frame = |renderer: &mut glint_render::Renderer, app: &mut App| {
         app.update();
         renderer.render(app.world(), camera).unwrap();
         renderer.last_stats()
     };
     assert_eq!(
-        frame(&mut app).light_lists_rebuilt,
+        frame(&mut renderer, &mut app).light_lists_rebuilt,
         6,
         "the first frame builds every list"
     );
     assert_eq!(
-        frame(&mut app).light_lists_rebuilt,
+        frame(&mut renderer, &mut app).light_lists_rebuilt,
         0,
         "nothing changed: nothing rebuilt"
     );
-    app.world_mut().get_mut::<Transform>(spheres[2]).unwrap().translation.y += 0.5;
-    let moved = frame(&mut app);
+    // The end sphere moves into the reach of its neighbour's neighbour's lights: its list alone is rebuilt and
+    // uploaded, and the picture is a fresh renderer's, which uploads every list.
+    app.world_mut().get_mut::<Transform>(spheres[0]).unwrap().translation.x += 1.0;
+    let moved = frame(&mut renderer, &mut app);
     assert_eq!(
         (moved.records_uploaded, moved.light_lists_rebuilt),
         (1, 1),
         "one object moved"
     );
+    let kept = renderer.render(app.world(), camera).unwrap();
+    let fresh = common::gpu().render(app.world(), camera).unwrap();
+    assert!(kept == fresh, "the lists uploaded in part are the fresh renderer's");
     app.world_mut().get_mut::<Transform>(lights[0]).unwrap().translation.x += 0.1;
     assert_eq!(
-        frame(&mut app).light_lists_rebuilt,
+        frame(&mut renderer, &mut app).light_lists_rebuilt,
         6,
         "a light moved: every list depends on it"
     );
@@ -122,20 +127,28 @@ fn exactly_the_lists_a_change_touches_are_rebuilt() {
     )
     .unwrap();
     app.world_mut().entity_mut(spheres[4]).insert(dimmer);
-    assert_eq!(frame(&mut app).light_lists_rebuilt, 1, "one material changed");
+    assert_eq!(
+        frame(&mut renderer, &mut app).light_lists_rebuilt,
+        1,
+        "one material changed"
+    );
     // Two-sided lighting is a shader variant (glint_render::variant): the object moves to another draw, and the
     // new plan builds every list again.
     app.world_mut()
         .entity_mut(spheres[4])
         .insert(dimmer.with_faces(true, true));
-    assert_eq!(frame(&mut app).light_lists_rebuilt, 6, "one object changed draws");
+    assert_eq!(
+        frame(&mut renderer, &mut app).light_lists_rebuilt,
+        6,
+        "one object changed draws"
+    );
     app.world_mut().get_mut::<Transform>(camera).unwrap().translation.x += 0.3;
     assert_eq!(
-        frame(&mut app).light_lists_rebuilt,
+        frame(&mut renderer, &mut app).light_lists_rebuilt,
         6,
         "the camera moved: every eye-space sphere moved"
     );
-    assert_eq!(frame(&mut app).light_lists_rebuilt, 0);
+    assert_eq!(frame(&mut renderer, &mut app).light_lists_rebuilt, 0);
 }
 
 common::on_each_backend!(

@@ -49,17 +49,46 @@ impl GrowBuffer {
         queue.write_buffer(&self.buffer, offset, bytes);
     }
 
+    /// Writes what `upload` says: all records as [`Self::write`] does (true where it reallocated), or the given
+    /// slots' records, one write per run of consecutive slots: a frame where everything moved is one copy, not one
+    /// per record.
+    pub fn write_slots(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, upload: SlotUpload) -> bool {
+        let (records, record_size, slots) = match upload {
+            SlotUpload::All(bytes) => return self.write(device, queue, bytes),
+            SlotUpload::Slots {
+                records,
+                record_size,
+                slots,
+            } => (records, record_size, slots),
+        };
+        let mut sorted = slots.to_vec();
+        sorted.sort_unstable();
+        sorted.dedup();
+        let mut k = 0;
+        while k < sorted.len() {
+            let mut end = k + 1;
+            while end < sorted.len() && sorted[end] == sorted[end - 1] + 1 {
+                end += 1;
+            }
+            let start = sorted[k] as usize * record_size;
+            let stop = (sorted[end - 1] as usize + 1) * record_size;
+            self.write_at(queue, start as u64, &records[start..stop]);
+            k = end;
+        }
+        false
+    }
+
     /// The buffer.
     pub fn buffer(&self) -> &wgpu::Buffer {
         &self.buffer
     }
 }
 
-/// Which object records an upload writes.
-pub enum ObjectUpload<'a> {
+/// Which records of a buffer of same-sized records (the object records, the light lists) an upload writes.
+pub enum SlotUpload<'a> {
     /// All of them, from the start of the buffer.
     All(&'a [u8]),
-    /// Records of `record_size` bytes at the given slots (the buffer already holds the others).
+    /// Records of `record_size` bytes at the given slots (the buffer already holds the others, at its size).
     Slots {
         /// Every record, of which only `slots` are written.
         records: &'a [u8],
@@ -118,7 +147,7 @@ impl FrameBindings {
     }
 
     /// Uploads the frame's data (the light lists only where given: `None` keeps those uploaded), rebuilding the bind
-    /// group when a buffer was reallocated; returns the group.
+    /// group when a buffer was reallocated.
     #[allow(clippy::too_many_arguments)]
     pub fn upload(
         &mut self,
@@ -127,39 +156,15 @@ impl FrameBindings {
         layout: &wgpu::BindGroupLayout,
         frame: &[u8],
         lights: &[u8],
-        objects: ObjectUpload,
-        light_lists: Option<&[u8]>,
+        objects: SlotUpload,
+        light_lists: Option<SlotUpload>,
         cache: CacheBinding,
     ) {
         let mut grown = self.frame.write(device, queue, frame) | self.lights.write(device, queue, lights);
-        if let Some(bytes) = light_lists {
-            grown |= self.light_lists.write(device, queue, bytes);
+        if let Some(lists) = light_lists {
+            grown |= self.light_lists.write_slots(device, queue, lists);
         }
-        match objects {
-            ObjectUpload::All(bytes) => grown |= self.objects.write(device, queue, bytes),
-            ObjectUpload::Slots {
-                records,
-                record_size,
-                slots,
-            } => {
-                // One write per run of consecutive slots: a frame where everything moved is one copy, not one per
-                // object.
-                let mut sorted = slots.to_vec();
-                sorted.sort_unstable();
-                sorted.dedup();
-                let mut k = 0;
-                while k < sorted.len() {
-                    let mut end = k + 1;
-                    while end < sorted.len() && sorted[end] == sorted[end - 1] + 1 {
-                        end += 1;
-                    }
-                    let start = sorted[k] as usize * record_size;
-                    let stop = (sorted[end - 1] as usize + 1) * record_size;
-                    self.objects.write_at(queue, start as u64, &records[start..stop]);
-                    k = end;
-                }
-            }
-        }
+        grown |= self.objects.write_slots(device, queue, objects);
         if grown || self.group.is_none() || self.cache_generation != Some(cache.generation) {
             self.cache_generation = Some(cache.generation);
             let shared = [

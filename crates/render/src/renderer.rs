@@ -15,7 +15,7 @@ use crate::draw_plan::DrawPlan;
 use crate::draw_recorder::Recorder;
 use crate::flat_layout::Provoking;
 use crate::frame_stats::FrameStats;
-use crate::gpu_buffers::{CacheBinding, FrameBindings, ObjectUpload};
+use crate::gpu_buffers::{CacheBinding, FrameBindings, SlotUpload};
 use crate::gpu_timer::PassTimer;
 use crate::gpu_types::{FrameUniform, LightData};
 use crate::light_cache::{FrameLighting, InCulledDraw, LIT_IN_PART_FROM_LIGHTS, LightCache, Listed};
@@ -365,7 +365,7 @@ impl Renderer {
             }
         }
         let lights_changed = self.light_lists.lights_changed(&lights.0);
-        let (light_lists_rebuilt, lights_skipped) = update_light_lists(
+        let rebuilt = update_light_lists(
             &mut self.light_lists,
             &self.meshes,
             world,
@@ -374,7 +374,18 @@ impl Renderer {
             &plan,
             &upload,
         );
-        let light_list_bytes = (light_lists_rebuilt > 0).then(|| bytemuck::cast_slice(&self.light_lists.data));
+        let (light_lists_rebuilt, lights_skipped) = (rebuilt.slots.len(), rebuilt.skipped);
+        // The lists rebuilt, and only those unless all were.
+        let lists = bytemuck::cast_slice(&self.light_lists.data);
+        let light_list_upload = match (light_lists_rebuilt, rebuilt.all) {
+            (0, _) => None,
+            (_, true) => Some(SlotUpload::All(lists)),
+            (_, false) => Some(SlotUpload::Slots {
+                records: lists,
+                record_size: self.light_lists.stride() * size_of::<u32>(),
+                slots: &rebuilt.slots,
+            }),
+        };
         limits::check_buffer(
             &device_limits,
             "the frame's light lists",
@@ -447,19 +458,19 @@ impl Renderer {
             bytemuck::bytes_of(&frame),
             bytemuck::cast_slice(&light_data),
             match &upload {
-                Upload::All => ObjectUpload::All(bytemuck::cast_slice(&plan.objects)),
-                Upload::Slots(slots) => ObjectUpload::Slots {
+                Upload::All => SlotUpload::All(bytemuck::cast_slice(&plan.objects)),
+                Upload::Slots(slots) => SlotUpload::Slots {
                     records: bytemuck::cast_slice(&plan.objects),
                     record_size: size_of::<crate::gpu_types::ObjectData>(),
                     slots,
                 },
-                Upload::Nothing => ObjectUpload::Slots {
+                Upload::Nothing => SlotUpload::Slots {
                     records: &[],
                     record_size: 0,
                     slots: &[],
                 },
             },
-            light_list_bytes,
+            light_list_upload,
             CacheBinding {
                 buffer: cache_buffer,
                 generation: cache_generation,
@@ -664,8 +675,18 @@ fn listed_vertices(culling: &TriangleCulling, plan: &DrawPlan, partly: &[u32]) -
         .collect()
 }
 
+/// The light lists a frame rebuilt.
+struct ListsRebuilt {
+    /// Their record slots.
+    slots: Vec<u32>,
+    /// Every list was (the buffer is to be written whole).
+    all: bool,
+    /// Lights left out of them.
+    skipped: usize,
+}
+
 /// Rebuilds the light lists that this frame's changes touch: every list when a light changed or the plan is new,
-/// else those of the records uploaded. Returns (lists rebuilt, lights left out of them).
+/// else those of the records uploaded.
 fn update_light_lists(
     light_lists: &mut LightLists,
     meshes: &MeshStore,
@@ -674,22 +695,23 @@ fn update_light_lists(
     lights: &[glint_scene::EyeLight],
     plan: &DrawPlan,
     upload: &Upload,
-) -> (usize, usize) {
+) -> ListsRebuilt {
     let records = plan.objects.len();
     let all = light_lists.lights_changed(lights)
         || matches!(upload, Upload::All)
         || light_lists.data.len() != records * (lights.len() + 1);
-    let slots: Vec<usize> = if all {
+    let slots: Vec<u32> = if all {
         light_lists.reset(lights, records);
-        (0..records).collect()
+        (0..records as u32).collect()
     } else {
         match upload {
-            Upload::Slots(slots) => slots.iter().map(|&s| s as usize).collect(),
+            Upload::Slots(slots) => slots.clone(),
             Upload::All | Upload::Nothing => Vec::new(),
         }
     };
     let skipped_before = light_lists.skipped;
     for &slot in &slots {
+        let slot = slot as usize;
         let (entity, mesh) = plan.sources[slot];
         let (Some(view), Some(material), Some(gpu_mesh)) = (
             views.get(entity),
@@ -704,7 +726,11 @@ fn update_light_lists(
         let sphere = EyeSphere::new(&view.model_view, centre, radius);
         light_lists.rebuild(slot, &sphere, material);
     }
-    (slots.len(), light_lists.skipped - skipped_before)
+    ListsRebuilt {
+        slots,
+        all,
+        skipped: light_lists.skipped - skipped_before,
+    }
 }
 
 /// The attachments a frame is drawn into, from whichever target.
