@@ -111,6 +111,7 @@ struct DrawState {
 }
 
 /// A list made of objects' parts: their kept corners one after the other.
+#[cfg_attr(test, derive(Clone))]
 struct Parts {
     list: Vec<u32>,
     /// Per object, where its corners end in `list`.
@@ -290,7 +291,7 @@ impl TriangleCulling {
                     .map(|&k| (draw.first + k as u32, &state.model_views[k]))
                     .collect();
                 let fresh = job.run(&objects);
-                let made = splice(state.made.as_ref(), &stale, &fresh, &state.model_views);
+                let made = splice(state.made.as_ref(), &stale, fresh, &state.model_views);
                 let corners = mesh.indices.len() * draw.count as usize;
                 state.kept = Some(made.list.len() as f32 / corners.max(1) as f32);
                 state.made = Some(made);
@@ -394,8 +395,15 @@ impl Inputs {
 
 /// The draw's parts with those of the objects `stale` (indices into the draw, ascending) replaced by `fresh`'s
 /// (in that order), all made for `model_views`.
-fn splice(last: Option<&Parts>, stale: &[usize], fresh: &Parts, model_views: &[[[f32; 4]; 4]]) -> Parts {
+fn splice(last: Option<&Parts>, stale: &[usize], fresh: Parts, model_views: &[[[f32; 4]; 4]]) -> Parts {
     let count = model_views.len();
+    if stale.len() == count {
+        // Every object made again: the fresh parts are the list.
+        return Parts {
+            model_views: model_views.to_vec(),
+            ..fresh
+        };
+    }
     let mut made = Parts {
         list: Vec::with_capacity(last.map_or(0, |l| l.list.len()).max(fresh.list.len())),
         ends: Vec::with_capacity(count),
@@ -872,12 +880,12 @@ mod tests {
             model_views: Vec::new(),
         };
         let views: Vec<_> = [0.0, 5.0, 6.0, 7.0].map(view).into();
-        let made = splice(Some(&last), &[1, 2, 3], &fresh, &views);
+        let made = splice(Some(&last), &[1, 2, 3], fresh.clone(), &views);
         assert_eq!(made.list, [1, 2, 3, 20, 21, 22, 40, 41, 42, 43, 44, 45]);
         assert_eq!(made.ends, [3, 6, 6, 12]);
         assert_eq!(made.model_views, views);
-        let first = splice(None, &[0, 1, 2], &fresh, &views[..3]);
-        assert_eq!((first.list, first.ends), (fresh.list.clone(), fresh.ends.clone()));
+        let first = splice(None, &[0, 1, 2], fresh.clone(), &views[..3]);
+        assert_eq!((first.list, first.ends), (fresh.list, fresh.ends));
     }
 
     #[test]
