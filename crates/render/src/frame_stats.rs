@@ -50,8 +50,9 @@ pub struct FrameStats {
     /// The resolve read the frame's lights at constant indices (`glint_render::deferred::Resolve::unrolled`): every
     /// deferred object was lit by every light. Otherwise it read each pixel's object's light list.
     pub resolve_unrolled: bool,
-    /// Draws drawn from a culled triangle list (`glint_render::triangle_culling`): draws that held still since the
-    /// last frame, with only the triangles that can colour a pixel.
+    /// Draws drawn from a culled triangle list (`glint_render::triangle_culling`), with only the triangles that can
+    /// colour a pixel: draws that held still since the last frame, and under `CullPolicy::EveryFrame` moving draws
+    /// whose moved objects were worth testing again.
     pub culled_draws: usize,
     /// Triangles those draws left out.
     pub triangles_culled: u64,

@@ -17,7 +17,8 @@
 //! renderers light with every light: the tests compare the two.
 //!
 //! The list of the object in record slot s is at `s · (lights + 1)` in one buffer: its length, then its light
-//! indices. Lists are rebuilt for the records the frame re-uploads, and for all of them when a light changed.
+//! indices. Lists are rebuilt for the records the frame re-uploads, and for all of them when a light changed; only
+//! the lists rebuilt are uploaded.
 
 use glam::{DAffine3, DVec3};
 use glint_scene::light_model::{MIN_ATTENUATION_DENOMINATOR, range_window, safe_pow};
