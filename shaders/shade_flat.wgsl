@@ -8,7 +8,8 @@
 // Where the object is cached (CACHED; light_cache.wgsl, which lights each triangle once, and only when the object,
 // its material or the lights changed), the vertex reads its triangle's colour from the cache and the fragments only
 // apply the texture. Otherwise (LIT), the vertex passes on its triangle's centroid, face normal and mean tint and the
-// fragments light it from those flat inputs, so every fragment of a triangle computes the same colour; only the
+// fragments light it from those flat inputs (the centroid and normal in object space from a third vertex buffer,
+// worked out once at upload: GpuMeshChunk::flat_faces; a culled draw gathers its triangle's corners instead), so every fragment of a triangle computes the same colour; only the
 // side it shows is lit. Lighting the fragments costs what Phong shading costs: less than lighting every triangle
 // wherever triangles are small (report/render_benchmark.md). Composed per variant (glint_render::variant): a draw
 // whose objects are all cached, or none, carries only that path's outputs; a mixed one picks per object. The
@@ -62,6 +63,12 @@ struct VertexIn {
     @location(1) at: vec2<u32>,
 }
 
+// The object-space centroid and face normal (not normalised) of the triangle a layout vertex provokes.
+struct Face {
+    centroid: vec3<f32>,
+    normal: vec3<f32>,
+}
+
 #if CULLED
 // The flat layout's vertices (the second vertex buffer of an unculled draw), for a culled draw
 // (glint_render::triangle_culling): its index buffer holds, per kept triangle corner, the object record r and the
@@ -71,17 +78,45 @@ struct VertexIn {
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
     let at = culled_corner(index);
-    return layout_vertex(VertexIn(vertex_position(at.y), flat_layout[at.y]), at.x);
+    let vertex = VertexIn(vertex_position(at.y), flat_layout[at.y]);
+    var face = Face(vec3<f32>(0.0), vec3<f32>(0.0));
+#if LIT
+    face = gathered_face(vertex.at.y);
+#endif
+    return layout_vertex(vertex, at.x, face);
+}
+
+// A triangle's face from its corners, read from the storage bindings.
+fn gathered_face(triangle: u32) -> Face {
+    let first = 3u * triangle;
+    let a = vertex_position(indices[first]);
+    let b = vertex_position(indices[first + 1u]);
+    let c = vertex_position(indices[first + 2u]);
+    return Face((a + b + c) / 3.0, cross(b - a, c - a));
+}
+#else
+#if LIT
+// The face of the triangle a layout vertex provokes, the third vertex buffer of a lit draw (GpuMeshChunk::flat_faces,
+// worked out once at upload).
+struct FaceIn {
+    @location(5) centroid: vec3<f32>,
+    @location(6) normal: vec3<f32>,
+}
+
+@vertex
+fn vs_main(vertex: VertexIn, face: FaceIn, @builtin(instance_index) instance: u32) -> VertexOut {
+    return layout_vertex(vertex, instance, Face(face.centroid, face.normal));
 }
 #else
 @vertex
 fn vs_main(vertex: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
-    return layout_vertex(vertex, instance);
+    return layout_vertex(vertex, instance, Face(vec3<f32>(0.0), vec3<f32>(0.0)));
 }
 #endif
+#endif
 
-// A layout vertex for the object record `instance`.
-fn layout_vertex(vertex: VertexIn, instance: u32) -> VertexOut {
+// A layout vertex for the object record `instance`; `face` is its triangle's where the draw lights it.
+fn layout_vertex(vertex: VertexIn, instance: u32, face: Face) -> VertexOut {
     let object = objects[instance];
     let source = vertex.at.x;
     let triangle = vertex.at.y;
@@ -98,7 +133,7 @@ fn layout_vertex(vertex: VertexIn, instance: u32) -> VertexOut {
 #if LIT
     out.cached = object.cache.z;
     if object.cache.z == 0u {
-        return lit_triangle(out, object, triangle);
+        return lit_triangle(out, object, triangle, face);
     }
 #endif
 #if TWO_SIDED
@@ -119,27 +154,25 @@ fn layout_vertex(vertex: VertexIn, instance: u32) -> VertexOut {
 #endif
     return out;
 #else
-    return lit_triangle(out, object, triangle);
+    return lit_triangle(out, object, triangle, face);
 #endif
 }
 
 #if LIT
-// What the fragments of `triangle` need to light it: its centroid, face normal and mean tint.
-fn lit_triangle(partial: VertexOut, object: Object, triangle: u32) -> VertexOut {
+// What the fragments of `triangle` need to light it: its centroid and face normal in eye space (from `face`), and
+// its mean tint.
+fn lit_triangle(partial: VertexOut, object: Object, triangle: u32, face: Face) -> VertexOut {
     var out = partial;
+    out.centroid = to_eye(object, face.centroid);
+#if TINTED
     let first = 3u * triangle;
     let ia = indices[first];
     let ib = indices[first + 1u];
     let ic = indices[first + 2u];
-    let a = vertex_position(ia);
-    let b = vertex_position(ib);
-    let c = vertex_position(ic);
-    out.centroid = to_eye(object, (a + b + c) / 3.0);
-#if TINTED
     out.tint = (vertex_tint(object, ia) + vertex_tint(object, ib) + vertex_tint(object, ic)) / 3.0;
 #endif
     // Right-hand rule on the counter-clockwise front face; the normal matrix maps it to the eye-space face normal.
-    out.face_normal = object.normal_matrix * cross(b - a, c - a);
+    out.face_normal = object.normal_matrix * face.normal;
     return out;
 }
 

@@ -39,6 +39,10 @@ pub struct GpuMeshChunk {
     /// The flat draw's index buffer and second vertex buffer (`flat_layout`): per layout vertex, the mesh vertex
     /// it is at and the triangle it provokes (its positions are in `vertex_buffers[0]`, after the mesh's own).
     pub flat: [wgpu::Buffer; 2],
+    /// The lit flat draw's third vertex buffer: per layout vertex, the object-space centroid and face normal (not
+    /// normalised) of the triangle it provokes, worked out once here in f64 instead of by every vertex invocation
+    /// from three indices and three positions.
+    pub flat_faces: wgpu::Buffer,
     /// Number of indices (three per triangle).
     pub index_count: u32,
     /// Bytes of its buffers.
@@ -178,6 +182,8 @@ fn upload(
         bytemuck::cast_slice(mesh.colours().unwrap_or_default()),
         storage,
     );
+    let faces = flat_faces(mesh, &flat.vertices);
+    let flat_faces = buffer("flat faces", bytemuck::cast_slice(&faces), wgpu::BufferUsages::VERTEX);
     let layout_indices = flat.indices.clone();
     let flat = [
         buffer(
@@ -224,15 +230,45 @@ fn upload(
         layout_indices,
     );
     let chunk = GpuMeshChunk {
-        bytes: [&positions, &normals, &indices, &uvs, &colours, &flat[0], &flat[1]]
-            .iter()
-            .map(|b| b.size())
-            .sum(),
+        bytes: [
+            &positions,
+            &normals,
+            &indices,
+            &uvs,
+            &colours,
+            &flat[0],
+            &flat[1],
+            &flat_faces,
+        ]
+        .iter()
+        .map(|b| b.size())
+        .sum(),
         bind_group,
         indices,
         index_count: mesh.indices().len() as u32,
         vertex_buffers: [positions, normals, uvs, colours],
         flat,
+        flat_faces,
     };
     (chunk, cull)
+}
+
+/// Per flat layout vertex (`[mesh vertex, triangle it provokes]`), the object-space centroid and face normal of its
+/// triangle (`cross(b − a, c − a)` over the mesh's corners in order), in f64 rounded to f32: six floats.
+fn flat_faces(mesh: &Mesh, layout: &[[u32; 2]]) -> Vec<[f32; 6]> {
+    let corner = |i: u32| mesh.positions()[i as usize].as_dvec3();
+    let faces: Vec<[f32; 6]> = mesh
+        .indices()
+        .chunks_exact(3)
+        .map(|t| {
+            let [a, b, c] = [corner(t[0]), corner(t[1]), corner(t[2])];
+            let centroid = ((a + b + c) / 3.0).as_vec3();
+            let normal = (b - a).cross(c - a).as_vec3();
+            [centroid.x, centroid.y, centroid.z, normal.x, normal.y, normal.z]
+        })
+        .collect();
+    layout
+        .iter()
+        .map(|&[_, t]| faces.get(t as usize).copied().unwrap_or_default())
+        .collect()
 }
