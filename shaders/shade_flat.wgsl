@@ -8,8 +8,8 @@
 // Where the object is cached (CACHED; light_cache.wgsl, which lights each triangle once, and only when the object,
 // its material or the lights changed), the vertex reads its triangle's colour from the cache and the fragments only
 // apply the texture. Otherwise (LIT), the vertex passes on its triangle's centroid, face normal and mean tint and the
-// fragments light it from those flat inputs (the centroid and normal in object space from a third vertex buffer,
-// worked out once at upload: GpuMeshChunk::flat_faces; a culled draw gathers its triangle's corners instead), so every fragment of a triangle computes the same colour; only the
+// fragments light it from those flat inputs (the centroid and normal in object space from the layout vertex, worked
+// out once at upload: GpuMeshChunk::flat), so every fragment of a triangle computes the same colour; only the
 // side it shows is lit. Lighting the fragments costs what Phong shading costs: less than lighting every triangle
 // wherever triangles are small (report/render_benchmark.md). Composed per variant (glint_render::variant): a draw
 // whose objects are all cached, or none, carries only that path's outputs; a mixed one picks per object. The
@@ -73,30 +73,30 @@ struct Face {
 // The flat layout's vertices (the second vertex buffer of an unculled draw), for a culled draw
 // (glint_render::triangle_culling): its index buffer holds, per kept triangle corner, the object record r and the
 // layout vertex v as r * V + v, V being the positions binding's vertex count (the layout's).
-@group(1) @binding(5) var<storage, read> flat_layout: array<vec2<u32>>;
+// A layout vertex as GpuMeshChunk::flat holds it: the mesh vertex and the triangle it provokes, then that triangle's
+// object-space centroid and face normal (worked out once at upload).
+struct LayoutVertex {
+    at: vec2<u32>,
+    cx: f32,
+    cy: f32,
+    cz: f32,
+    nx: f32,
+    ny: f32,
+    nz: f32,
+}
+
+@group(1) @binding(5) var<storage, read> flat_layout: array<LayoutVertex>;
 
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
     let at = culled_corner(index);
-    let vertex = VertexIn(vertex_position(at.y), flat_layout[at.y]);
-    var face = Face(vec3<f32>(0.0), vec3<f32>(0.0));
-#if LIT
-    face = gathered_face(vertex.at.y);
-#endif
-    return layout_vertex(vertex, at.x, face);
-}
-
-// A triangle's face from its corners, read from the storage bindings.
-fn gathered_face(triangle: u32) -> Face {
-    let first = 3u * triangle;
-    let a = vertex_position(indices[first]);
-    let b = vertex_position(indices[first + 1u]);
-    let c = vertex_position(indices[first + 2u]);
-    return Face((a + b + c) / 3.0, cross(b - a, c - a));
+    let pulled = flat_layout[at.y];
+    let face = Face(vec3<f32>(pulled.cx, pulled.cy, pulled.cz), vec3<f32>(pulled.nx, pulled.ny, pulled.nz));
+    return layout_vertex(VertexIn(vertex_position(at.y), pulled.at), at.x, face);
 }
 #else
 #if LIT
-// The face of the triangle a layout vertex provokes, the third vertex buffer of a lit draw (GpuMeshChunk::flat_faces,
+// The face of the triangle a layout vertex provokes: the rest of a lit draw's layout vertex (GpuMeshChunk::flat,
 // worked out once at upload).
 struct FaceIn {
     @location(5) centroid: vec3<f32>,

@@ -9,7 +9,6 @@ use crate::mesh_store::MeshStore;
 use crate::pipelines::{PipelineKey, Pipelines};
 use crate::texture_store::TextureStore;
 use crate::triangle_culling::TriangleCulling;
-use crate::variant::Lighting;
 
 /// What recording a frame's draws into a pass reads.
 pub(crate) struct Recorder<'a> {
@@ -89,9 +88,6 @@ impl Recorder<'_> {
             if key.mode == ShadingMode::Flat {
                 pass.set_vertex_buffer(0, chunk.vertex_buffers[0].slice(..));
                 pass.set_vertex_buffer(1, chunk.flat[1].slice(..));
-                if key.variant.lighting != Lighting::Cached {
-                    pass.set_vertex_buffer(2, chunk.flat_faces.slice(..));
-                }
                 pass.set_index_buffer(chunk.flat[0].slice(..), wgpu::IndexFormat::Uint32);
             } else {
                 let used = [true, true, key.variant.textured, key.variant.tinted];

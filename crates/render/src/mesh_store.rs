@@ -36,13 +36,12 @@ pub struct GpuMeshChunk {
     /// Positions, normals, texture coordinates and colours: the buffers of the storage bindings, also bound as the
     /// Gouraud and Phong draws' vertex buffers (one upload for every mode).
     pub vertex_buffers: [wgpu::Buffer; 4],
-    /// The flat draw's index buffer and second vertex buffer (`flat_layout`): per layout vertex, the mesh vertex
-    /// it is at and the triangle it provokes (its positions are in `vertex_buffers[0]`, after the mesh's own).
+    /// The flat draw's index buffer and second vertex buffer (`flat_layout`, also bound as storage for culled
+    /// draws): per layout vertex, 32 bytes: the mesh vertex it is at and the triangle it provokes (its positions are
+    /// in `vertex_buffers[0]`, after the mesh's own), then that triangle's object-space centroid and face normal
+    /// (not normalised), worked out once here in f64 instead of by every lit vertex invocation from three indices
+    /// and three positions ([`flat_vertices`]).
     pub flat: [wgpu::Buffer; 2],
-    /// The lit flat draw's third vertex buffer: per layout vertex, the object-space centroid and face normal (not
-    /// normalised) of the triangle it provokes, worked out once here in f64 instead of by every vertex invocation
-    /// from three indices and three positions.
-    pub flat_faces: wgpu::Buffer,
     /// Number of indices (three per triangle).
     pub index_count: u32,
     /// Bytes of its buffers.
@@ -182,8 +181,7 @@ fn upload(
         bytemuck::cast_slice(mesh.colours().unwrap_or_default()),
         storage,
     );
-    let faces = flat_faces(mesh, &flat.vertices);
-    let flat_faces = buffer("flat faces", bytemuck::cast_slice(&faces), wgpu::BufferUsages::VERTEX);
+    let layout_vertices = flat_vertices(mesh, &flat.vertices);
     let layout_indices = flat.indices.clone();
     let flat = [
         buffer(
@@ -191,7 +189,7 @@ fn upload(
             bytemuck::cast_slice(&flat.indices),
             wgpu::BufferUsages::INDEX,
         ),
-        buffer("flat vertices", bytemuck::cast_slice(&flat.vertices), storage),
+        buffer("flat vertices", bytemuck::cast_slice(&layout_vertices), storage),
     ];
     let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("glint mesh"),
@@ -230,32 +228,23 @@ fn upload(
         layout_indices,
     );
     let chunk = GpuMeshChunk {
-        bytes: [
-            &positions,
-            &normals,
-            &indices,
-            &uvs,
-            &colours,
-            &flat[0],
-            &flat[1],
-            &flat_faces,
-        ]
-        .iter()
-        .map(|b| b.size())
-        .sum(),
+        bytes: [&positions, &normals, &indices, &uvs, &colours, &flat[0], &flat[1]]
+            .iter()
+            .map(|b| b.size())
+            .sum(),
         bind_group,
         indices,
         index_count: mesh.indices().len() as u32,
         vertex_buffers: [positions, normals, uvs, colours],
         flat,
-        flat_faces,
     };
     (chunk, cull)
 }
 
-/// Per flat layout vertex (`[mesh vertex, triangle it provokes]`), the object-space centroid and face normal of its
-/// triangle (`cross(b − a, c − a)` over the mesh's corners in order), in f64 rounded to f32: six floats.
-fn flat_faces(mesh: &Mesh, layout: &[[u32; 2]]) -> Vec<[f32; 6]> {
+/// The flat layout's vertices as the flat draw reads them (`GpuMeshChunk::flat`): per layout vertex (`[mesh vertex,
+/// triangle it provokes]`), those two, then the object-space centroid and face normal of its triangle
+/// (`cross(b − a, c − a)` over the mesh's corners in order), in f64 rounded to f32, as bits: eight words.
+fn flat_vertices(mesh: &Mesh, layout: &[[u32; 2]]) -> Vec<[u32; 8]> {
     let corner = |i: u32| mesh.positions()[i as usize].as_dvec3();
     let faces: Vec<[f32; 6]> = mesh
         .indices()
@@ -269,6 +258,13 @@ fn flat_faces(mesh: &Mesh, layout: &[[u32; 2]]) -> Vec<[f32; 6]> {
         .collect();
     layout
         .iter()
-        .map(|&[_, t]| faces.get(t as usize).copied().unwrap_or_default())
+        .map(|&[v, t]| {
+            let face = faces.get(t as usize).copied().unwrap_or_default();
+            let mut out = [v, t, 0, 0, 0, 0, 0, 0];
+            for (word, value) in out[2..].iter_mut().zip(face) {
+                *word = value.to_bits();
+            }
+            out
+        })
         .collect()
 }

@@ -44,8 +44,8 @@ pub struct PipelineKey {
 /// The vertex buffers of a draw. Gouraud and Phong: slot 0 positions, 1 normals, 2 texture coordinates (textured
 /// only), 3 vertex colours (tinted only); the same buffers the storage bindings read. Flat: slot 0 positions (with the
 /// flat layout's added vertices after the mesh's), 1 the mesh's flat layout (`flat_layout`): per layout vertex the
-/// mesh vertex and the triangle it provokes, and where the draw lights (not `Lighting::Cached`) 2 the centroid and face
-/// normal of that triangle (`GpuMeshChunk::flat_faces`); the shader pulls the rest. A culled draw
+/// mesh vertex and the triangle it provokes, and where the draw lights (not `Lighting::Cached`) that triangle's
+/// centroid and face normal (`GpuMeshChunk::flat`); the shader pulls the rest. A culled draw
 /// (`Variant::culled`): none; the shader pulls every attribute from the storage bindings.
 fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::VertexBufferLayout<'static>>> {
     const POSITION: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0 => Float32x3];
@@ -53,7 +53,9 @@ fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::Verte
     const UV: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![2 => Float32x2];
     const COLOUR: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![3 => Float32x4];
     const FLAT: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![1 => Uint32x2];
-    const FACE: [wgpu::VertexAttribute; 2] = wgpu::vertex_attr_array![5 => Float32x3, 6 => Float32x3];
+    // The same 32-byte layout vertex with its triangle's centroid and face normal after the two words.
+    const FLAT_LIT: [wgpu::VertexAttribute; 3] =
+        wgpu::vertex_attr_array![1 => Uint32x2, 5 => Float32x3, 6 => Float32x3];
     let layout = |stride: u64, attributes: &'static [wgpu::VertexAttribute]| wgpu::VertexBufferLayout {
         array_stride: stride,
         step_mode: wgpu::VertexStepMode::Vertex,
@@ -66,8 +68,7 @@ fn vertex_buffers(mode: ShadingMode, variant: Variant) -> Vec<Option<wgpu::Verte
         let lit = variant.lighting != Lighting::Cached;
         return vec![
             Some(layout(12, &POSITION)),
-            Some(layout(8, &FLAT)),
-            lit.then(|| layout(24, &FACE)),
+            Some(layout(32, if lit { &FLAT_LIT } else { &FLAT })),
         ];
     }
     vec![
