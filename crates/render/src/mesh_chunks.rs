@@ -13,13 +13,20 @@ fn largest_vertex_stride(mesh: &Mesh) -> u64 {
     if mesh.colours().is_some() { 16 } else { 12 }
 }
 
-/// Bytes of the mesh's largest storage binding: its index list or its largest per-vertex array.
+/// Bytes of one flat layout vertex (`GpuMeshChunk::flat`): the mesh vertex, the triangle it provokes, and that
+/// triangle's centroid and face normal.
+const LAYOUT_VERTEX_BYTES: u64 = 32;
+
+/// Bytes of the mesh's largest storage binding: its index list, its largest per-vertex array or its flat layout.
 pub fn largest_binding(mesh: &Mesh) -> u64 {
     let indices = 4 * mesh.indices().len() as u64;
     let vertices = largest_vertex_stride(mesh) * mesh.positions().len() as u64;
-    // The positions binding also holds the flat layout's added vertices: at most one per triangle.
-    let positions = 12 * (mesh.positions().len() + mesh.triangle_count()) as u64;
-    indices.max(vertices).max(positions)
+    // The positions binding and the flat layout also hold the layout's added vertices: at most one per triangle.
+    let layout_vertices = (mesh.positions().len() + mesh.triangle_count()) as u64;
+    indices
+        .max(vertices)
+        .max(12 * layout_vertices)
+        .max(LAYOUT_VERTEX_BYTES * layout_vertices)
 }
 
 /// The mesh cut into chunks whose every binding is at most `max_binding` bytes ([`Mesh::split_into_parts`]), or
@@ -28,10 +35,11 @@ pub fn split(mesh: &Mesh, max_binding: u64) -> Option<Vec<Mesh>> {
     if largest_binding(mesh) <= max_binding {
         return None;
     }
-    // Half the limit each, so that the positions binding (vertices plus the flat layout's added ones, at most one
-    // per triangle) fits too.
-    let max_vertices = (max_binding / largest_vertex_stride(mesh) / 2) as usize;
-    let max_triangles = (max_binding / 24) as usize;
+    // Half the limit each, so that the positions binding and the flat layout (vertices plus the layout's added
+    // ones, at most one per triangle) fit too.
+    let layout_half = max_binding / LAYOUT_VERTEX_BYTES / 2;
+    let max_vertices = (max_binding / largest_vertex_stride(mesh) / 2).min(layout_half) as usize;
+    let max_triangles = (max_binding / 24).min(layout_half) as usize;
     Some(mesh.split_into_parts(max_vertices, max_triangles))
 }
 
