@@ -12,19 +12,8 @@
 @group(3) @binding(1) var surface_normal: texture_2d<u32>;
 
 #if UNROLLED_LIGHTS
-// The frame's lights again, as a uniform buffer: read at constant indices, gallivm loads each word once for all
-// the lanes it shades together, where it loads a storage buffer's words lane by lane.
+// The frame's lights again, read at constant indices by shade_parts (glint_render::unrolled_lights).
 @group(3) @binding(2) var<uniform> frame_lights: array<Light, 64>;
-
-// Emission + ambient + diffuse + specular under every light of the frame, in order: shade_parts for an object whose
-// light list holds them all. glint_render::deferred writes one call per light in place of the marker line.
-fn shade_frame_lights(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material) -> LitColour {
-    let n = safe_normalize(normal);
-    let v = safe_normalize(view);
-    var lit = unlit_parts(m);
-    // EACH LIGHT
-    return lit;
-}
 #endif
 
 @vertex
@@ -40,10 +29,6 @@ fn fs_main(@builtin(position) at: vec4<f32>) -> @location(0) vec4<f32> {
     let eye = bitcast<vec3<f32>>(position.xyz);
     let normal = bitcast<vec3<f32>>(textureLoad(surface_normal, pixel, 0).xyz);
     let instance = position.w;
-#if UNROLLED_LIGHTS
-    let lit = shade_frame_lights(eye, normal, view_direction(eye), objects[instance].material);
-#else
     let lit = shade_parts(eye, normal, view_direction(eye), objects[instance].material, instance);
-#endif
     return clamp_colour(tinted(lit, vec4<f32>(1.0)));
 }

@@ -148,6 +148,19 @@ fn with_light(lit: LitColour, terms: LightTerms) -> LitColour {
 // Emission + ambient + diffuse + specular at eye-space point p with normal `normal` seen from direction `view`, split
 // into the primary and secondary parts. Reads the lights in the light list of object record `object`
 // (frame.inc.wgsl): those that can change its colour.
+#if UNROLLED_LIGHTS
+// Composed for objects whose lists hold every light of the frame, in order (glint_render::unrolled_lights): the
+// lights are read from the including shader's uniform copy `frame_lights` at constant indices, where gallivm loads
+// each word once for all the lanes it shades together (it loads a storage buffer's words lane by lane).
+// glint_render::unrolled_lights writes one call per light in place of the marker line.
+fn shade_parts(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material, object: u32) -> LitColour {
+    let n = safe_normalize(normal);
+    let v = safe_normalize(view);
+    var lit = unlit_parts(m);
+    // EACH LIGHT
+    return lit;
+}
+#else
 fn shade_parts(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material, object: u32) -> LitColour {
     let n = safe_normalize(normal);
     let v = safe_normalize(view);
@@ -159,6 +172,7 @@ fn shade_parts(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material, ob
     }
     return lit;
 }
+#endif
 
 // The colour under a tint (vertex colour times texture sample): tint.rgb * primary + secondary, alpha tint.a * alpha.
 fn tinted(lit: LitColour, tint: vec4<f32>) -> vec4<f32> {

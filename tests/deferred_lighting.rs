@@ -217,7 +217,7 @@ fn deferred_lighting_matches_the_reference_and_the_forward_frame() {
 
     // More lights than the resolve unrolls: the lists again.
     let many = |app: &mut App| {
-        for k in 0..glint_render::deferred::UNROLLED_LIGHTS_MAX {
+        for k in 0..glint_render::unrolled_lights::UNROLLED_LIGHTS_MAX {
             let angle = k as f64 * 0.1;
             let dim = Light::point()
                 .with_colours(DVec4::ZERO, DVec4::splat(0.004), DVec4::splat(0.004))

@@ -7,8 +7,8 @@
 //! lavapipe), every lane running the whole light loop whether or not its pixel is covered. The sphere grid's spheres
 //! at 1280×720 are about 1 pixel per triangle, so most lanes of a forward fragment shader lit nothing, and a fragment
 //! hidden behind a nearer one was lit too. The resolve lights whole blocks of covered pixels, each once. Where every
-//! deferred object is lit by every light, and there are at most [`UNROLLED_LIGHTS_MAX`], it reads the lights at
-//! constant indices ([`Resolve::unrolled`]). The measurements are in `report/sphere_grid.md` ("Deferred lighting").
+//! deferred object is lit by every light, and there are at most [`UNROLLED_LIGHTS_MAX`](crate::unrolled_lights::UNROLLED_LIGHTS_MAX), it reads the lights at
+//! constant indices ([`Resolve::unrolled`], `unrolled_lights`). The measurements are in `report/sphere_grid.md` ("Deferred lighting").
 //!
 //! What is deferred: those draws with no base-colour texture, vertex colours or alpha mask (their tint is 1, so the
 //! surface is all the resolve needs), of one reflection model (the one with the most such objects: the resolve is
@@ -26,6 +26,7 @@ use crate::draw_plan::Draw;
 use crate::gpu_types::LightData;
 use crate::light_kinds::LightKinds;
 use crate::pipelines::{DEPTH_FORMAT, Pass, PipelineKey};
+use crate::unrolled_lights::{FrameLights, unrolled};
 use crate::variant::Lighting;
 
 /// The G-buffer's two targets: the eye-space point's bits and the object record; the normal's bits.
@@ -43,20 +44,6 @@ pub const BYTES_PER_PIXEL: u64 = 32;
 /// The largest G-buffer the renderer makes (a 3840×2160 target takes 253 MiB); a larger target is drawn forward.
 pub const MEMORY_CAP: u64 = 256 << 20;
 
-/// The most lights the resolve reads at constant indices (`UNROLLED_LIGHTS`); over it, it reads the objects' lists.
-pub const UNROLLED_LIGHTS_MAX: usize = 64;
-
-/// The line of `deferred_resolve.wgsl` that [`unrolled`] replaces with one call per light.
-const EACH_LIGHT: &str = "    // EACH LIGHT\n";
-
-/// The composed resolve `text` with its light marker replaced by `count` calls, one per light in order.
-fn unrolled(text: &str, count: usize) -> String {
-    let calls: String = (0..count)
-        .map(|k| format!("    lit = with_light(lit, light_contribution(p, n, v, m, frame_lights[{k}]));\n"))
-        .collect();
-    text.replacen(EACH_LIGHT, &calls, 1)
-}
-
 /// Which resolve a frame draws with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Resolve {
@@ -65,7 +52,7 @@ pub struct Resolve {
     /// The frame's kinds of light.
     pub lights: LightKinds,
     /// The frame's light count, where every deferred object is lit by every light (at most
-    /// [`UNROLLED_LIGHTS_MAX`]): the lights are read at constant indices, in a loop unrolled that many times.
+    /// [`UNROLLED_LIGHTS_MAX`](crate::unrolled_lights::UNROLLED_LIGHTS_MAX)): the lights are read at constant indices, in a loop unrolled that many times.
     /// `None`: each pixel's object's light list is read, as the forward shader does.
     pub unrolled: Option<u32>,
 }
@@ -98,9 +85,7 @@ pub struct Deferred {
     modules: HashMap<Resolve, wgpu::ShaderModule>,
     gbuffer: Option<GBuffer>,
     /// The frame's lights for an unrolled resolve (binding 2 of group 3).
-    lights: wgpu::Buffer,
-    /// What `lights` holds, so that lights that did not change are not uploaded again.
-    lights_written: Vec<u8>,
+    lights: FrameLights,
 }
 
 impl Deferred {
@@ -116,26 +101,15 @@ impl Deferred {
             },
             count: None,
         };
-        let uniform = wgpu::BindGroupLayoutEntry {
-            binding: 2,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("glint G-buffer"),
-            entries: &[entry(0), entry(1), uniform],
+            entries: &[
+                entry(0),
+                entry(1),
+                crate::unrolled_lights::layout_entry(2, wgpu::ShaderStages::FRAGMENT),
+            ],
         });
-        let lights = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("glint resolve lights"),
-            size: (UNROLLED_LIGHTS_MAX * size_of::<LightData>()) as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let lights = FrameLights::new(device, "glint resolve lights");
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("glint resolve"),
             bind_group_layouts: &[Some(frame_layout), None, None, Some(&layout)],
@@ -149,7 +123,6 @@ impl Deferred {
             modules: HashMap::new(),
             gbuffer: None,
             lights,
-            lights_written: Vec::new(),
         }
     }
 
@@ -189,13 +162,11 @@ impl Deferred {
             .filter(|(key, _)| key.variant.deferred)
             .peekable();
         deferred.peek()?;
-        let mut records = deferred.flat_map(|(_, d)| d.first as usize..(d.first + d.count) as usize);
-        let every_light =
-            light_count <= UNROLLED_LIGHTS_MAX && records.all(|slot| listed(slot) as usize == light_count);
+        let records = deferred.flat_map(|(_, d)| d.first as usize..(d.first + d.count) as usize);
         Some(Resolve {
             model,
             lights,
-            unrolled: every_light.then_some(light_count as u32),
+            unrolled: crate::unrolled_lights::every_light(records.map(listed), light_count),
         })
     }
 
@@ -236,10 +207,8 @@ impl Deferred {
         lights: &[LightData],
     ) -> Result<(), RenderError> {
         self.ensure_gbuffer(device, size);
-        let bytes: &[u8] = bytemuck::cast_slice(lights);
-        if resolve.unrolled.is_some() && !lights.is_empty() && bytes != self.lights_written.as_slice() {
-            queue.write_buffer(&self.lights, 0, bytes);
-            self.lights_written = bytes.to_vec();
+        if resolve.unrolled.is_some() {
+            self.lights.write(queue, lights);
         }
         self.ensure_resolve(device, resolve, format)
     }
@@ -328,7 +297,7 @@ impl Deferred {
                     },
                     wgpu::BindGroupEntry {
                         binding: 2,
-                        resource: self.lights.as_entire_binding(),
+                        resource: self.lights.buffer().as_entire_binding(),
                     },
                 ],
             });
@@ -400,33 +369,5 @@ impl Deferred {
             self.resolves.insert((resolve, format), pipeline);
         }
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_unrolled_resolve_calls_each_light_once_in_order_and_validates() {
-        let text = crate::shader::compose_variant(
-            "deferred_resolve.wgsl",
-            SpecularModel::Phong,
-            &["UNROLLED_LIGHTS", "POINT_LIGHTS"],
-        )
-        .unwrap();
-        assert_eq!(text.matches(EACH_LIGHT).count(), 1);
-        let three = unrolled(&text, 3);
-        assert!(!three.contains(EACH_LIGHT));
-        let calls: Vec<&str> = three.lines().filter(|l| l.contains("frame_lights[")).collect();
-        assert_eq!(calls.len(), 3, "{calls:?}");
-        for (k, call) in calls.iter().enumerate() {
-            assert!(call.contains(&format!("frame_lights[{k}]")), "{call}");
-        }
-        let all = unrolled(&text, UNROLLED_LIGHTS_MAX);
-        let module = naga::front::wgsl::parse_str(&all).unwrap_or_else(|e| panic!("{}", e.emit_to_string(&all)));
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-            .validate(&module)
-            .unwrap();
     }
 }

@@ -25,6 +25,7 @@ pub mod shader;
 mod target;
 mod texture_store;
 mod triangle_culling;
+pub mod unrolled_lights;
 pub mod variant;
 mod window_target;
 

@@ -25,8 +25,10 @@ use glint_scene::{Material, ShadingMode, SpecularModel};
 use crate::RenderError;
 use crate::draw_plan::DrawPlan;
 use crate::gpu_buffers::GrowBuffer;
+use crate::gpu_types::LightData;
 use crate::light_kinds::LightKinds;
 use crate::mesh_store::MeshStore;
+use crate::unrolled_lights::{FrameLights, every_light, unrolled};
 
 /// The most bytes the lighting cache takes (it may take less: the device's largest storage binding).
 pub const LIGHT_CACHE_BUDGET: u64 = 256 << 20;
@@ -98,6 +100,29 @@ struct PassKey {
     entries: Entries,
     model: SpecularModel,
     lights: LightKinds,
+    /// The frame's light count where every object the dispatch lights lists every light: read at constant indices
+    /// (`unrolled_lights`). `None`: each object's light list is read.
+    unrolled: Option<u32>,
+}
+
+/// The frame's lights as the cache pass reads them.
+pub struct PassLights<'a> {
+    /// Their kinds.
+    pub kinds: LightKinds,
+    /// The lights, as the storage buffer holds them.
+    pub data: &'a [LightData],
+    /// How many lights record slot `r`'s light list holds.
+    pub listed: &'a dyn Fn(usize) -> u32,
+}
+
+impl PassLights<'_> {
+    /// The key's `unrolled` for a dispatch lighting the objects of record `slots`.
+    fn unrolled(&self, slots: impl IntoIterator<Item = u32>) -> Option<u32> {
+        every_light(
+            slots.into_iter().map(|slot| (self.listed)(slot as usize)),
+            self.data.len(),
+        )
+    }
 }
 
 /// The compute side: the layouts of the pass's groups 0 and 3, and its pipelines by [`PassKey`], compiled on first
@@ -115,8 +140,13 @@ impl ComputeParts {
     /// The pipeline of `key`.
     fn pipeline(&mut self, device: &wgpu::Device, key: PassKey) -> Result<&wgpu::ComputePipeline, RenderError> {
         if !self.pipelines.contains_key(&key) {
-            let defines: Vec<&str> = key.lights.defines().collect();
+            let mut defines: Vec<&str> = key.lights.defines().collect();
+            defines.extend(key.unrolled.map(|_| "UNROLLED_LIGHTS"));
             let text = crate::shader::compose_variant("light_cache.wgsl", key.model, &defines)?;
+            let text = match key.unrolled {
+                Some(count) => unrolled(&text, count as usize),
+                None => text,
+            };
             let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
             let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some("light_cache.wgsl"),
@@ -149,6 +179,8 @@ pub struct LightCache {
     cache: wgpu::Buffer,
     dirty: GrowBuffer,
     jobs: GrowBuffer,
+    /// The frame's lights for unrolled dispatches (group 3, binding 3).
+    frame_lights: FrameLights,
     /// Group 3, remade when one of its buffers is.
     group: Option<wgpu::BindGroup>,
     /// Moves whenever `cache` is replaced (the render group's binding 4 must follow).
@@ -215,6 +247,7 @@ impl LightCache {
                     entries,
                     model: SpecularModel::Phong,
                     lights: LightKinds::ALL,
+                    unrolled: None,
                 };
                 parts.pipeline(device, key)?;
             }
@@ -225,6 +258,7 @@ impl LightCache {
             cache: Self::allocate(device, 256),
             dirty: GrowBuffer::new(device, "glint light cache dirty list", wgpu::BufferUsages::STORAGE),
             jobs: GrowBuffer::new(device, "glint light cache jobs", wgpu::BufferUsages::UNIFORM),
+            frame_lights: FrameLights::new(device, "glint light cache lights"),
             group: None,
             generation: 0,
             slots: Vec::new(),
@@ -265,6 +299,7 @@ impl LightCache {
                         min_binding_size: wgpu::BufferSize::new(16),
                     },
                 ),
+                crate::unrolled_lights::layout_entry(3, wgpu::ShaderStages::COMPUTE),
             ],
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -455,8 +490,8 @@ impl LightCache {
 
     /// Records the cache pass for `dirty` (from [`Self::prepare`]) into `encoder`: one dispatch per run of dirty
     /// objects drawing the same mesh in the same mode, and per `listed` draw's vertices. `frame_group` is group 0
-    /// made with [`Self::frame_layout`]; `lights` are the frame's kinds of light. Returns how many objects it lights
-    /// whole, and how many vertices listed.
+    /// made with [`Self::frame_layout`]; `lights` are the frame's lights. Returns how many objects it lights whole,
+    /// and how many vertices listed.
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
@@ -468,7 +503,7 @@ impl LightCache {
         meshes: &MeshStore,
         dirty: &[u32],
         listed: &[Listed],
-        lights: LightKinds,
+        lights: &PassLights,
     ) -> Result<(usize, usize), RenderError> {
         if self.compute.is_none() || (dirty.is_empty() && listed.is_empty()) {
             return Ok((0, 0));
@@ -488,15 +523,16 @@ impl LightCache {
                 (ShadingMode::Gouraud, Some(mesh)) => (Entries::Vertices, mesh.counts.0),
                 _ => continue,
             };
-            let key = PassKey {
-                entries: entries_of,
-                model: draw.key.model,
-                lights,
-            };
             for slot in draw.first..draw.first + draw.count {
                 if !std::mem::take(&mut is_dirty[slot as usize]) {
                     continue;
                 }
+                let key = PassKey {
+                    entries: entries_of,
+                    model: draw.key.model,
+                    lights: lights.kinds,
+                    unrolled: lights.unrolled([slot]),
+                };
                 match jobs.last_mut() {
                     Some(job)
                         if job.mesh == draw.mesh
@@ -527,7 +563,8 @@ impl LightCache {
                     key: PassKey {
                         entries: Entries::ListedVertices,
                         model: draw.model,
-                        lights,
+                        lights: lights.kinds,
+                        unrolled: lights.unrolled(draw.slots.iter().copied()),
                     },
                     mesh: draw.mesh,
                     first: order.len() as u32,
@@ -550,6 +587,9 @@ impl LightCache {
         for job in &jobs {
             compute.pipeline(device, job.key)?;
         }
+        if jobs.iter().any(|job| job.key.unrolled.is_some()) {
+            self.frame_lights.write(queue, lights.data);
+        }
         if grown || self.group.is_none() {
             self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("glint light cache"),
@@ -570,6 +610,10 @@ impl LightCache {
                             offset: 0,
                             size: wgpu::BufferSize::new(16),
                         }),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 3,
+                        resource: self.frame_lights.buffer().as_entire_binding(),
                     },
                 ],
             }));
@@ -602,6 +646,8 @@ pub struct Listed {
     pub mesh: glint_scene::MeshHandle,
     /// The draw's reflection model.
     pub model: SpecularModel,
+    /// The record slots whose vertices these are.
+    pub slots: Vec<u32>,
     /// The vertices.
     pub vertices: Vec<u32>,
 }

@@ -18,7 +18,7 @@ use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{CacheBinding, FrameBindings, SlotUpload};
 use crate::gpu_timer::PassTimer;
 use crate::gpu_types::{FrameUniform, LightData};
-use crate::light_cache::{FrameLighting, InCulledDraw, LIT_IN_PART_FROM_LIGHTS, LightCache, Listed};
+use crate::light_cache::{FrameLighting, InCulledDraw, LIT_IN_PART_FROM_LIGHTS, LightCache, Listed, PassLights};
 use crate::light_kinds::LightKinds;
 use crate::light_lists::{EyeSphere, LightLists};
 use crate::mesh_store::MeshStore;
@@ -527,7 +527,11 @@ impl Renderer {
                 &self.meshes,
                 &prepared.dirty,
                 &listed,
-                light_kinds,
+                &PassLights {
+                    kinds: light_kinds,
+                    data: &light_data,
+                    listed: &|slot| self.light_lists.count(slot),
+                },
             )?,
             None => (0, 0),
         };
@@ -666,9 +670,13 @@ fn listed_vertices(culling: &TriangleCulling, plan: &DrawPlan, partly: &[u32]) -
                 return None;
             }
             let vertices = culling.listed_vertices(index, draw.first, records);
+            let slots = (draw.first..draw.first + draw.count)
+                .filter(|&slot| wanted[slot as usize])
+                .collect();
             (!vertices.is_empty()).then_some(Listed {
                 mesh: draw.mesh,
                 model: draw.key.model,
+                slots,
                 vertices,
             })
         })
