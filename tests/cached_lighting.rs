@@ -173,12 +173,14 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
 }
 
 /// Where a draw is culled (`CullPolicy::EveryFrame` culls every draw the first frame, and draws that hold still),
-/// a Gouraud object in it under few lights settles as flat ones do: lit in its draw the frame its inputs change,
-/// cached the first frame they hold still.
+/// a Gouraud object in it under fewer than `LIT_IN_PART_FROM_LIGHTS` lights settles as flat ones do: lit in its
+/// draw the frame its inputs change, cached the first frame they hold still.
 fn gouraud_objects_settle_where_moving_draws_are_culled() {
     let mut renderer = common::gpu();
     renderer.set_triangle_culling(CullPolicy::EveryFrame);
-    let mut s = scene();
+    // The point light and this many directional ones: one light fewer than the pass takes over at.
+    let directional = glint_render::light_cache::LIT_IN_PART_FROM_LIGHTS as usize - 2;
+    let mut s = scene_with(directional);
     let mut lit = |s: &mut Scene| {
         let (whole, _) = frame(&mut renderer, s);
         (whole, renderer.last_stats().objects_lit_in_part)

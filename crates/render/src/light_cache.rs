@@ -35,12 +35,13 @@ pub const LIGHT_CACHE_BUDGET: u64 = 256 << 20;
 
 /// A Gouraud object whose inputs changed in a culled draw is lit by the cache pass at the vertices the draw's list
 /// keeps ([`InCulledDraw::InPart`]) when its light list holds at least this many lights, and in its draw's vertex
-/// stage otherwise ([`InCulledDraw::InDraw`]). On lavapipe the pass costs more per vertex than the vertex stage's
-/// lighting of one light, and less per light: rotating spheres at 64×64, the two ways alternating twice, 10,000
-/// under 64 lights took 581, 594 ms in the draw against 437, 431 in the pass, and 1,000 under 64 lights 117, 122
-/// against 84, 90; under 8 lights the pass was slower (10,000: 246, 241 against 265, 258; 1,000: 49, 57 against
-/// 65, 62), and under one light too (10,000: 214, 195 against 225, 218).
-pub const LIT_IN_PART_FROM_LIGHTS: u32 = 32;
+/// stage otherwise ([`InCulledDraw::InDraw`]). On lavapipe the pass costs about what the vertex stage's lighting
+/// of one light costs, and less per light since it reads the lights at constant indices (`unrolled_lights`):
+/// rotating spheres at 64×64, the two ways alternating twice, 10,000 under 8 lights took 73, 72 ms in the draw
+/// against 60, 63 in the pass, and 1,000 under 8 lights 15, 13 against 11, 13; under one light they were even
+/// (10,000: 57, 57 against 50, 57; 1,000: 12, 10 against 14, 10). Before the pass read its lights at constant
+/// indices, it lost under 8 lights (10,000: 246, 241 ms in the draw against 265, 258) and this was 32.
+pub const LIT_IN_PART_FROM_LIGHTS: u32 = 2;
 
 /// Where a Gouraud object whose inputs changed is lit this frame, as its draw is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
