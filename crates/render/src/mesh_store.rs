@@ -183,6 +183,7 @@ fn upload(
     );
     let layout_vertices = flat_vertices(mesh, &flat.vertices);
     let layout_indices = flat.indices.clone();
+    let layout_sources: Vec<u32> = flat.vertices.iter().map(|&[v, _]| v).collect();
     let flat = [
         buffer(
             "flat indices",
@@ -222,10 +223,10 @@ fn upload(
         ],
     });
     let cull = CullMesh::new(
-        all_positions.clone(),
-        mesh.positions().len(),
+        mesh.positions().to_vec(),
         mesh.indices().to_vec(),
         layout_indices,
+        &layout_sources,
     );
     let chunk = GpuMeshChunk {
         bytes: [&positions, &normals, &indices, &uvs, &colours, &flat[0], &flat[1]]

@@ -47,34 +47,42 @@ use crate::pipelines::Pass;
 /// How far (pixels) a triangle's bounding box is widened, and its area allowed past zero, before it is left out.
 pub const MARGIN: f32 = 1.0 / 16.0;
 
-/// What the CPU keeps of a mesh to cull its triangles: the positions binding's vertices (the mesh's, then the flat
-/// layout's added ones) and the two index lists.
+/// What the CPU keeps of a mesh to cull its triangles: the mesh's positions and the two index lists. The flat
+/// layout's added vertices are copies of mesh vertices, so a flat triangle's corners are looked up at the mesh
+/// vertices its layout vertices are at: each object transforms the mesh's vertices alone (561 for the benchmarks'
+/// sphere, against its 964 layout vertices).
 pub struct CullMesh {
-    /// Positions, as bound (flat layout's added vertices after the mesh's).
-    pub positions: Vec<glam::Vec3>,
-    /// How many of them are the mesh's own (all the mesh's triangle list names).
-    pub mesh_vertices: usize,
+    /// The mesh's positions.
+    positions: Vec<glam::Vec3>,
+    /// Vertices of the positions binding: the mesh's, then the flat layout's added ones (V of the lists' `r · V +
+    /// v`).
+    pub binding_vertices: usize,
     /// The mesh's triangle list.
-    pub indices: Vec<u32>,
-    /// The flat layout's triangle list (`flat_layout`).
-    pub flat_indices: Vec<u32>,
+    indices: Vec<u32>,
+    /// The flat layout's triangle list (`flat_layout`), what a flat list holds.
+    flat_indices: Vec<u32>,
+    /// The same triangles with each layout vertex replaced by the mesh vertex it is at: where their corners are.
+    flat_corners: Vec<u32>,
     /// The least and greatest corner of the positions' bounding box, object space.
     bounds: [glam::Vec3; 2],
 }
 
 impl CullMesh {
-    /// The culling data of a mesh whose positions binding holds `positions` (the mesh's `mesh_vertices` first),
-    /// drawn with the triangle lists `indices` and (flat) `flat_indices`.
-    pub fn new(positions: Vec<glam::Vec3>, mesh_vertices: usize, indices: Vec<u32>, flat_indices: Vec<u32>) -> Self {
+    /// The culling data of a mesh of `positions` and triangle list `indices`, drawn flat with the layout's
+    /// triangle list `flat_indices`, whose layout vertex `i` is at mesh vertex `flat_sources[i]` (the mesh's own
+    /// vertices first, at themselves).
+    pub fn new(positions: Vec<glam::Vec3>, indices: Vec<u32>, flat_indices: Vec<u32>, flat_sources: &[u32]) -> Self {
         let bounds = positions.iter().fold(
             [glam::Vec3::splat(f32::INFINITY), glam::Vec3::splat(f32::NEG_INFINITY)],
             |[lo, hi], &p| [lo.min(p), hi.max(p)],
         );
+        let flat_corners = flat_indices.iter().map(|&i| flat_sources[i as usize]).collect();
         Self {
+            binding_vertices: flat_sources.len().max(positions.len()),
             positions,
-            mesh_vertices,
             indices,
             flat_indices,
+            flat_corners,
             bounds,
         }
     }
@@ -237,7 +245,7 @@ impl TriangleCulling {
                 && draw.key.pass == Pass::Opaque
                 && samples == 1
                 && mesh.is_some_and(|m| {
-                    u64::from(draw.first + draw.count) * m.positions.len() as u64 <= u64::from(u32::MAX)
+                    u64::from(draw.first + draw.count) * m.binding_vertices as u64 <= u64::from(u32::MAX)
                 });
             let (Some(mesh), true) = (mesh, eligible) else {
                 changed |= self.draws[i].take().is_some_and(|s| s.culled);
@@ -258,7 +266,7 @@ impl TriangleCulling {
                     model_views: Vec::new(),
                     made: None,
                     culled: false,
-                    stride: mesh.positions.len() as u32,
+                    stride: mesh.binding_vertices as u32,
                     kept,
                 });
             }
@@ -462,7 +470,7 @@ impl Job<'_> {
                     Mat4::from_cols_array_2d(model_view),
                     self.viewport,
                     self.back,
-                    record * self.mesh.positions.len() as u32,
+                    record * self.mesh.binding_vertices as u32,
                     &mut clip,
                     &mut parts.list,
                 );
@@ -518,18 +526,21 @@ fn cull_object(
         return;
     }
     // As the vertex shader does: to eye space, then projected.
-    let used = if flat { mesh.positions.len() } else { mesh.mesh_vertices };
     clip.clear();
-    clip.extend(mesh.positions[..used].iter().map(|p| {
+    clip.extend(mesh.positions.iter().map(|p| {
         Corner::new(
             projection * (model_view * p.extend(1.0)).xyz().extend(1.0),
             size,
             MARGIN,
         )
     }));
-    let indices = if flat { &mesh.flat_indices } else { &mesh.indices };
-    for t in indices.chunks_exact(3) {
-        let corners = [clip[t[0] as usize], clip[t[1] as usize], clip[t[2] as usize]];
+    let (corners_at, indices) = if flat {
+        (&mesh.flat_corners, &mesh.flat_indices)
+    } else {
+        (&mesh.indices, &mesh.indices)
+    };
+    for (c, t) in corners_at.chunks_exact(3).zip(indices.chunks_exact(3)) {
+        let corners = [clip[c[0] as usize], clip[c[1] as usize], clip[c[2] as usize]];
         if triangle_may_cover_a_sample(corners, back) {
             out.extend(t.iter().map(|&v| base + v));
         }
@@ -770,12 +781,8 @@ mod tests {
     /// A 16×8 UV sphere's culling data, without a flat layout.
     fn sphere_mesh() -> CullMesh {
         let sphere = glint_scene::mesh::primitives::uv_sphere(16, 8).unwrap();
-        CullMesh::new(
-            sphere.positions().to_vec(),
-            sphere.positions().len(),
-            sphere.indices().to_vec(),
-            Vec::new(),
-        )
+        let own: Vec<u32> = (0..sphere.positions().len() as u32).collect();
+        CullMesh::new(sphere.positions().to_vec(), sphere.indices().to_vec(), Vec::new(), &own)
     }
 
     #[test]
