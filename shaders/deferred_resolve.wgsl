@@ -11,11 +11,6 @@
 @group(3) @binding(0) var surface_position: texture_2d<u32>;
 @group(3) @binding(1) var surface_normal: texture_2d<u32>;
 
-#if UNROLLED_LIGHTS
-// The frame's lights again, read at constant indices by shade_parts (glint_render::unrolled_lights).
-@group(3) @binding(2) var<uniform> frame_lights: array<Light, 64>;
-#endif
-
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
     let corner = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));

@@ -33,6 +33,11 @@ struct Object {
 // Cached lighting: per object, what shade_sides gives for each vertex (Gouraud) or triangle (flat), packed to 16-bit unorm pairs
 // (light_cache.wgsl).
 @group(0) @binding(4) var<storage, read> lit_cache: array<vec4<u32>>;
+#if UNROLLED_LIGHTS
+// The frame's lights again, as a uniform copy: read at constant indices by shade_parts where every object the
+// shader lights lists every light (glint_render::unrolled_lights).
+@group(0) @binding(5) var<uniform> frame_lights: array<Light, 64>;
+#endif
 
 // Packed xyz triples, one per vertex.
 @group(1) @binding(0) var<storage, read> positions: array<f32>;

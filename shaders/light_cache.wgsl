@@ -18,10 +18,6 @@ struct Job {
 @group(3) @binding(0) var<storage, read_write> cache: array<vec4<u32>>;
 @group(3) @binding(1) var<storage, read> dirty: array<u32>;
 @group(3) @binding(2) var<uniform> job: Job;
-#if UNROLLED_LIGHTS
-// The frame's lights again, read at constant indices by shade_parts (glint_render::unrolled_lights).
-@group(3) @binding(3) var<uniform> frame_lights: array<Light, 64>;
-#endif
 
 fn pack_lit(lit: VertexLit) -> vec4<u32> {
     return vec4<u32>(

@@ -150,7 +150,7 @@ fn with_light(lit: LitColour, terms: LightTerms) -> LitColour {
 // (frame.inc.wgsl): those that can change its colour.
 #if UNROLLED_LIGHTS
 // Composed for objects whose lists hold every light of the frame, in order (glint_render::unrolled_lights): the
-// lights are read from the including shader's uniform copy `frame_lights` at constant indices, where gallivm loads
+// lights are read from the frame's uniform copy `frame_lights` (frame.inc.wgsl) at constant indices, where gallivm loads
 // each word once for all the lanes it shades together (it loads a storage buffer's words lane by lane).
 // glint_render::unrolled_lights writes one call per light in place of the marker line.
 fn shade_parts(p: vec3<f32>, normal: vec3<f32>, view: vec3<f32>, m: Material, object: u32) -> LitColour {

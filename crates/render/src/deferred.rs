@@ -23,10 +23,9 @@ use glint_scene::{ShadingMode, SpecularModel};
 
 use crate::RenderError;
 use crate::draw_plan::Draw;
-use crate::gpu_types::LightData;
 use crate::light_kinds::LightKinds;
 use crate::pipelines::{DEPTH_FORMAT, Pass, PipelineKey};
-use crate::unrolled_lights::{FrameLights, unrolled};
+use crate::unrolled_lights::unrolled;
 use crate::variant::Lighting;
 
 /// The G-buffer's two targets: the eye-space point's bits and the object record; the normal's bits.
@@ -84,8 +83,6 @@ pub struct Deferred {
     resolves: HashMap<(Resolve, wgpu::TextureFormat), wgpu::RenderPipeline>,
     modules: HashMap<Resolve, wgpu::ShaderModule>,
     gbuffer: Option<GBuffer>,
-    /// The frame's lights for an unrolled resolve (binding 2 of group 3).
-    lights: FrameLights,
 }
 
 impl Deferred {
@@ -103,13 +100,8 @@ impl Deferred {
         };
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("glint G-buffer"),
-            entries: &[
-                entry(0),
-                entry(1),
-                crate::unrolled_lights::layout_entry(2, wgpu::ShaderStages::FRAGMENT),
-            ],
+            entries: &[entry(0), entry(1)],
         });
-        let lights = FrameLights::new(device, "glint resolve lights");
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("glint resolve"),
             bind_group_layouts: &[Some(frame_layout), None, None, Some(&layout)],
@@ -122,7 +114,6 @@ impl Deferred {
             resolves: HashMap::new(),
             modules: HashMap::new(),
             gbuffer: None,
-            lights,
         }
     }
 
@@ -196,20 +187,15 @@ impl Deferred {
     }
 
     /// Makes what a frame that defers draws needs: the G-buffer for its target's `size`, and `resolve` drawing into
-    /// colour `format`; an unrolled resolve gets the frame's `lights`.
+    /// colour `format`.
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
-        queue: &wgpu::Queue,
         size: [u32; 2],
         resolve: Resolve,
         format: wgpu::TextureFormat,
-        lights: &[LightData],
     ) -> Result<(), RenderError> {
         self.ensure_gbuffer(device, size);
-        if resolve.unrolled.is_some() {
-            self.lights.write(queue, lights);
-        }
         self.ensure_resolve(device, resolve, format)
     }
 
@@ -294,10 +280,6 @@ impl Deferred {
                     wgpu::BindGroupEntry {
                         binding: 1,
                         resource: wgpu::BindingResource::TextureView(&views[1]),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: self.lights.buffer().as_entire_binding(),
                     },
                 ],
             });

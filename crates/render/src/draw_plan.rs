@@ -77,6 +77,7 @@ fn variant(d: &Drawable) -> Variant {
         exact_sphere: d.exact_sphere,
         deferred: false,
         lights: crate::light_kinds::LightKinds::ALL,
+        unrolled: None,
     }
 }
 

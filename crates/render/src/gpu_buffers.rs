@@ -2,6 +2,8 @@
 //! the frame needs once that falls to a quarter of their size (so a scene that lost most of its objects gives the
 //! memory back, and one that hovers near a size does not reallocate every frame).
 
+use crate::unrolled_lights::FrameLights;
+
 /// A storage or uniform buffer that grows by doubling and shrinks when a quarter would do.
 pub struct GrowBuffer {
     label: &'static str,
@@ -106,6 +108,8 @@ pub struct FrameBindings {
     lights: GrowBuffer,
     objects: GrowBuffer,
     light_lists: GrowBuffer,
+    /// The lights' uniform copy (binding 5, `unrolled_lights`).
+    frame_lights: FrameLights,
     group: Option<wgpu::BindGroup>,
     /// The same buffers but the lighting cache, for the cache pass (`light_cache`).
     compute_group: Option<wgpu::BindGroup>,
@@ -140,6 +144,7 @@ impl FrameBindings {
             lights: GrowBuffer::new(device, "glint lights", wgpu::BufferUsages::STORAGE),
             objects: GrowBuffer::new(device, "glint objects", wgpu::BufferUsages::STORAGE),
             light_lists: GrowBuffer::new(device, "glint light lists", wgpu::BufferUsages::STORAGE),
+            frame_lights: FrameLights::new(device, "glint frame lights"),
             group: None,
             compute_group: None,
             cache_generation: None,
@@ -161,6 +166,7 @@ impl FrameBindings {
         cache: CacheBinding,
     ) {
         let mut grown = self.frame.write(device, queue, frame) | self.lights.write(device, queue, lights);
+        self.frame_lights.write(queue, lights);
         if let Some(lists) = light_lists {
             grown |= self.light_lists.write_slots(device, queue, lists);
         }
@@ -183,6 +189,10 @@ impl FrameBindings {
                 wgpu::BindGroupEntry {
                     binding: 3,
                     resource: self.light_lists.buffer().as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 5,
+                    resource: self.frame_lights.buffer().as_entire_binding(),
                 },
             ];
             let mut entries = shared.to_vec();

@@ -25,10 +25,9 @@ use glint_scene::{Material, ShadingMode, SpecularModel};
 use crate::RenderError;
 use crate::draw_plan::DrawPlan;
 use crate::gpu_buffers::GrowBuffer;
-use crate::gpu_types::LightData;
 use crate::light_kinds::LightKinds;
 use crate::mesh_store::MeshStore;
-use crate::unrolled_lights::{FrameLights, every_light, unrolled};
+use crate::unrolled_lights::{every_light, unrolled};
 
 /// The most bytes the lighting cache takes (it may take less: the device's largest storage binding).
 pub const LIGHT_CACHE_BUDGET: u64 = 256 << 20;
@@ -110,8 +109,8 @@ struct PassKey {
 pub struct PassLights<'a> {
     /// Their kinds.
     pub kinds: LightKinds,
-    /// The lights, as the storage buffer holds them.
-    pub data: &'a [LightData],
+    /// How many lights the frame has.
+    pub count: usize,
     /// How many lights record slot `r`'s light list holds.
     pub listed: &'a dyn Fn(usize) -> u32,
 }
@@ -119,10 +118,7 @@ pub struct PassLights<'a> {
 impl PassLights<'_> {
     /// The key's `unrolled` for a dispatch lighting the objects of record `slots`.
     fn unrolled(&self, slots: impl IntoIterator<Item = u32>) -> Option<u32> {
-        every_light(
-            slots.into_iter().map(|slot| (self.listed)(slot as usize)),
-            self.data.len(),
-        )
+        every_light(slots.into_iter().map(|slot| (self.listed)(slot as usize)), self.count)
     }
 }
 
@@ -180,8 +176,6 @@ pub struct LightCache {
     cache: wgpu::Buffer,
     dirty: GrowBuffer,
     jobs: GrowBuffer,
-    /// The frame's lights for unrolled dispatches (group 3, binding 3).
-    frame_lights: FrameLights,
     /// Group 3, remade when one of its buffers is.
     group: Option<wgpu::BindGroup>,
     /// Moves whenever `cache` is replaced (the render group's binding 4 must follow).
@@ -259,7 +253,6 @@ impl LightCache {
             cache: Self::allocate(device, 256),
             dirty: GrowBuffer::new(device, "glint light cache dirty list", wgpu::BufferUsages::STORAGE),
             jobs: GrowBuffer::new(device, "glint light cache jobs", wgpu::BufferUsages::UNIFORM),
-            frame_lights: FrameLights::new(device, "glint light cache lights"),
             group: None,
             generation: 0,
             slots: Vec::new(),
@@ -285,6 +278,7 @@ impl LightCache {
                 layout_entry(1, storage(true)),
                 layout_entry(2, storage(true)),
                 layout_entry(3, storage(true)),
+                crate::unrolled_lights::layout_entry(5, wgpu::ShaderStages::COMPUTE),
             ],
         });
         let cache_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -300,7 +294,6 @@ impl LightCache {
                         min_binding_size: wgpu::BufferSize::new(16),
                     },
                 ),
-                crate::unrolled_lights::layout_entry(3, wgpu::ShaderStages::COMPUTE),
             ],
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -588,9 +581,7 @@ impl LightCache {
         for job in &jobs {
             compute.pipeline(device, job.key)?;
         }
-        if jobs.iter().any(|job| job.key.unrolled.is_some()) {
-            self.frame_lights.write(queue, lights.data);
-        }
+
         if grown || self.group.is_none() {
             self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("glint light cache"),
@@ -611,10 +602,6 @@ impl LightCache {
                             offset: 0,
                             size: wgpu::BufferSize::new(16),
                         }),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 3,
-                        resource: self.frame_lights.buffer().as_entire_binding(),
                     },
                 ],
             }));

@@ -124,6 +124,10 @@ fn compile_module(
 ) -> Result<wgpu::ShaderModule, RenderError> {
     let name = shader_name(mode);
     let text = shader::compose_variant(name, model, &variant.defines())?;
+    let text = match variant.unrolled {
+        Some(count) => crate::unrolled_lights::unrolled(&text, count as usize),
+        None => text,
+    };
     shader::create_module(device, name, text, || {
         format!("{name} for reflection model {model}, {variant:?}")
     })
@@ -150,6 +154,7 @@ impl Pipelines {
                 storage(2, both),
                 storage(3, both),
                 storage(4, wgpu::ShaderStages::VERTEX),
+                crate::unrolled_lights::layout_entry(5, both),
             ],
         });
         // The cache pass (light_cache) reads meshes too.
@@ -205,6 +210,7 @@ impl Pipelines {
             exact_sphere: false,
             deferred: false,
             lights: crate::light_kinds::LightKinds::ALL,
+            unrolled: None,
         };
         for mode in ShadingMode::ALL {
             let variant = Variant {

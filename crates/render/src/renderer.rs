@@ -504,13 +504,19 @@ impl Renderer {
             light_data.len(),
             |slot| self.light_lists.count(slot),
         );
+        // A draw that lights in its shader reads the lights at constant indices where all its objects list them all.
+        for (key, draw) in keys.iter_mut().zip(&plan.draws) {
+            if !key.variant.deferred && key.variant.lighting != Lighting::Cached {
+                let listed = (draw.first..draw.first + draw.count).map(|slot| self.light_lists.count(slot as usize));
+                key.variant.unrolled = crate::unrolled_lights::every_light(listed, light_data.len());
+            }
+        }
         let deferred_draws = keys.iter().filter(|k| k.variant.deferred).count();
         for &key in &keys {
             self.pipelines.get(device, key, format)?;
         }
         if let Some(resolve) = resolve {
-            self.deferred
-                .prepare(device, &self.context.queue, into.size, resolve, format, &light_data)?;
+            self.deferred.prepare(device, into.size, resolve, format)?;
         }
         let uploaded = Instant::now();
 
@@ -529,7 +535,7 @@ impl Renderer {
                 &listed,
                 &PassLights {
                     kinds: light_kinds,
-                    data: &light_data,
+                    count: light_data.len(),
                     listed: &|slot| self.light_lists.count(slot),
                 },
             )?,

@@ -304,6 +304,7 @@ mod tests {
                     exact_sphere: false,
                     deferred: false,
                     lights: LightKinds::ALL,
+                    unrolled: None,
                 };
                 all.push(variant);
                 all.push(Variant {

@@ -1,8 +1,9 @@
-//! The frame's lights read at constant indices. Where every object a pass lights is lit by every light of the
-//! frame (each light list holds them all, in order) and there are at most [`UNROLLED_LIGHTS_MAX`], the deferred
-//! resolve and the cache pass are composed with `UNROLLED_LIGHTS`: `light_model.inc.wgsl`'s `shade_parts` then reads
-//! the lights from a uniform copy (`frame_lights`, which the including shader binds), one call per light in place
-//! of the list loop ([`unrolled`]).
+//! The frame's lights read at constant indices. Where every object a shader lights is lit by every light of the
+//! frame (each light list holds them all, in order) and there are at most [`UNROLLED_LIGHTS_MAX`], the shader — a
+//! draw's that lights (`Variant::unrolled`), the deferred resolve, a cache-pass dispatch — is composed with
+//! `UNROLLED_LIGHTS`: `light_model.inc.wgsl`'s `shade_parts` then reads the lights from the frame's uniform copy
+//! (`frame_lights`, group 0 binding 5, [`FrameLights`]), one call per light in place of the list loop
+//! ([`unrolled`]). A light count is one more pipeline per variant; the draws' other variants are unchanged.
 //!
 //! Why: gallivm (lavapipe) loads a storage buffer's words lane by lane wherever the index is not a constant, so a
 //! light read through a light list costs each lane its 28 words; at a constant index it loads each word once for
@@ -54,10 +55,10 @@ impl FrameLights {
         }
     }
 
-    /// Writes the frame's `lights` (the first [`UNROLLED_LIGHTS_MAX`]) where they differ from what it holds.
-    pub fn write(&mut self, queue: &wgpu::Queue, lights: &[LightData]) {
-        let lights = &lights[..lights.len().min(UNROLLED_LIGHTS_MAX)];
-        let bytes: &[u8] = bytemuck::cast_slice(lights);
+    /// Writes the frame's lights (`LightData` records; the first [`UNROLLED_LIGHTS_MAX`]) where they differ from
+    /// what it holds.
+    pub fn write(&mut self, queue: &wgpu::Queue, lights: &[u8]) {
+        let bytes = &lights[..lights.len().min(UNROLLED_LIGHTS_MAX * size_of::<LightData>())];
         if !bytes.is_empty() && bytes != self.written.as_slice() {
             queue.write_buffer(&self.buffer, 0, bytes);
             self.written = bytes.to_vec();
@@ -98,9 +99,15 @@ mod tests {
 
     #[test]
     fn unrolled_shaders_call_each_light_once_in_order_and_validate() {
-        for name in ["deferred_resolve.wgsl", "light_cache.wgsl"] {
-            let text = crate::shader::compose_variant(name, SpecularModel::Phong, &["UNROLLED_LIGHTS", "POINT_LIGHTS"])
-                .unwrap();
+        for name in [
+            "deferred_resolve.wgsl",
+            "light_cache.wgsl",
+            "shade_gouraud.wgsl",
+            "shade_flat.wgsl",
+            "shade_phong.wgsl",
+        ] {
+            let defines = ["UNROLLED_LIGHTS", "POINT_LIGHTS", "LIT", "TEXTURED", "TWO_SIDED"];
+            let text = crate::shader::compose_variant(name, SpecularModel::Phong, &defines).unwrap();
             assert_eq!(text.matches(EACH_LIGHT).count(), 1, "{name}");
             let three = unrolled(&text, 3);
             assert!(!three.contains(EACH_LIGHT));

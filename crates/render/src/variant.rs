@@ -50,6 +50,11 @@ pub struct Variant {
     /// The kinds of light the frame has: the lighting code keeps only their branches. A drawable's variant has
     /// [`LightKinds::ALL`]; the renderer narrows it per frame.
     pub lights: LightKinds,
+    /// The frame's light count, where the draw lights in its shader and every one of its objects lists every light
+    /// (at most `unrolled_lights::UNROLLED_LIGHTS_MAX`): the shader reads them at constant indices
+    /// (`crate::unrolled_lights`). `None` (a drawable's variant, and every draw that only reads the cache or is
+    /// deferred): each object's light list is read. Set by the renderer per frame.
+    pub unrolled: Option<u32>,
 }
 
 impl Variant {
@@ -66,6 +71,7 @@ impl Variant {
             (self.culled, "CULLED"),
             (self.exact_sphere, "EXACT_SPHERE"),
             (self.deferred, "DEFERRED"),
+            (self.unrolled.is_some(), "UNROLLED_LIGHTS"),
         ] {
             if on {
                 defines.push(name);
@@ -113,6 +119,7 @@ mod tests {
             exact_sphere: false,
             deferred: false,
             lights: LightKinds::default(),
+            unrolled: None,
         };
         assert_eq!(v.defines(), ["TEXTURED", "TWO_SIDED", "CACHED", "LIT"]);
         let v = Variant {
@@ -149,5 +156,11 @@ mod tests {
                 "SPOT_LIGHTS"
             ]
         );
+        let v = Variant {
+            deferred: false,
+            unrolled: Some(3),
+            ..v
+        };
+        assert!(v.defines().contains(&"UNROLLED_LIGHTS"));
     }
 }
