@@ -200,14 +200,16 @@ fn gouraud_objects_settle_where_moving_draws_are_culled() {
     );
 }
 
-/// Under at least `LIT_IN_PART_FROM_LIGHTS` lights, a Gouraud object in a culled draw is lit by the cache pass the
-/// frame its inputs change, only at the vertices its list keeps, and whole the first frame they hold still; flat
-/// ones are lit in their draws, then cached. Every frame matches the reference (`frame`), so a vertex the list needs
+/// Under at least `LIT_IN_PART_FROM_LIGHTS` lights read through the lists (here more than the shaders read at
+/// constant indices), a Gouraud object in a culled draw is lit by the cache pass the frame its inputs change, only
+/// at the vertices its list keeps, and whole the first frame they hold still; flat ones are lit in their draws,
+/// then cached. Every frame matches the reference (`frame`), so a vertex the list needs
 /// and the pass left out would show.
 fn under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_their_lists_keep() {
     let mut renderer = common::gpu();
     renderer.set_triangle_culling(CullPolicy::EveryFrame);
-    let directional = glint_render::light_cache::LIT_IN_PART_FROM_LIGHTS as usize;
+    let directional = glint_render::unrolled_lights::UNROLLED_LIGHTS_MAX;
+    assert!(directional as u32 + 1 >= glint_render::light_cache::LIT_IN_PART_FROM_LIGHTS);
     let mut s = scene_with(directional);
     // The two Gouraud meshes' vertices: a 20×10 UV sphere and a plane of 4×4 quads.
     let gouraud_vertices = 21 * 11 + 5 * 5;

@@ -33,14 +33,22 @@ use crate::unrolled_lights::{every_light, unrolled};
 pub const LIGHT_CACHE_BUDGET: u64 = 256 << 20;
 
 /// A Gouraud object whose inputs changed in a culled draw is lit by the cache pass at the vertices the draw's list
-/// keeps ([`InCulledDraw::InPart`]) when its light list holds at least this many lights, and in its draw's vertex
-/// stage otherwise ([`InCulledDraw::InDraw`]). On lavapipe the pass costs about what the vertex stage's lighting
-/// of one light costs, and less per light since it reads the lights at constant indices (`unrolled_lights`):
-/// rotating spheres at 64×64, the two ways alternating twice, 10,000 under 8 lights took 73, 72 ms in the draw
-/// against 60, 63 in the pass, and 1,000 under 8 lights 15, 13 against 11, 13; under one light they were even
-/// (10,000: 57, 57 against 50, 57; 1,000: 12, 10 against 14, 10). Before the pass read its lights at constant
-/// indices, it lost under 8 lights (10,000: 246, 241 ms in the draw against 265, 258) and this was 32.
-pub const LIT_IN_PART_FROM_LIGHTS: u32 = 2;
+/// keeps ([`InCulledDraw::InPart`]) when its light list holds at least this many lights and is read through the
+/// list (it leaves a light out, or the frame has over `unrolled_lights::UNROLLED_LIGHTS_MAX` lights), and in its
+/// draw's vertex stage otherwise ([`InCulledDraw::InDraw`]): [`lit_in_part`]. lavapipe runs the vertex stage on one
+/// thread and the pass on every core, but the pass costs more per vertex. Reading lists, the pass won from 32
+/// lights (rotating spheres at 64×64, the two ways alternating twice: 10,000 under 64 lights 437, 431 ms in the
+/// pass against 581, 594 in the draw; under 8 lights it lost, 265, 258 against 246, 241). Reading the lights at
+/// constant indices, both ways, the draw wins or is even under 8 and 64 lights (1,000 under 8: 15–17 ms in the
+/// draw against 19–21 in the pass; 10,000 under 8: 91–95 against 100–102; 1,000 under 64: 25, 34 against 36, 39;
+/// 10,000 under 64: 173, 173 against 170, 189).
+pub const LIT_IN_PART_FROM_LIGHTS: u32 = 32;
+
+/// Whether a moved Gouraud object in a culled draw whose light list holds `listed` of the frame's `light_count`
+/// lights is lit by the cache pass, in part ([`LIT_IN_PART_FROM_LIGHTS`]).
+pub fn lit_in_part(listed: u32, light_count: usize) -> bool {
+    listed >= LIT_IN_PART_FROM_LIGHTS && crate::unrolled_lights::every_light([listed], light_count).is_none()
+}
 
 /// Where a Gouraud object whose inputs changed is lit this frame, as its draw is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -652,4 +660,25 @@ pub struct Prepared {
     pub relaid: bool,
     /// Record slots whose cache field this frame rewrote (to upload, besides those the plan changed).
     pub write: Vec<u32>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_many_lights_read_through_the_lists_are_lit_in_part() {
+        let max = crate::unrolled_lights::UNROLLED_LIGHTS_MAX;
+        let many = LIT_IN_PART_FROM_LIGHTS;
+        assert!(
+            !lit_in_part(many, many as usize),
+            "every light, read at constant indices"
+        );
+        assert!(lit_in_part(many, max), "a list that leaves lights out");
+        assert!(!lit_in_part(many - 1, max + 10), "few lights");
+        assert!(
+            lit_in_part(max as u32 + 1, max + 1),
+            "more lights than are read at constant indices"
+        );
+    }
 }

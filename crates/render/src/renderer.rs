@@ -18,7 +18,7 @@ use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{CacheBinding, FrameBindings, SlotUpload};
 use crate::gpu_timer::PassTimer;
 use crate::gpu_types::{FrameUniform, LightData};
-use crate::light_cache::{FrameLighting, InCulledDraw, LIT_IN_PART_FROM_LIGHTS, LightCache, Listed, PassLights};
+use crate::light_cache::{FrameLighting, InCulledDraw, LightCache, Listed, PassLights, lit_in_part};
 use crate::light_kinds::LightKinds;
 use crate::light_lists::{EyeSphere, LightLists};
 use crate::mesh_store::MeshStore;
@@ -420,7 +420,7 @@ impl Renderer {
                     .iter_mut()
                     .enumerate()
                 {
-                    *culled = if self.light_lists.count(first + slot) >= LIT_IN_PART_FROM_LIGHTS {
+                    *culled = if lit_in_part(self.light_lists.count(first + slot), light_data.len()) {
                         InCulledDraw::InPart
                     } else {
                         InCulledDraw::InDraw
