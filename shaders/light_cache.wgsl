@@ -35,6 +35,18 @@ fn store(object: Object, entry: u32, sides: SideColours) {
     }
 }
 
+// Both sides' colour parts (shade_sides), or the front's twice where the dispatch lights one-sided objects alone
+// (ONE_SIDED): gallivm runs a branch's code under a mask whichever way its lanes go, so shade_sides' test for a back
+// side would cost a one-sided object its lighting a second time, wherever the lights are read at constant indices.
+fn sides_lit(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>, slot: u32) -> SideColours {
+#if ONE_SIDED
+    let front = vertex_lit(p, normal, m, tint, slot);
+    return SideColours(front, front);
+#else
+    return shade_sides(p, normal, m, tint, slot);
+#endif
+}
+
 // Gouraud: every vertex, as shade_gouraud.wgsl's vertex stage lights it.
 @compute @workgroup_size(64)
 fn cache_vertices(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -49,7 +61,7 @@ fn cache_vertex(slot: u32, vertex: u32) {
     let object = objects[slot];
     let eye = to_eye(object, vertex_position(vertex));
     let normal = object.normal_matrix * vertex_normal(vertex);
-    store(object, vertex, shade_sides(eye, normal, object.material, vertex_tint(object, vertex), slot));
+    store(object, vertex, sides_lit(eye, normal, object.material, vertex_tint(object, vertex), slot));
 }
 
 // Gouraud, only the vertices a culled draw keeps (glint_render::triangle_culling): dirty[first..first + count] holds
@@ -80,5 +92,5 @@ fn cache_triangles(@builtin(global_invocation_id) id: vec3<u32>) {
     let centroid = to_eye(object, (a + b + c) / 3.0);
     let tint = (vertex_tint(object, ia) + vertex_tint(object, ib) + vertex_tint(object, ic)) / 3.0;
     let face_normal = object.normal_matrix * cross(b - a, c - a);
-    store(object, id.x, shade_sides(centroid, face_normal, object.material, tint, slot));
+    store(object, id.x, sides_lit(centroid, face_normal, object.material, tint, slot));
 }

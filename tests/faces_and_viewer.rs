@@ -78,6 +78,32 @@ fn two_sided_lighting_lights_an_open_surfaces_back_face() {
     }
 }
 
+/// The back side of a two-sided surface from the lighting cache: the first frame lights the plane in its draw, the
+/// second has the cache pass light both its sides, the third only reads them, and each matches the reference.
+fn a_cached_two_sided_back_face_matches_the_reference() {
+    for mode in [ShadingMode::Flat, ShadingMode::Gouraud] {
+        let (app, camera) = plane_from_below(shiny(SpecularModel::Phong, 10.0).with_faces(false, true), mode);
+        let reference = glint_reference::render(app.world(), camera).unwrap();
+        let mut renderer = gpu();
+        let mut lit = Vec::new();
+        for frame in 0..3 {
+            let image = renderer.render(app.world(), camera).unwrap();
+            let label = format!("{mode:?}, frame {frame}");
+            let stats = compare(&label, &image, &reference, &Mask::triangle_interiors(&reference, 1));
+            assert!(
+                stats.pixels > 500 && stats.max <= 3.0 && stats.share_within(1.0) >= 0.995,
+                "{label}: {stats}"
+            );
+            lit.push(renderer.last_stats().objects_lit);
+        }
+        assert_eq!(
+            lit,
+            [0, 1, 0],
+            "{mode:?}: the cache pass lit the plane in the second frame alone"
+        );
+    }
+}
+
 fn viewer_at_infinity_matches_the_reference_and_moves_the_highlight() {
     let mut images = Vec::new();
     for viewer in [Viewer::Local, Viewer::Infinite] {
@@ -109,5 +135,6 @@ fn viewer_at_infinity_matches_the_reference_and_moves_the_highlight() {
 on_each_backend!(
     culling_removes_back_faces_only_where_the_material_asks,
     two_sided_lighting_lights_an_open_surfaces_back_face,
+    a_cached_two_sided_back_face_matches_the_reference,
     viewer_at_infinity_matches_the_reference_and_moves_the_highlight,
 );

@@ -111,6 +111,8 @@ struct PassKey {
     /// The frame's light count where every object the dispatch lights lists every light: read at constant indices
     /// (`unrolled_lights`). `None`: each object's light list is read.
     unrolled: Option<u32>,
+    /// Every object the dispatch lights is one-sided: no back side is lit (`ONE_SIDED`).
+    one_sided: bool,
 }
 
 /// The frame's lights as the cache pass reads them.
@@ -147,6 +149,7 @@ impl ComputeParts {
         if !self.pipelines.contains_key(&key) {
             let mut defines: Vec<&str> = key.lights.defines().collect();
             defines.extend(key.unrolled.map(|_| "UNROLLED_LIGHTS"));
+            defines.extend(key.one_sided.then_some("ONE_SIDED"));
             let text = crate::shader::compose_variant("light_cache.wgsl", key.model, &defines)?;
             let text = match key.unrolled {
                 Some(count) => unrolled(&text, count as usize),
@@ -251,6 +254,7 @@ impl LightCache {
                     model: SpecularModel::Phong,
                     lights: LightKinds::ALL,
                     unrolled: None,
+                    one_sided: false,
                 };
                 parts.pipeline(device, key)?;
             }
@@ -534,6 +538,7 @@ impl LightCache {
                     model: draw.key.model,
                     lights: lights.kinds,
                     unrolled: lights.unrolled([slot]),
+                    one_sided: !self.two_sided[slot as usize],
                 };
                 match jobs.last_mut() {
                     Some(job)
@@ -567,6 +572,7 @@ impl LightCache {
                         model: draw.model,
                         lights: lights.kinds,
                         unrolled: lights.unrolled(draw.slots.iter().copied()),
+                        one_sided: draw.slots.iter().all(|&s| !self.two_sided[s as usize]),
                     },
                     mesh: draw.mesh,
                     first: order.len() as u32,

@@ -504,9 +504,12 @@ impl Renderer {
             light_data.len(),
             |slot| self.light_lists.count(slot),
         );
-        // A draw that lights in its shader reads the lights at constant indices where all its objects list them all.
+        // A draw that lights all its objects in its shader reads the lights at constant indices where they all list
+        // every light. Not a draw that picks per object (`Lighting::Either`): gallivm runs the lighting branch's code
+        // under a mask even where no lane takes it, and unrolled it would cost its cached objects every light, where
+        // the list's loop stops at once.
         for (key, draw) in keys.iter_mut().zip(&plan.draws) {
-            if !key.variant.deferred && key.variant.lighting != Lighting::Cached {
+            if !key.variant.deferred && key.variant.lighting == Lighting::Lit {
                 let listed = (draw.first..draw.first + draw.count).map(|slot| self.light_lists.count(slot as usize));
                 key.variant.unrolled = crate::unrolled_lights::every_light(listed, light_data.len());
             }
