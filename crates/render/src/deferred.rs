@@ -7,8 +7,10 @@
 //! lavapipe), every lane running the whole light loop whether or not its pixel is covered. The sphere grid's spheres
 //! at 1280×720 are about 1 pixel per triangle, so most lanes of a forward fragment shader lit nothing, and a fragment
 //! hidden behind a nearer one was lit too. The resolve lights whole blocks of covered pixels, each once. Where every
-//! deferred object is lit by every light, and there are at most [`UNROLLED_LIGHTS_MAX`](crate::unrolled_lights::UNROLLED_LIGHTS_MAX), it reads the lights at
-//! constant indices ([`Resolve::unrolled`], `unrolled_lights`). The measurements are in `report/sphere_grid.md` ("Deferred lighting").
+//! deferred object is lit by every light, and there are at most
+//! [`UNROLLED_LIGHTS_MAX`](crate::unrolled_lights::UNROLLED_LIGHTS_MAX), it reads the lights at constant indices
+//! ([`Resolve::unrolled`], `unrolled_lights`). The measurements are in `report/sphere_grid.md` ("Deferred
+//! lighting").
 //!
 //! What is deferred: those draws with no base-colour texture, vertex colours or alpha mask (their tint is 1, so the
 //! surface is all the resolve needs), of one reflection model (the one with the most such objects: the resolve is
@@ -51,7 +53,8 @@ pub struct Resolve {
     /// The frame's kinds of light.
     pub lights: LightKinds,
     /// The frame's light count, where every deferred object is lit by every light (at most
-    /// [`UNROLLED_LIGHTS_MAX`](crate::unrolled_lights::UNROLLED_LIGHTS_MAX)): the lights are read at constant indices, in a loop unrolled that many times.
+    /// [`UNROLLED_LIGHTS_MAX`](crate::unrolled_lights::UNROLLED_LIGHTS_MAX)): the lights are read at constant
+    /// indices, in a loop unrolled that many times.
     /// `None`: each pixel's object's light list is read, as the forward shader does.
     pub unrolled: Option<u32>,
 }

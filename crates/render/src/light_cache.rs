@@ -595,7 +595,6 @@ impl LightCache {
         for job in &jobs {
             compute.pipeline(device, job.key)?;
         }
-
         if grown || self.group.is_none() {
             self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("glint light cache"),

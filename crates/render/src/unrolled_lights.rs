@@ -7,8 +7,10 @@
 //!
 //! Why: gallivm (lavapipe) loads a storage buffer's words lane by lane wherever the index is not a constant, so a
 //! light read through a light list costs each lane its 28 words; at a constant index it loads each word once for
-//! all the lanes it shades together. Measured in `report/sphere_grid.md` ("Deferred lighting", "The lights at
-//! constant indices in the cache pass").
+//! all the lanes it shades together. Unrolled calls must not sit in a branch that lanes may skip: gallivm runs a
+//! branch's code under a mask whichever way its lanes go (and leaves a loop at once where no lane is in it), so
+//! there they would cost every lane every light. Measured in `report/sphere_grid.md` ("Deferred lighting",
+//! "Lights at constant indices in every shader that lights").
 
 use crate::gpu_types::LightData;
 

@@ -50,10 +50,10 @@ pub struct Variant {
     /// The kinds of light the frame has: the lighting code keeps only their branches. A drawable's variant has
     /// [`LightKinds::ALL`]; the renderer narrows it per frame.
     pub lights: LightKinds,
-    /// The frame's light count, where the draw lights in its shader and every one of its objects lists every light
-    /// (at most `unrolled_lights::UNROLLED_LIGHTS_MAX`): the shader reads them at constant indices
-    /// (`crate::unrolled_lights`). `None` (a drawable's variant, and every draw that only reads the cache or is
-    /// deferred): each object's light list is read. Set by the renderer per frame.
+    /// The frame's light count, where the draw lights all its objects in its shader ([`Lighting::Lit`], not
+    /// deferred) and every one of them lists every light (at most `unrolled_lights::UNROLLED_LIGHTS_MAX`): the
+    /// shader reads them at constant indices (`crate::unrolled_lights`). `None` (a drawable's variant, and every
+    /// other draw): each object's light list is read. Set by the renderer per frame.
     pub unrolled: Option<u32>,
 }
 
