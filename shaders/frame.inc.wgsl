@@ -19,8 +19,8 @@ struct Object {
     // Cofactor of the model-view's 3x3 part, scaled to unit range.
     normal_matrix: mat3x3<f32>,
     material: Material,
-    // Cached lighting (light_cache.wgsl): (first entry in lit_cache, entries before the back side's or 0 for one
-    // side, 1 if cached else 0, unused).
+    // Cached lighting (light_cache.wgsl): (first unit in lit_cache (a Phong object's: first vertex in
+    // normal_cache), units before the back side's or 0 for one side, 1 if cached else 0, first entry in eye_cache).
     cache: vec4<u32>,
 }
 
@@ -30,9 +30,15 @@ struct Object {
 // Each object's light list (glint_render::light_lists): for the object record r, at r * (light_count + 1), the
 // number of lights that can change its colour, then their indices into `lights`.
 @group(0) @binding(3) var<storage, read> light_lists: array<u32>;
-// Cached lighting: per object, what shade_sides gives for each vertex (Gouraud) or triangle (flat), packed to 16-bit unorm pairs
-// (light_cache.wgsl).
-@group(0) @binding(4) var<storage, read> lit_cache: array<vec4<u32>>;
+// Cached lighting: per object, what shade_sides gives for each vertex (Gouraud) or triangle (flat), packed to 16-bit
+// unorm pairs (light_cache.wgsl): each entry one unit (the colour) or, for a textured object, two (then the secondary
+// part). Every object of a draw is textured or none is: a TEXTURED draw reads two units an entry.
+@group(0) @binding(4) var<storage, read> lit_cache: array<vec2<u32>>;
+// Cached eye-space positions (w = 1): per cached object, each mesh vertex's, written by the cache pass with its
+// lighting (light_cache.wgsl), so that a cached vertex loads three words where it would load and apply its object's
+// model-view. And a cached Phong object's eye-space normals (not normalised), three floats a vertex.
+@group(0) @binding(6) var<storage, read> eye_cache: array<vec4<f32>>;
+@group(0) @binding(7) var<storage, read> normal_cache: array<f32>;
 #if UNROLLED_LIGHTS
 // The frame's lights again, as a uniform copy: read at constant indices by shade_parts where every object the
 // shader lights lists every light (glint_render::unrolled_lights).
@@ -107,6 +113,22 @@ fn to_eye(object: Object, p: vec3<f32>) -> vec3<f32> {
     return (object.model_view * vec4<f32>(p, 1.0)).xyz;
 }
 
+// The clip-space position of eye-space point `eye`: what the vertex stages output.
+fn to_clip(eye: vec3<f32>) -> vec4<f32> {
+    return frame.projection * vec4<f32>(eye, 1.0);
+}
+
+// The cached object record `instance`'s eye-space position of mesh vertex `vertex` (light_cache.wgsl).
+fn cached_eye(instance: u32, vertex: u32) -> vec3<f32> {
+    return eye_cache[objects[instance].cache.w + vertex].xyz;
+}
+
+// The cached Phong object record `instance`'s eye-space normal at mesh vertex `vertex` (light_cache.wgsl).
+fn cached_normal(instance: u32, vertex: u32) -> vec3<f32> {
+    let at = 3u * (objects[instance].cache.x + vertex);
+    return vec3<f32>(normal_cache[at], normal_cache[at + 1u], normal_cache[at + 2u]);
+}
+
 // Lit colour with RGB clamped to [0, 1], as the classic pipeline clamps per-vertex colours.
 fn clamp_colour(c: vec4<f32>) -> vec4<f32> {
     return vec4<f32>(clamp(c.rgb, vec3<f32>(0.0), vec3<f32>(1.0)), clamp(c.a, 0.0, 1.0));
@@ -164,20 +186,37 @@ struct SideColours {
     back: VertexLit,
 }
 
-fn unpack_lit(packed: vec4<u32>) -> VertexLit {
-    let secondary = unpack2x16unorm(packed.w);
-    return VertexLit(
-        vec4<f32>(unpack2x16unorm(packed.x), unpack2x16unorm(packed.y)),
-        vec3<f32>(unpack2x16unorm(packed.z), secondary.x),
-    );
+// The cached colour parts of the entry at unit `at` of lit_cache.
+fn cached_lit(at: u32) -> VertexLit {
+    let colour = lit_cache[at];
+    var lit = VertexLit(vec4<f32>(unpack2x16unorm(colour.x), unpack2x16unorm(colour.y)), vec3<f32>(0.0));
+#if TEXTURED
+    let secondary = lit_cache[at + 1u];
+    lit.secondary = vec3<f32>(unpack2x16unorm(secondary.x), unpack2x16unorm(secondary.y).x);
+#endif
+    return lit;
+}
+
+// Units of lit_cache per entry in this draw.
+fn cache_units() -> u32 {
+#if TEXTURED
+    return 2u;
+#else
+    return 1u;
+#endif
+}
+
+// An object's cached colour parts for entry `entry` (a vertex or a triangle), front side.
+fn cached_front(object: Object, entry: u32) -> VertexLit {
+    return cached_lit(object.cache.x + cache_units() * entry);
 }
 
 // An object's cached colour parts for entry `entry` (a vertex or a triangle), both sides.
 fn cached_sides(object: Object, entry: u32) -> SideColours {
-    let front = unpack_lit(lit_cache[object.cache.x + entry]);
+    let front = cached_front(object, entry);
     var back = front;
     if object.cache.y != 0u {
-        back = unpack_lit(lit_cache[object.cache.x + object.cache.y + entry]);
+        back = cached_lit(object.cache.x + object.cache.y + cache_units() * entry);
     }
     return SideColours(front, back);
 }

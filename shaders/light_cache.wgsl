@@ -2,8 +2,12 @@
 // light every frame — each vertex of a Gouraud object, each triangle of a flat one — and keeps the results between
 // frames; it runs only for the objects whose model-view, material or lights changed. Each entry is what
 // `shade_sides` gives (the clamped colour and secondary part of the front, and of the back for a two-sided
-// material), packed as 16-bit unsigned normalised pairs: colours are clamped to [0, 1] before they are packed, and
-// are then kept to 1/65535 (1/257 of 1/255).
+// material), packed as 16-bit unsigned normalised pairs, in units of two words: the colour, and for a textured
+// object the secondary part (0 untextured) in a second unit. Colours are clamped to [0, 1] before they are packed,
+// and are then kept to 1/65535 (1/257 of 1/255). With them it keeps each of a cached object's mesh vertices'
+// eye-space position (`eyes`, read by the draws as eye_cache), and a Phong object's eye-space normals (`eye_normals`,
+// normal_cache), so that a cached vertex neither loads nor applies its object's model-view: gallivm loads a storage
+// word lane by lane where the index is not a constant.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 
@@ -15,23 +19,27 @@ struct Job {
     pad: u32,
 }
 
-@group(3) @binding(0) var<storage, read_write> cache: array<vec4<u32>>;
+@group(3) @binding(0) var<storage, read_write> cache: array<vec2<u32>>;
 @group(3) @binding(1) var<storage, read> dirty: array<u32>;
 @group(3) @binding(2) var<uniform> job: Job;
+@group(3) @binding(3) var<storage, read_write> eyes: array<vec4<f32>>;
+@group(3) @binding(4) var<storage, read_write> eye_normals: array<f32>;
 
-fn pack_lit(lit: VertexLit) -> vec4<u32> {
-    return vec4<u32>(
-        pack2x16unorm(lit.colour.rg),
-        pack2x16unorm(lit.colour.ba),
-        pack2x16unorm(lit.secondary.rg),
-        pack2x16unorm(vec2<f32>(lit.secondary.b, 0.0)),
-    );
+// One side's colour parts at unit `at`: the colour, and for a textured object the secondary part in the next unit
+// (untextured, it is 0).
+fn store_lit(at: u32, lit: VertexLit, textured: bool) {
+    cache[at] = vec2<u32>(pack2x16unorm(lit.colour.rg), pack2x16unorm(lit.colour.ba));
+    if textured {
+        cache[at + 1u] = vec2<u32>(pack2x16unorm(lit.secondary.rg), pack2x16unorm(vec2<f32>(lit.secondary.b, 0.0)));
+    }
 }
 
 fn store(object: Object, entry: u32, sides: SideColours) {
-    cache[object.cache.x + entry] = pack_lit(sides.front);
+    let textured = has_flag(object.material, FLAG_TEXTURED);
+    let at = select(1u, 2u, textured) * entry;
+    store_lit(object.cache.x + at, sides.front, textured);
     if object.cache.y != 0u {
-        cache[object.cache.x + object.cache.y + entry] = pack_lit(sides.back);
+        store_lit(object.cache.x + object.cache.y + at, sides.back, textured);
     }
 }
 
@@ -47,6 +55,13 @@ fn sides_lit(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>, slot
 #endif
 }
 
+// Keeps mesh vertex `vertex`'s eye-space position for `object`, as the draws work it out; returns it.
+fn store_eye(object: Object, vertex: u32) -> vec3<f32> {
+    let eye = to_eye(object, vertex_position(vertex));
+    eyes[object.cache.w + vertex] = vec4<f32>(eye, 1.0);
+    return eye;
+}
+
 // Gouraud: every vertex, as shade_gouraud.wgsl's vertex stage lights it.
 @compute @workgroup_size(64)
 fn cache_vertices(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -59,9 +74,35 @@ fn cache_vertices(@builtin(global_invocation_id) id: vec3<u32>) {
 // Vertex `vertex` of the object record `slot`, lit as shade_gouraud.wgsl's vertex stage lights it.
 fn cache_vertex(slot: u32, vertex: u32) {
     let object = objects[slot];
-    let eye = to_eye(object, vertex_position(vertex));
+    let eye = store_eye(object, vertex);
     let normal = object.normal_matrix * vertex_normal(vertex);
     store(object, vertex, sides_lit(eye, normal, object.material, vertex_tint(object, vertex), slot));
+}
+
+// Flat: the eye-space position of every mesh vertex (the flat layout's added vertices are copies of mesh vertices,
+// and read their copy's), as shade_flat.wgsl's vertex stage would work it out.
+@compute @workgroup_size(64)
+fn cache_eyes(@builtin(global_invocation_id) id: vec3<u32>) {
+    if id.x >= job.entries || id.y >= job.count {
+        return;
+    }
+    store_eye(objects[dirty[job.first + id.y]], id.x);
+}
+
+// Phong: the eye-space position and normal of every mesh vertex, as shade_phong.wgsl's vertex stage would work them
+// out (its fragments light them).
+@compute @workgroup_size(64)
+fn cache_surfaces(@builtin(global_invocation_id) id: vec3<u32>) {
+    if id.x >= job.entries || id.y >= job.count {
+        return;
+    }
+    let object = objects[dirty[job.first + id.y]];
+    store_eye(object, id.x);
+    let normal = object.normal_matrix * vertex_normal(id.x);
+    let at = 3u * (object.cache.x + id.x);
+    eye_normals[at] = normal.x;
+    eye_normals[at + 1u] = normal.y;
+    eye_normals[at + 2u] = normal.z;
 }
 
 // Gouraud, only the vertices a culled draw keeps (glint_render::triangle_culling): dirty[first..first + count] holds

@@ -121,8 +121,21 @@ fn layout_vertex(vertex: VertexIn, instance: u32, face: Face) -> VertexOut {
     let source = vertex.at.x;
     let triangle = vertex.at.y;
     var out: VertexOut;
-    let corner = to_eye(object, vertex.position);
-    out.clip = frame.projection * vec4<f32>(corner, 1.0);
+#if CACHED
+#if LIT
+    if object.cache.z != 0u {
+        out.clip = to_clip(cached_eye(instance, source));
+    } else {
+        out.clip = to_clip(to_eye(object, vertex.position));
+    }
+#else
+    // A cached vertex's eye-space position comes from the cache (at the mesh vertex it copies): its object's
+    // model-view is never loaded.
+    out.clip = to_clip(cached_eye(instance, source));
+#endif
+#else
+    out.clip = to_clip(to_eye(object, vertex.position));
+#endif
 #if TEXTURED
     out.uv = vertex_uv(object, source);
 #endif
@@ -139,7 +152,7 @@ fn layout_vertex(vertex: VertexIn, instance: u32, face: Face) -> VertexOut {
 #if TWO_SIDED
     let sides = cached_sides(object, triangle);
 #else
-    let front = unpack_lit(lit_cache[object.cache.x + triangle]);
+    let front = cached_front(object, triangle);
     let sides = SideColours(front, front);
 #endif
     out.front_colour = sides.front.colour;

@@ -46,7 +46,7 @@ fn cached(object: Object, index: u32) -> SideColours {
 #if TWO_SIDED
     return cached_sides(object, index);
 #else
-    let front = unpack_lit(lit_cache[object.cache.x + index]);
+    let front = cached_front(object, index);
     return SideColours(front, front);
 #endif
 }
@@ -65,23 +65,29 @@ fn vs_main(vertex: VertexIn, @builtin(vertex_index) index: u32, @builtin(instanc
 #endif
 
 // Vertex `index` of the mesh for the object record `instance`.
+// A cached vertex's eye-space position comes from the cache with its colours: its object's model-view is never
+// loaded.
 fn shade_vertex(vertex: VertexIn, index: u32, instance: u32) -> VertexOut {
     let object = objects[instance];
-    let eye = to_eye(object, vertex.position);
     var out: VertexOut;
-    out.clip = frame.projection * vec4<f32>(eye, 1.0);
     var sides: SideColours;
 #if CACHED
 #if LIT
     if object.cache.z != 0u {
+        out.clip = to_clip(cached_eye(instance, index));
         sides = cached(object, index);
     } else {
+        let eye = to_eye(object, vertex.position);
+        out.clip = to_clip(eye);
         sides = lit_sides(object, eye, vertex, instance);
     }
 #else
+    out.clip = to_clip(cached_eye(instance, index));
     sides = cached(object, index);
 #endif
 #else
+    let eye = to_eye(object, vertex.position);
+    out.clip = to_clip(eye);
     sides = lit_sides(object, eye, vertex, instance);
 #endif
     out.colour = sides.front.colour;

@@ -3,6 +3,8 @@
 // sample tinting the primary part. Composed per variant (glint_render::variant): texture coordinates and vertex
 // colours are carried only where the objects have them. A DEFERRED draw's fragments write their point and normal to the
 // G-buffer instead (surface.inc.wgsl), and deferred_resolve.wgsl lights them, once per pixel (glint_render::deferred).
+// An object that held still since its inputs last changed is cached (CACHED, glint_render::light_cache): its
+// vertices' eye-space positions and normals come from the cache; LIT and CACHED together pick per object.
 #include "light_model.inc.wgsl"
 #include "frame.inc.wgsl"
 #include "mesh_vertex.inc.wgsl"
@@ -24,23 +26,39 @@ struct VertexOut {
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
     let at = culled_corner(index);
-    return shade_vertex(pulled_vertex(at.y, at.x), at.x);
+    return shade_vertex(pulled_vertex(at.y, at.x), at.y, at.x);
 }
 #else
 @vertex
-fn vs_main(vertex: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
-    return shade_vertex(vertex, instance);
+fn vs_main(vertex: VertexIn, @builtin(vertex_index) index: u32, @builtin(instance_index) instance: u32) -> VertexOut {
+    return shade_vertex(vertex, index, instance);
 }
 #endif
 
-// A mesh vertex for the object record `instance`.
-fn shade_vertex(vertex: VertexIn, instance: u32) -> VertexOut {
-    let object = objects[instance];
-    let eye = to_eye(object, vertex.position);
+// Mesh vertex `index` for the object record `instance`. A cached object's surface (CACHED: its eye-space position
+// and normal, light_cache.wgsl) comes from the cache: its model-view and normal matrix are never loaded.
+fn shade_vertex(vertex: VertexIn, index: u32, instance: u32) -> VertexOut {
     var out: VertexOut;
-    out.clip = frame.projection * vec4<f32>(eye, 1.0);
-    out.eye = eye;
+#if CACHED
+#if LIT
+    let object = objects[instance];
+    if object.cache.z != 0u {
+        out.eye = cached_eye(instance, index);
+        out.normal = cached_normal(instance, index);
+    } else {
+        out.eye = to_eye(object, vertex.position);
+        out.normal = object.normal_matrix * vertex.normal;
+    }
+#else
+    out.eye = cached_eye(instance, index);
+    out.normal = cached_normal(instance, index);
+#endif
+#else
+    let object = objects[instance];
+    out.eye = to_eye(object, vertex.position);
     out.normal = object.normal_matrix * vertex.normal;
+#endif
+    out.clip = to_clip(out.eye);
     out.instance = instance;
 #if TEXTURED
     out.uv = vertex.uv;

@@ -1,7 +1,8 @@
 //! Cached lighting (`glint_render::light_cache`): Gouraud vertices and flat triangles are lit by a compute pass and
 //! kept between frames. The picture matches the f64 reference in every frame, on each backend; a static frame
 //! lights nothing; moving one object lights that one again; a light, the global ambient or the viewer lights every
-//! cached object again; Phong objects are never cached (counts from `FrameStats::objects_lit`).
+//! cached object again, and so does the camera (the cache keeps eye-space positions); Phong objects keep only their
+//! surfaces, which lights leave as they were (counts from `FrameStats::objects_lit` and `surfaces_kept`).
 
 mod common;
 
@@ -166,6 +167,11 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
         (0, 4),
         "an object became two-sided: the cache is laid out again"
     );
+    // The same pose, another field of view (`frame` checks the picture against the reference): the camera's
+    // matrices changed, so the plan is made anew, as in the first frame.
+    let zoomed = Camera::perspective(0.6, 0.5, 40.0, 384, 192).unwrap();
+    s.app.world_mut().entity_mut(s.camera).insert(zoomed);
+    assert_eq!((lit(&mut s), lit(&mut s)), (2, 2), "the projection changed");
     let (lit_now, still) = frame(&mut renderer, &mut s);
     let (lit_again, again) = frame(&mut renderer, &mut s);
     assert_eq!((lit_now, lit_again), (0, 0));
@@ -254,8 +260,40 @@ fn under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_the
     );
 }
 
+/// A Phong object's surface (its vertices' eye-space positions and normals) is kept by the cache pass the first
+/// frame it holds still and read from the cache after; lights do not change it. Every frame matches the reference
+/// (`frame`), so a surface kept wrong, or read where it is stale, would show.
+fn phong_surfaces_are_kept_once_objects_hold_still() {
+    let mut renderer = common::gpu();
+    let mut s = scene();
+    let mut kept = |s: &mut Scene| {
+        frame(&mut renderer, s);
+        renderer.last_stats().surfaces_kept
+    };
+    assert_eq!(
+        kept(&mut s),
+        0,
+        "the first frame works the cube's surface out in its draw"
+    );
+    assert_eq!(kept(&mut s), 1, "it held still: now it is kept");
+    assert_eq!(kept(&mut s), 0, "a static frame keeps nothing");
+    s.app.world_mut().get_mut::<Transform>(s.objects[4]).unwrap().rotation *= glam::DQuat::from_rotation_y(0.4);
+    assert_eq!(kept(&mut s), 0, "the cube turned: drawn uncached");
+    assert_eq!(kept(&mut s), 1, "and kept once it held still");
+    s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
+    assert_eq!((kept(&mut s), kept(&mut s)), (0, 0), "a light moved: the surface stays");
+    let zoomed = Camera::perspective(0.6, 0.5, 40.0, 384, 192).unwrap();
+    s.app.world_mut().entity_mut(s.camera).insert(zoomed);
+    assert_eq!(
+        (kept(&mut s), kept(&mut s)),
+        (0, 1),
+        "the camera changed: kept again once it held still"
+    );
+}
+
 common::on_each_backend!(
     cached_lighting_matches_the_reference_and_lights_only_what_changed,
+    phong_surfaces_are_kept_once_objects_hold_still,
     gouraud_objects_settle_where_moving_draws_are_culled,
     under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_their_lists_keep,
 );

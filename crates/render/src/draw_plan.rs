@@ -60,19 +60,15 @@ pub struct DrawPlan {
     opaque_draws: usize,
 }
 
-/// The shader variant of a drawable. A vertex-lit mode's lighting is `Either` here and the lights are all kinds;
-/// the renderer narrows both per draw and frame, to what the lighting cache holds and the frame's lights are.
+/// The shader variant of a drawable. Its lighting is `Either` here and the lights are all kinds; the renderer narrows
+/// both per draw and frame, to what the lighting cache holds and the frame's lights are.
 fn variant(d: &Drawable) -> Variant {
     Variant {
         textured: d.texture.is_some(),
         tinted: d.flags & flags::VERTEX_COLOURS != 0,
         two_sided: d.material.two_sided(),
         masked: matches!(d.material.alpha_mode(), glint_scene::AlphaMode::Mask { .. }),
-        lighting: if d.mode == ShadingMode::Phong {
-            Lighting::Lit
-        } else {
-            Lighting::Either
-        },
+        lighting: Lighting::Either,
         culled: false,
         exact_sphere: d.exact_sphere,
         deferred: false,

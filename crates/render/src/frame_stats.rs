@@ -44,6 +44,9 @@ pub struct FrameStats {
     pub objects_lit_in_part: usize,
     /// The vertices lit for those objects (each once).
     pub listed_vertices_lit: usize,
+    /// Phong objects whose surfaces (eye-space positions and normals) the cache pass kept this frame: those that
+    /// held still since their inputs last changed; none in a static frame.
+    pub surfaces_kept: usize,
     /// Draws deferred (`glint_render::deferred`: opaque Phong draws and flat draws lit per fragment): their surfaces
     /// written to the G-buffer and lit once per pixel by the resolve.
     pub deferred_draws: usize,

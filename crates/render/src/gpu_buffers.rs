@@ -117,12 +117,16 @@ pub struct FrameBindings {
     cache_generation: Option<u64>,
 }
 
-/// The lighting cache buffer the render group binds (binding 4), with its generation, and the cache pass's group 0
-/// layout where the device has the pass.
+/// The lighting cache's buffers the render group binds (bindings 4, 6 and 7), with their generation, and the cache
+/// pass's group 0 layout where the device has the pass.
 pub struct CacheBinding<'a> {
     /// The cache.
     pub buffer: &'a wgpu::Buffer,
-    /// Moves whenever the buffer is replaced.
+    /// The cached objects' eye-space positions.
+    pub eyes: &'a wgpu::Buffer,
+    /// The cached Phong objects' eye-space normals.
+    pub normals: &'a wgpu::Buffer,
+    /// Moves whenever a buffer is replaced.
     pub generation: u64,
     /// The cache pass's group 0 layout.
     pub compute_layout: Option<&'a wgpu::BindGroupLayout>,
@@ -199,6 +203,14 @@ impl FrameBindings {
             entries.push(wgpu::BindGroupEntry {
                 binding: 4,
                 resource: cache.buffer.as_entire_binding(),
+            });
+            entries.push(wgpu::BindGroupEntry {
+                binding: 6,
+                resource: cache.eyes.as_entire_binding(),
+            });
+            entries.push(wgpu::BindGroupEntry {
+                binding: 7,
+                resource: cache.normals.as_entire_binding(),
             });
             self.group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("glint frame"),

@@ -80,7 +80,8 @@ pub struct ObjectData {
     pub normal_matrix: [[f32; 4]; 3],
     /// The object's material.
     pub material: MaterialData,
-    /// Cached lighting (`light_cache`): (first entry, entries before the back side's or 0, 1 if cached else 0, 0).
+    /// Cached lighting (`light_cache::CacheSlot`): (first unit, units before the back side's or 0, 1 if cached else
+    /// 0, first eye-space position).
     pub cache: [u32; 4],
 }
 

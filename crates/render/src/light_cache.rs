@@ -10,12 +10,23 @@
 //! list (`triangle_culling`) is lit that frame only at the vertices the list keeps ([`Listed`]), and whole the first
 //! frame they hold still.
 //!
-//! Each entry is `shade_sides`'s result packed as four `u32`s of 16-bit unsigned normalised pairs (colour RGBA,
-//! secondary RGB): 16 bytes per vertex or triangle, twice that for a two-sided material. The colours are clamped to
-//! [0, 1] before they are packed and are kept to 1/65535 (1/257 of 1/255); the f16 packing functions would need a
-//! shader capability some devices lack. Objects are cached in plan order while the cache fits
-//! the device's largest storage binding and [`LIGHT_CACHE_BUDGET`]; the others, Phong objects, meshes split into
-//! chunks, and every object on a device without compute shaders are lit in their draws as before.
+//! With its lighting, each cached object keeps its mesh vertices' eye-space positions (`eyes`, 16 bytes each, a
+//! buffer of its own so that each fits the storage-binding limit), worked out by the pass from the same model-view
+//! as the draws would: a cached vertex then loads three words and applies the projection (a uniform), where working
+//! its position out loaded its object's model-view lane by lane (gallivm loads a storage word lane by lane wherever
+//! the index is not a constant). Phong objects are cached too, for their surfaces alone: the eye-space positions and
+//! normals (`normals`, 12 bytes a vertex, a third buffer) of the vertices of the Phong objects that held still since
+//! the last frame, as the vertex stage would work them out; the fragments light them as before. A Phong object whose
+//! inputs changed settles as a flat one does: drawn uncached that frame, cached the first frame they hold still.
+//!
+//! Each entry is `shade_sides`'s result packed as 16-bit unsigned normalised pairs: the colour RGBA in two `u32`s (8
+//! bytes per vertex or triangle), and for a textured object the secondary RGB in two more (16 bytes); twice that
+//! for a two-sided material. An untextured object's secondary part is 0, so it is not kept: 10,000 flat spheres of
+//! 960 triangles then fit lavapipe's 128 MiB storage binding (77 MB, where 16-byte entries took 154). The colours
+//! are clamped to [0, 1] before they are packed and are kept to 1/65535 (1/257 of 1/255); the f16 packing functions
+//! would need a shader capability some devices lack. Objects are cached in plan order while the cache fits the
+//! device's largest storage binding and [`LIGHT_CACHE_BUDGET`]; the others, meshes split into chunks, and every
+//! object on a device without compute shaders are lit in their draws as before.
 
 use std::collections::HashMap;
 
@@ -25,11 +36,13 @@ use glint_scene::{Material, ShadingMode, SpecularModel};
 use crate::RenderError;
 use crate::draw_plan::DrawPlan;
 use crate::gpu_buffers::GrowBuffer;
+use crate::gpu_types::{ObjectData, flags};
 use crate::light_kinds::LightKinds;
 use crate::mesh_store::MeshStore;
 use crate::unrolled_lights::{every_light, unrolled};
 
-/// The most bytes the lighting cache takes (it may take less: the device's largest storage binding).
+/// The most bytes each of the lighting cache's three buffers (colours, eye-space positions, Phong normals) takes (it
+/// may take less: the device's largest storage binding).
 pub const LIGHT_CACHE_BUDGET: u64 = 256 << 20;
 
 /// A Gouraud object whose inputs changed in a culled draw is lit by the cache pass at the vertices the draw's list
@@ -62,14 +75,31 @@ pub enum InCulledDraw {
     InPart,
 }
 
-/// Bytes of one cache entry.
-const ENTRY_BYTES: u64 = 16;
+/// Bytes of one cache unit: an entry is one unit (the colour) or, for a textured object, two (and the secondary
+/// part), so that untextured objects take half the memory and more of them fit the storage-binding limit.
+const UNIT_BYTES: u64 = 8;
+
+/// Units per entry of an object with `record`: 2 where it is textured.
+fn units(record: &ObjectData) -> u32 {
+    if record.material.params[3] as u32 & flags::TEXTURED != 0 {
+        2
+    } else {
+        1
+    }
+}
 
 /// Invocations per workgroup in `light_cache.wgsl`.
 const WORKGROUP: u32 = 64;
 
-/// Where an object's entries are: `[first entry, back side offset or 0, cached 1/0, 0]` (WGSL `Object.cache`).
+/// Where an object's entries are: `[first unit (a Phong object's: first normal), back side offset in units or 0,
+/// cached 1/0, first eye-space position]` (WGSL `Object.cache`).
 pub type CacheSlot = [u32; 4];
+
+/// Bytes of one eye-space position.
+const EYE_BYTES: u64 = 16;
+
+/// Bytes of one Phong vertex's eye-space normal.
+const NORMAL_BYTES: u64 = 12;
 
 /// What invalidates every entry besides the lights: the global ambient and the viewer.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,6 +119,25 @@ enum Entries {
     Triangles,
     /// The listed vertices of Gouraud objects in culled draws ([`Listed`]).
     ListedVertices,
+    /// The eye-space position of every mesh vertex of each dirty flat object (Gouraud objects' are kept with their
+    /// vertices' lighting).
+    Eyes,
+    /// The eye-space position and normal of every mesh vertex of each dirty Phong object.
+    Surfaces,
+}
+
+impl PassKey {
+    /// The one pipeline of `entries` ([`Entries::Eyes`] or [`Entries::Surfaces`]): it lights nothing, so neither
+    /// the model nor the lights matter.
+    const fn unlit(entries: Entries) -> Self {
+        Self {
+            entries,
+            model: SpecularModel::Phong,
+            lights: LightKinds::ALL,
+            unrolled: None,
+            one_sided: true,
+        }
+    }
 }
 
 impl Entries {
@@ -97,6 +146,8 @@ impl Entries {
             Self::Vertices => "cache_vertices",
             Self::Triangles => "cache_triangles",
             Self::ListedVertices => "cache_listed_vertices",
+            Self::Eyes => "cache_eyes",
+            Self::Surfaces => "cache_surfaces",
         }
     }
 }
@@ -185,18 +236,25 @@ impl ComputeParts {
 pub struct LightCache {
     compute: Option<ComputeParts>,
     cache: wgpu::Buffer,
+    /// The cached objects' eye-space positions.
+    eyes: wgpu::Buffer,
+    /// The cached Phong objects' eye-space normals.
+    normals: wgpu::Buffer,
     dirty: GrowBuffer,
     jobs: GrowBuffer,
     /// Group 3, remade when one of its buffers is.
     group: Option<wgpu::BindGroup>,
-    /// Moves whenever `cache` is replaced (the render group's binding 4 must follow).
+    /// Moves whenever `cache`, `eyes` or `normals` is replaced (the render group's bindings 4, 6 and 7 must follow).
     generation: u64,
     /// Per record slot.
     slots: Vec<CacheSlot>,
     /// Two-sided when laid out, per record slot.
     two_sided: Vec<bool>,
-    /// Flat (entries per triangle), per record slot.
-    flat: Vec<bool>,
+    /// Units per entry when laid out ([`units`]), per record slot.
+    units: Vec<u32>,
+    /// The shading mode when laid out, per record slot: a flat or Phong object settles (drawn uncached the frame its
+    /// inputs change, cached once they hold still), and a Phong one keeps no lighting, only its surface.
+    modes: Vec<Option<ShadingMode>>,
     /// Whether the record's entries hold its lighting (what its `cache[2]` on the GPU says), per record slot.
     valid: Vec<bool>,
     /// Objects lit in their draws (flat) or in part (Gouraud, [`Prepared::partly`]) last frame because their inputs
@@ -207,6 +265,7 @@ pub struct LightCache {
 }
 
 /// One dispatch of the cache pass.
+#[derive(Clone, Copy)]
 struct Job {
     key: PassKey,
     mesh: glint_scene::MeshHandle,
@@ -258,18 +317,23 @@ impl LightCache {
                 };
                 parts.pipeline(device, key)?;
             }
+            parts.pipeline(device, PassKey::unlit(Entries::Eyes))?;
+            parts.pipeline(device, PassKey::unlit(Entries::Surfaces))?;
         }
         let job_stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
         Ok(Self {
             compute,
             cache: Self::allocate(device, 256),
+            eyes: Self::allocate(device, 256),
+            normals: Self::allocate(device, 256),
             dirty: GrowBuffer::new(device, "glint light cache dirty list", wgpu::BufferUsages::STORAGE),
             jobs: GrowBuffer::new(device, "glint light cache jobs", wgpu::BufferUsages::UNIFORM),
             group: None,
             generation: 0,
             slots: Vec::new(),
             two_sided: Vec::new(),
-            flat: Vec::new(),
+            units: Vec::new(),
+            modes: Vec::new(),
             valid: Vec::new(),
             settling: Vec::new(),
             lighting: None,
@@ -306,6 +370,8 @@ impl LightCache {
                         min_binding_size: wgpu::BufferSize::new(16),
                     },
                 ),
+                layout_entry(3, storage(false)),
+                layout_entry(4, storage(false)),
             ],
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -330,9 +396,10 @@ impl LightCache {
         })
     }
 
-    /// The cache buffer (the render pipelines' group 0, binding 4) and its generation.
-    pub fn buffer(&self) -> (&wgpu::Buffer, u64) {
-        (&self.cache, self.generation)
+    /// The colour, eye-space position and normal buffers (the render pipelines' group 0, bindings 4, 6 and 7) and
+    /// their generation.
+    pub fn buffers(&self) -> ([&wgpu::Buffer; 3], u64) {
+        ([&self.cache, &self.eyes, &self.normals], self.generation)
     }
 
     /// The layout of the cache pass's group 0, where the device has the pass.
@@ -342,7 +409,16 @@ impl LightCache {
 
     /// Bytes on the GPU.
     pub fn bytes(&self) -> u64 {
-        self.cache.size() + self.dirty.buffer().size() + self.jobs.buffer().size()
+        [
+            &self.cache,
+            &self.eyes,
+            &self.normals,
+            self.dirty.buffer(),
+            self.jobs.buffer(),
+        ]
+        .iter()
+        .map(|b| b.size())
+        .sum()
     }
 
     /// Lays the plan's objects out in the cache on a new plan (`changed` is `None`) or where a changed object's
@@ -376,8 +452,10 @@ impl LightCache {
                 .is_some_and(Material::two_sided)
         };
         let sides_changed = changed.is_some_and(|c| {
-            c.iter()
-                .any(|&s| self.two_sided.get(s as usize) != Some(&two_sided(s as usize)))
+            c.iter().any(|&s| {
+                self.two_sided.get(s as usize) != Some(&two_sided(s as usize))
+                    || self.units.get(s as usize) != Some(&units(&plan.objects[s as usize]))
+            })
         });
         let relayout = changed.is_none() || sides_changed || self.slots.len() != records;
         if relayout {
@@ -386,8 +464,13 @@ impl LightCache {
         let everything = relayout || lights_changed || self.lighting != Some(lighting);
         self.lighting = Some(lighting);
         let allocated = |slots: &[CacheSlot], s: u32| slots[s as usize][2] != 0;
+        // A Phong object keeps no lighting: a light, the global ambient or the viewer leaves its surface as it was.
         let stale: Vec<u32> = if everything {
-            (0..records as u32).filter(|&s| allocated(&self.slots, s)).collect()
+            (0..records as u32)
+                .filter(|&s| {
+                    allocated(&self.slots, s) && (relayout || self.modes[s as usize] != Some(ShadingMode::Phong))
+                })
+                .collect()
         } else {
             changed
                 .unwrap_or_default()
@@ -410,10 +493,12 @@ impl LightCache {
         for &slot in &stale {
             is_stale[slot as usize] = true;
             let culled = in_culled_draw.get(slot as usize).copied().unwrap_or_default();
-            if self.flat[slot as usize] || culled == InCulledDraw::InDraw {
+            let settles = matches!(self.modes[slot as usize], Some(ShadingMode::Flat | ShadingMode::Phong));
+            if settles || culled == InCulledDraw::InDraw {
                 // A flat object whose inputs changed is lit in its draw this frame and cached once they hold still
                 // for a frame: lighting its triangles every frame would cost more than its fragments. So is a
-                // Gouraud one with few lights in a culled draw: its draw lights only the vertices it keeps.
+                // Gouraud one with few lights in a culled draw: its draw lights only the vertices it keeps. A Phong
+                // one's draw works its surface out this frame.
                 self.set_valid(slot, false, &mut write);
                 settling.push(slot);
             } else if culled == InCulledDraw::InPart {
@@ -457,47 +542,66 @@ impl LightCache {
     }
 
     fn lay_out(&mut self, device: &wgpu::Device, world: &World, plan: &DrawPlan, meshes: &MeshStore) {
-        let limit = device.limits().max_storage_buffer_binding_size.min(LIGHT_CACHE_BUDGET) / ENTRY_BYTES;
-        let mut next: u64 = 0;
+        let binding = device.limits().max_storage_buffer_binding_size.min(LIGHT_CACHE_BUDGET);
+        let limits = [binding / UNIT_BYTES, binding / EYE_BYTES, binding / NORMAL_BYTES];
+        // Next free unit of colours, eye-space position and normal.
+        let mut next = [0u64; 3];
         self.slots.clear();
         self.two_sided.clear();
-        self.flat.clear();
+        self.units.clear();
+        self.modes.clear();
         self.valid.clear();
         self.settling.clear();
-        for &(entity, mesh) in &plan.sources {
+        for (&(entity, mesh), record) in plan.sources.iter().zip(&plan.objects) {
             let material = world.get::<Material>(entity);
             let two_sided = material.is_some_and(Material::two_sided);
             self.two_sided.push(two_sided);
+            let units = units(record);
+            self.units.push(units);
             let mode = world.get::<ShadingMode>(entity).copied();
-            let entries = match (mode, meshes.get(mesh)) {
-                (Some(ShadingMode::Gouraud), Some(m)) if m.chunks.len() == 1 => m.counts.0,
-                (Some(ShadingMode::Flat), Some(m)) if m.chunks.len() == 1 => m.counts.1,
-                _ => 0,
-            };
-            self.flat.push(mode == Some(ShadingMode::Flat));
+            self.modes.push(mode);
             self.valid.push(false);
-            let sides = if two_sided { 2 } else { 1 };
-            let needed = u64::from(entries) * sides;
-            if entries == 0 || next + needed > limit {
+            // Colour units (one side), eye-space positions and normals the object takes.
+            let (side, eyes, normals) = match (mode, meshes.get(mesh)) {
+                (Some(ShadingMode::Gouraud), Some(m)) if m.chunks.len() == 1 => (m.counts.0 * units, m.counts.0, 0),
+                (Some(ShadingMode::Flat), Some(m)) if m.chunks.len() == 1 => (m.counts.1 * units, m.counts.0, 0),
+                (Some(ShadingMode::Phong), Some(m)) if m.chunks.len() == 1 => (0, m.counts.0, m.counts.0),
+                _ => (0, 0, 0),
+            };
+            let needed = [
+                u64::from(side) * if two_sided { 2 } else { 1 },
+                u64::from(eyes),
+                u64::from(normals),
+            ];
+            if eyes == 0 || (0..3).any(|k| next[k] + needed[k] > limits[k]) {
                 self.slots.push([0; 4]);
                 continue;
             }
+            let first = if normals > 0 { next[2] } else { next[0] };
             self.slots
-                .push([next as u32, if two_sided { entries } else { 0 }, 1, 0]);
-            next += needed;
+                .push([first as u32, if two_sided { side } else { 0 }, 1, next[1] as u32]);
+            for (n, k) in next.iter_mut().zip(needed) {
+                *n += k;
+            }
         }
-        let bytes = (next * ENTRY_BYTES).max(256).next_power_of_two();
-        if bytes > self.cache.size() || bytes * 4 <= self.cache.size() {
-            self.cache = Self::allocate(device, bytes);
-            self.generation += 1;
-            self.group = None;
+        let bytes = [UNIT_BYTES, EYE_BYTES, NORMAL_BYTES];
+        for ((buffer, count), size) in [&mut self.cache, &mut self.eyes, &mut self.normals]
+            .into_iter()
+            .zip(next)
+            .zip(bytes)
+        {
+            let bytes = (count * size).max(256).next_power_of_two();
+            if bytes > buffer.size() || bytes * 4 <= buffer.size() {
+                *buffer = Self::allocate(device, bytes);
+                self.generation += 1;
+                self.group = None;
+            }
         }
     }
 
     /// Records the cache pass for `dirty` (from [`Self::prepare`]) into `encoder`: one dispatch per run of dirty
     /// objects drawing the same mesh in the same mode, and per `listed` draw's vertices. `frame_group` is group 0
-    /// made with [`Self::frame_layout`]; `lights` are the frame's lights. Returns how many objects it lights whole,
-    /// and how many vertices listed.
+    /// made with [`Self::frame_layout`]; `lights` are the frame's lights. Returns what it did.
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
@@ -510,9 +614,9 @@ impl LightCache {
         dirty: &[u32],
         listed: &[Listed],
         lights: &PassLights,
-    ) -> Result<(usize, usize), RenderError> {
+    ) -> Result<PassCounts, RenderError> {
         if self.compute.is_none() || (dirty.is_empty() && listed.is_empty()) {
-            return Ok((0, 0));
+            return Ok(PassCounts::default());
         }
         // Runs of consecutive dirty slots in one draw (draws hold consecutive slots of one mesh and mode; a
         // translucent object has two draws of one slot, and is lit once).
@@ -522,24 +626,31 @@ impl LightCache {
         }
         let mut order: Vec<u32> = Vec::with_capacity(dirty.len());
         let mut jobs: Vec<Job> = Vec::new();
+        // Phong objects among them (their surfaces kept, nothing lit).
+        let mut surfaces = 0;
         let max_count = device.limits().max_compute_workgroups_per_dimension;
         for draw in &plan.draws {
             let (entries_of, entries) = match (draw.key.mode, meshes.get(draw.mesh)) {
                 (ShadingMode::Flat, Some(mesh)) => (Entries::Triangles, mesh.counts.1),
                 (ShadingMode::Gouraud, Some(mesh)) => (Entries::Vertices, mesh.counts.0),
+                (ShadingMode::Phong, Some(mesh)) => (Entries::Surfaces, mesh.counts.0),
                 _ => continue,
             };
             for slot in draw.first..draw.first + draw.count {
                 if !std::mem::take(&mut is_dirty[slot as usize]) {
                     continue;
                 }
-                let key = PassKey {
-                    entries: entries_of,
-                    model: draw.key.model,
-                    lights: lights.kinds,
-                    unrolled: lights.unrolled([slot]),
-                    one_sided: !self.two_sided[slot as usize],
+                let key = match entries_of {
+                    Entries::Surfaces => PassKey::unlit(Entries::Surfaces),
+                    _ => PassKey {
+                        entries: entries_of,
+                        model: draw.key.model,
+                        lights: lights.kinds,
+                        unrolled: lights.unrolled([slot]),
+                        one_sided: !self.two_sided[slot as usize],
+                    },
                 };
+                surfaces += usize::from(entries_of == Entries::Surfaces);
                 match jobs.last_mut() {
                     Some(job)
                         if job.mesh == draw.mesh
@@ -560,7 +671,20 @@ impl LightCache {
                 order.push(slot);
             }
         }
-        let objects_lit = order.len();
+        // A flat object's eye-space positions, for the same runs of objects.
+        let eyes: Vec<Job> = jobs
+            .iter()
+            .filter(|job| job.key.entries == Entries::Triangles)
+            .filter_map(|job| {
+                Some(Job {
+                    key: PassKey::unlit(Entries::Eyes),
+                    entries: meshes.get(job.mesh)?.counts.0,
+                    ..*job
+                })
+            })
+            .collect();
+        jobs.extend(eyes);
+        let (objects_lit, whole) = (order.len() - surfaces, order.len());
         // Listed vertices follow the dirty slots in the same buffer, in dispatches of at most the device's
         // workgroups per dimension.
         let most = (max_count * WORKGROUP) as usize;
@@ -590,7 +714,7 @@ impl LightCache {
         let grown =
             self.dirty.write(device, queue, bytemuck::cast_slice(&order)) | self.jobs.write(device, queue, &job_bytes);
         let Some(compute) = &mut self.compute else {
-            return Ok((0, 0));
+            return Ok(PassCounts::default());
         };
         for job in &jobs {
             compute.pipeline(device, job.key)?;
@@ -616,6 +740,14 @@ impl LightCache {
                             size: wgpu::BufferSize::new(16),
                         }),
                     },
+                    wgpu::BindGroupEntry {
+                        binding: 3,
+                        resource: self.eyes.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 4,
+                        resource: self.normals.as_entire_binding(),
+                    },
                 ],
             }));
         }
@@ -635,7 +767,11 @@ impl LightCache {
                 _ => pass.dispatch_workgroups(job.entries.div_ceil(WORKGROUP), job.count, 1),
             }
         }
-        Ok((objects_lit, order.len() - objects_lit))
+        Ok(PassCounts {
+            objects_lit,
+            listed_vertices: order.len() - whole,
+            surfaces,
+        })
     }
 }
 
@@ -651,6 +787,17 @@ pub struct Listed {
     pub slots: Vec<u32>,
     /// The vertices.
     pub vertices: Vec<u32>,
+}
+
+/// What the cache pass did in a frame ([`LightCache::encode`]).
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct PassCounts {
+    /// Objects lit whole.
+    pub objects_lit: usize,
+    /// Vertices of Gouraud objects in culled draws lit ([`Listed`]).
+    pub listed_vertices: usize,
+    /// Phong objects whose surfaces (eye-space positions and normals) were kept.
+    pub surfaces: usize,
 }
 
 /// What [`LightCache::prepare`] decided.

@@ -155,6 +155,8 @@ impl Pipelines {
                 storage(3, both),
                 storage(4, wgpu::ShaderStages::VERTEX),
                 crate::unrolled_lights::layout_entry(5, both),
+                storage(6, wgpu::ShaderStages::VERTEX),
+                storage(7, wgpu::ShaderStages::VERTEX),
             ],
         });
         // The cache pass (light_cache) reads meshes too.
@@ -213,14 +215,7 @@ impl Pipelines {
             unrolled: None,
         };
         for mode in ShadingMode::ALL {
-            let variant = Variant {
-                lighting: if mode == ShadingMode::Phong {
-                    Lighting::Lit
-                } else {
-                    Lighting::Either
-                },
-                ..fullest
-            };
+            let variant = fullest;
             modules.insert(
                 (mode, SpecularModel::Phong, variant),
                 compile_module(device, mode, SpecularModel::Phong, variant)?,

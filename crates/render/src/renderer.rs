@@ -18,7 +18,7 @@ use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{CacheBinding, FrameBindings, SlotUpload};
 use crate::gpu_timer::PassTimer;
 use crate::gpu_types::{FrameUniform, LightData};
-use crate::light_cache::{FrameLighting, InCulledDraw, LightCache, Listed, PassLights, lit_in_part};
+use crate::light_cache::{FrameLighting, InCulledDraw, LightCache, Listed, PassCounts, PassLights, lit_in_part};
 use crate::light_kinds::LightKinds;
 use crate::light_lists::{EyeSphere, LightLists};
 use crate::mesh_store::MeshStore;
@@ -29,9 +29,9 @@ use crate::triangle_culling::{CullPolicy, TriangleCulling};
 use crate::variant::{Lighting, Variant};
 use crate::{AdapterPreference, ContextOptions, GpuContext, GpuMemory, RenderError, limits};
 
-/// Storage buffers the vertex stage binds: lights, objects, light lists, the lighting cache, and a mesh's positions,
-/// normals, indices, texture coordinates, colours and flat layout.
-pub const STORAGE_BUFFERS_PER_STAGE: u32 = 10;
+/// Storage buffers the vertex stage binds: lights, objects, light lists, the lighting cache's colours, eye-space
+/// positions and normals, and a mesh's positions, normals, indices, texture coordinates, colours and flat layout.
+pub const STORAGE_BUFFERS_PER_STAGE: u32 = 12;
 
 /// Which object records a frame uploads.
 enum Upload {
@@ -101,7 +101,8 @@ impl Renderer {
 
     /// A renderer on an existing device.
     pub fn with_context(context: GpuContext) -> Result<Self, RenderError> {
-        // The vertex stage binds the lights, objects, light lists, lighting cache and a mesh's five arrays.
+        // The vertex stage binds the lights, objects, light lists, the lighting cache's three buffers and a mesh's
+        // six arrays.
         let storage = context.device.limits().max_storage_buffers_per_shader_stage;
         if storage < STORAGE_BUFFERS_PER_STAGE {
             return Err(RenderError::OverLimit {
@@ -450,7 +451,7 @@ impl Renderer {
             Upload::Nothing if prepared.write.is_empty() => Upload::Nothing,
             Upload::Nothing => Upload::Slots(prepared.write.clone()),
         };
-        let (cache_buffer, cache_generation) = self.light_cache.buffer();
+        let ([cache_buffer, eyes, normals], cache_generation) = self.light_cache.buffers();
         self.bindings.upload(
             device,
             &self.context.queue,
@@ -473,14 +474,16 @@ impl Renderer {
             light_list_upload,
             CacheBinding {
                 buffer: cache_buffer,
+                eyes,
+                normals,
                 generation: cache_generation,
                 compute_layout: self.light_cache.frame_layout(),
             },
         );
         let (format, samples) = (into.format, into.samples);
-        // A vertex-lit draw's shader reads the cache, lights, or picks per object, as its objects' cache flags say,
-        // and keeps the branches of the frame's kinds of light alone. A draw lit per fragment may be deferred: it
-        // then writes its surfaces to the G-buffer.
+        // A draw's shader reads the cache (a vertex-lit draw's colours and positions, a Phong draw's surfaces), works
+        // them out, or picks per object, as its objects' cache flags say, and keeps the branches of the frame's kinds
+        // of light alone. A draw lit per fragment may be deferred: it then writes its surfaces to the G-buffer.
         let mut keys: Vec<PipelineKey> = plan
             .draws
             .iter()
@@ -489,10 +492,8 @@ impl Renderer {
                 let mut key = PipelineKey { samples, ..draw.key };
                 key.variant.culled = self.culling.list(index).is_some();
                 key.variant.lights = light_kinds;
-                if key.variant.lighting != Lighting::Lit {
-                    let range = draw.first as usize..(draw.first + draw.count) as usize;
-                    key.variant.lighting = Variant::lighting_of(plan.objects[range].iter().map(|o| o.cache[2] != 0));
-                }
+                let range = draw.first as usize..(draw.first + draw.count) as usize;
+                key.variant.lighting = Variant::lighting_of(plan.objects[range].iter().map(|o| o.cache[2] != 0));
                 key
             })
             .collect();
@@ -505,11 +506,13 @@ impl Renderer {
             |slot| self.light_lists.count(slot),
         );
         // A draw that lights all its objects in its shader reads the lights at constant indices where they all list
-        // every light. Not a draw that picks per object (`Lighting::Either`): gallivm runs the lighting branch's code
-        // under a mask even where no lane takes it, and unrolled it would cost its cached objects every light, where
-        // the list's loop stops at once.
+        // every light. Not a vertex-lit draw that picks per object (`Lighting::Either`): gallivm runs the lighting
+        // branch's code under a mask even where no lane takes it, and unrolled it would cost its cached objects every
+        // light, where the list's loop stops at once. A forward Phong draw lights every fragment, whatever its
+        // surfaces' `Lighting`.
         for (key, draw) in keys.iter_mut().zip(&plan.draws) {
-            if !key.variant.deferred && key.variant.lighting == Lighting::Lit {
+            let lights_all = key.variant.lighting == Lighting::Lit || key.mode == ShadingMode::Phong;
+            if !key.variant.deferred && lights_all {
                 let listed = (draw.first..draw.first + draw.count).map(|slot| self.light_lists.count(slot as usize));
                 key.variant.unrolled = crate::unrolled_lights::every_light(listed, light_data.len());
             }
@@ -526,7 +529,7 @@ impl Renderer {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("glint") });
         let listed = listed_vertices(&self.culling, &plan, &prepared.partly);
-        let (objects_lit, listed_vertices_lit) = match self.bindings.compute_group() {
+        let pass = match self.bindings.compute_group() {
             Some(frame_group) => self.light_cache.encode(
                 device,
                 &self.context.queue,
@@ -542,7 +545,7 @@ impl Renderer {
                     listed: &|slot| self.light_lists.count(slot),
                 },
             )?,
-            None => (0, 0),
+            None => PassCounts::default(),
         };
         let group = self.bindings.group().expect("uploaded above");
         let draws = Recorder {
@@ -639,9 +642,10 @@ impl Renderer {
             },
             light_lists_rebuilt,
             lights_skipped,
-            objects_lit,
+            objects_lit: pass.objects_lit,
             objects_lit_in_part: prepared.partly.len(),
-            listed_vertices_lit,
+            listed_vertices_lit: pass.listed_vertices,
+            surfaces_kept: pass.surfaces,
             deferred_draws,
             resolve_unrolled: resolve.is_some_and(|r| r.unrolled.is_some()),
             culled_draws: cull_stats.draws,

@@ -11,10 +11,11 @@
 
 use crate::light_kinds::LightKinds;
 
-/// Where a vertex-lit draw's colours come from this frame.
+/// Where a draw's vertices come from this frame: a vertex-lit draw's colours and eye-space positions, a Phong draw's
+/// eye-space positions and normals (its fragments are lit either way).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Lighting {
-    /// Lit in the draw: every Phong draw, and vertex-lit draws none of whose objects is cached this frame.
+    /// Worked out in the draw: none of the draw's objects is cached this frame.
     Lit,
     /// Read from the lighting cache (`light_cache`): every object of the draw is cached.
     Cached,
@@ -50,8 +51,8 @@ pub struct Variant {
     /// The kinds of light the frame has: the lighting code keeps only their branches. A drawable's variant has
     /// [`LightKinds::ALL`]; the renderer narrows it per frame.
     pub lights: LightKinds,
-    /// The frame's light count, where the draw lights all its objects in its shader ([`Lighting::Lit`], not
-    /// deferred) and every one of them lists every light (at most `unrolled_lights::UNROLLED_LIGHTS_MAX`): the
+    /// The frame's light count, where the draw lights all its objects in its shader ([`Lighting::Lit`], or Phong;
+    /// not deferred) and every one of them lists every light (at most `unrolled_lights::UNROLLED_LIGHTS_MAX`): the
     /// shader reads them at constant indices (`crate::unrolled_lights`). `None` (a drawable's variant, and every
     /// other draw): each object's light list is read. Set by the renderer per frame.
     pub unrolled: Option<u32>,
