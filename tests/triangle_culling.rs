@@ -216,24 +216,29 @@ fn draws_that_keep_most_triangles_are_drawn_whole_while_they_move() {
 
 /// A draw of many objects, one of which turns every frame: culled every frame, only the turning object is tested
 /// again, and the picture stays the unculled one; culled when still, the draw is drawn whole while the object
-/// turns, and only its part is made again once it stops.
+/// turns, and only its part is made again once it stops. Its part moves to the end of the list the first frame
+/// it is made again, so from then on only that part is written to the index buffer, and the draw is drawn in two:
+/// the still objects' parts from the lighting cache, the spinner's as it says. In each shading mode.
 fn one_moving_object_among_many_is_the_only_one_tested_again() {
-    for policy in [CullPolicy::EveryFrame, CullPolicy::WhenStill] {
+    let modes = [ShadingMode::Gouraud, ShadingMode::Flat, ShadingMode::Phong];
+    for (policy, mode) in [CullPolicy::EveryFrame, CullPolicy::WhenStill]
+        .into_iter()
+        .flat_map(|p| modes.map(|m| (p, m)))
+    {
         let mut on = gpu();
         on.set_triangle_culling(policy);
         let mut off = gpu();
         off.set_triangle_culling(CullPolicy::Off);
         let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.0, 9.0));
-        let sphere = app
-            .world_mut()
-            .resource_mut::<Meshes>()
-            .add(primitives::uv_sphere(24, 12).unwrap());
+        let mesh = primitives::uv_sphere(24, 12).unwrap();
+        let corners = mesh.indices().len() as u64;
+        let sphere = app.world_mut().resource_mut::<Meshes>().add(mesh);
         let material = shiny(SpecularModel::Phong, 30.0);
         let mut spinner = None;
         for k in 0..30 {
             let at = Transform::from_xyz((k % 6) as f64 * 0.9 - 2.25, (k / 6) as f64 * 0.9 - 1.8, 0.0)
                 .with_scale(DVec3::splat(0.35));
-            let entity = app.world_mut().spawn((sphere, at, material, ShadingMode::Gouraud)).id();
+            let entity = app.world_mut().spawn((sphere, at, material, mode)).id();
             if k == 13 {
                 spinner = Some(entity);
             }
@@ -245,10 +250,18 @@ fn one_moving_object_among_many_is_the_only_one_tested_again() {
             camera,
             mover: spinner.unwrap(),
         };
-        let what = format!("{policy:?}");
-        frame(&mut on, &mut off, &mut s, &format!("{what}: first frame"));
+        let what = format!("{policy:?}, {mode:?}");
+        let first = frame(&mut on, &mut off, &mut s, &format!("{what}: first frame"));
         let still = frame(&mut on, &mut off, &mut s, &format!("{what}: held still"));
         assert_eq!((still.draws, still.culled_draws), (1, 1), "{what}");
+        let list = first.cull_indices_written.max(still.cull_indices_written);
+        assert!(
+            list > 4 * corners,
+            "{what}: the whole list written once ({list} indices)"
+        );
+        let again = first.cull_indices_written.min(still.cull_indices_written);
+        assert_eq!(again, 0, "{what}: nothing written again while it holds");
+        assert_eq!(still.split_draws, 0, "{what}: every object cached while they hold");
         for turn in 0..3 {
             let mut at = s.app.world_mut().get_mut::<Transform>(s.mover).unwrap();
             at.rotation *= DQuat::from_rotation_x(0.4);
@@ -261,6 +274,23 @@ fn one_moving_object_among_many_is_the_only_one_tested_again() {
                 (turned.culled_draws, turned.cull_lists_made, turned.cull_objects_tested),
                 expected,
                 "{what}: turn {turn}"
+            );
+            let written = turned.cull_indices_written;
+            if policy == CullPolicy::EveryFrame {
+                // The spinner is object 13 of 30: the first turn writes its list from its old part on, the next
+                // ones its part alone.
+                let most = if turn == 0 { list - list / 4 } else { corners };
+                assert!(
+                    0 < written && written <= most,
+                    "{what}: turn {turn} wrote {written} of {list}"
+                );
+            } else {
+                assert_eq!(written, 0, "{what}: turn {turn}, drawn whole");
+            }
+            let split = usize::from(policy == CullPolicy::EveryFrame);
+            assert_eq!(
+                turned.split_draws, split,
+                "{what}: turn {turn}, drawn in two while culled"
             );
         }
         let stopped = frame(&mut on, &mut off, &mut s, &format!("{what}: stopped"));
@@ -277,6 +307,7 @@ fn one_moving_object_among_many_is_the_only_one_tested_again() {
             expected,
             "{what}: stopped"
         );
+        assert_eq!(stopped.split_draws, 0, "{what}: stopped, all cached again");
     }
 }
 

@@ -1,14 +1,27 @@
 //! Recording a frame's draws into a render pass: the pipeline, bind groups, buffers and draw call of each, from its
 //! mesh's chunks or its culled list.
 
+use std::ops::Range;
+
 use glint_scene::ShadingMode;
 
 use crate::RenderError;
-use crate::draw_plan::{Draw, DrawPlan};
+use crate::draw_plan::DrawPlan;
 use crate::mesh_store::MeshStore;
 use crate::pipelines::{PipelineKey, Pipelines};
 use crate::texture_store::TextureStore;
 use crate::triangle_culling::TriangleCulling;
+
+/// One draw call: a draw of the plan, whole or from a range of its culled list. A culled draw may be drawn in two
+/// parts with different pipelines (`TriangleCulling::split`: its still objects' parts from the lighting cache, the
+/// rest as their objects say).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct DrawPart {
+    /// The draw's index in the plan.
+    pub draw: usize,
+    /// The range of the culled lists' index buffer it draws, or `None`: the draw whole, from its mesh's chunks.
+    pub list: Option<Range<u32>>,
+}
 
 /// What recording a frame's draws into a pass reads.
 pub(crate) struct Recorder<'a> {
@@ -18,7 +31,9 @@ pub(crate) struct Recorder<'a> {
     pub format: wgpu::TextureFormat,
     /// The frame's plan.
     pub plan: &'a DrawPlan,
-    /// The pipeline of each draw of the plan, this frame.
+    /// The frame's draw calls, in the plan's order.
+    pub parts: &'a [DrawPart],
+    /// The pipeline of each of `parts`, this frame.
     pub keys: &'a [PipelineKey],
     /// The uploaded meshes.
     pub meshes: &'a MeshStore,
@@ -42,7 +57,7 @@ impl Recorder<'_> {
         pass.set_bind_group(0, self.group, &[]);
     }
 
-    /// Records the plan's draws whose pipeline `which` picks, in the plan's order (after [`Self::begin`]).
+    /// Records the draw calls whose pipeline `which` picks, in the plan's order (after [`Self::begin`]).
     pub fn record(
         &self,
         pass: &mut wgpu::RenderPass<'_>,
@@ -50,9 +65,9 @@ impl Recorder<'_> {
         which: impl Fn(&PipelineKey) -> bool,
     ) -> Result<(), RenderError> {
         self.begin(pass);
-        for (index, (draw, &key)) in self.plan.draws.iter().zip(self.keys).enumerate() {
+        for (part, &key) in self.parts.iter().zip(self.keys) {
             if which(&key) {
-                self.record_one(pass, pipelines, index, draw, key)?;
+                self.record_one(pass, pipelines, part, key)?;
             }
         }
         Ok(())
@@ -62,10 +77,10 @@ impl Recorder<'_> {
         &self,
         pass: &mut wgpu::RenderPass<'_>,
         pipelines: &mut Pipelines,
-        index: usize,
-        draw: &Draw,
+        part: &DrawPart,
         key: PipelineKey,
     ) -> Result<(), RenderError> {
+        let draw = &self.plan.draws[part.draw];
         let pipeline = pipelines.get(self.device, key, self.format)?;
         let mesh = self
             .meshes
@@ -74,7 +89,7 @@ impl Recorder<'_> {
         let instances = draw.first..draw.first + draw.count;
         pass.set_pipeline(pipeline);
         pass.set_bind_group(2, self.textures.group(draw.texture), &[]);
-        if let Some(list) = self.culling.list(index) {
+        if let Some(list) = part.list.clone() {
             // One chunk; each index names its object record (module triangle_culling).
             if !list.is_empty() {
                 pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);

@@ -65,6 +65,12 @@ pub struct FrameStats {
     /// Objects whose triangles were tested for those lists this frame; an object that held still since its part of
     /// the list was made keeps it.
     pub cull_objects_tested: usize,
+    /// Indices written to the culled lists' index buffer this frame: a list is written from its first changed
+    /// index on, and the parts made again lie at its end, so an object that keeps moving costs its own part.
+    pub cull_indices_written: u64,
+    /// Culled draws drawn in two parts this frame (`TriangleCulling::split`): the parts of the cached objects
+    /// before the first uncached one's from the cache alone, the rest as its objects say.
+    pub split_draws: usize,
 }
 
 impl FrameStats {

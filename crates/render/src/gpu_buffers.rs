@@ -31,15 +31,22 @@ impl GrowBuffer {
         })
     }
 
-    /// Writes `bytes` at the start, reallocating (and returning true) when they do not fit or fill less than a
-    /// quarter of the buffer.
-    pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) -> bool {
-        let needed = (bytes.len() as u64).max(16).next_multiple_of(16);
+    /// Makes room for `bytes` from the start, reallocating (and returning true: what the buffer held is gone) when
+    /// they do not fit or fill less than a quarter of the buffer.
+    pub fn reserve(&mut self, device: &wgpu::Device, bytes: u64) -> bool {
+        let needed = bytes.max(16).next_multiple_of(16);
         let size = needed.next_power_of_two().max(256);
         let reallocated = needed > self.buffer.size() || size * 4 <= self.buffer.size();
         if reallocated {
             self.buffer = Self::allocate(device, self.label, self.usage, size);
         }
+        reallocated
+    }
+
+    /// Writes `bytes` at the start, reallocating (and returning true) when they do not fit or fill less than a
+    /// quarter of the buffer.
+    pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) -> bool {
+        let reallocated = self.reserve(device, bytes.len() as u64);
         if !bytes.is_empty() {
             queue.write_buffer(&self.buffer, 0, bytes);
         }

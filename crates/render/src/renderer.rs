@@ -11,8 +11,8 @@ use glint_scene::{Camera, GlobalAmbient, Meshes, ShadingMode, Textures};
 use image::RgbaImage;
 
 use crate::deferred::Deferred;
-use crate::draw_plan::DrawPlan;
-use crate::draw_recorder::Recorder;
+use crate::draw_plan::{Draw, DrawPlan};
+use crate::draw_recorder::{DrawPart, Recorder};
 use crate::flat_layout::Provoking;
 use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{CacheBinding, FrameBindings, SlotUpload};
@@ -484,22 +484,45 @@ impl Renderer {
         // A draw's shader reads the cache (a vertex-lit draw's colours and positions, a Phong draw's surfaces), works
         // them out, or picks per object, as its objects' cache flags say, and keeps the branches of the frame's kinds
         // of light alone. A draw lit per fragment may be deferred: it then writes its surfaces to the G-buffer.
-        let mut keys: Vec<PipelineKey> = plan
-            .draws
-            .iter()
-            .enumerate()
-            .map(|(index, draw)| {
-                let mut key = PipelineKey { samples, ..draw.key };
-                key.variant.culled = self.culling.list(index).is_some();
-                key.variant.lights = light_kinds;
-                let range = draw.first as usize..(draw.first + draw.count) as usize;
-                key.variant.lighting = Variant::lighting_of(plan.objects[range].iter().map(|o| o.cache[2] != 0));
-                key
-            })
-            .collect();
+        // A culled draw whose list holds cached objects' parts before the first uncached one's (the moved objects,
+        // whose parts its list keeps at its end) is drawn in two: that part from the cache alone, the rest as its
+        // objects say. One draw that picked per object would cost every vertex the uncached path (gallivm runs a
+        // branch's code under a mask even where no lane takes it).
+        let (mut parts, mut keys) = (
+            Vec::with_capacity(plan.draws.len()),
+            Vec::with_capacity(plan.draws.len()),
+        );
+        let mut split_draws = 0;
+        for (index, draw) in plan.draws.iter().enumerate() {
+            let mut key = PipelineKey { samples, ..draw.key };
+            let list = self.culling.list(index);
+            key.variant.culled = list.is_some();
+            key.variant.lights = light_kinds;
+            let objects = &plan.objects[draw.first as usize..(draw.first + draw.count) as usize];
+            let cached = |k: usize| objects[k].cache[2] != 0;
+            match (list, self.culling.split(index, cached)) {
+                (Some(list), Some((at, rest))) => {
+                    split_draws += 1;
+                    for (range, lighting) in [(list.start..at, Lighting::Cached), (at..list.end, rest)] {
+                        parts.push(DrawPart {
+                            draw: index,
+                            list: Some(range),
+                        });
+                        key.variant.lighting = lighting;
+                        keys.push(key);
+                    }
+                }
+                (list, _) => {
+                    key.variant.lighting = Variant::lighting_of(objects.iter().map(|o| o.cache[2] != 0));
+                    parts.push(DrawPart { draw: index, list });
+                    keys.push(key);
+                }
+            }
+        }
+        let part_draws: Vec<Draw> = parts.iter().map(|p| plan.draws[p.draw]).collect();
         let resolve = self.deferred.choose(
             &mut keys,
-            &plan.draws,
+            &part_draws,
             into.size,
             light_kinds,
             light_data.len(),
@@ -510,7 +533,7 @@ impl Renderer {
         // branch's code under a mask even where no lane takes it, and unrolled it would cost its cached objects every
         // light, where the list's loop stops at once. A forward Phong draw lights every fragment, whatever its
         // surfaces' `Lighting`.
-        for (key, draw) in keys.iter_mut().zip(&plan.draws) {
+        for (key, draw) in keys.iter_mut().zip(&part_draws) {
             let lights_all = key.variant.lighting == Lighting::Lit || key.mode == ShadingMode::Phong;
             if !key.variant.deferred && lights_all {
                 let listed = (draw.first..draw.first + draw.count).map(|slot| self.light_lists.count(slot as usize));
@@ -552,6 +575,7 @@ impl Renderer {
             device,
             format,
             plan: &plan,
+            parts: &parts,
             keys: &keys,
             meshes: &self.meshes,
             textures: &self.textures,
@@ -652,6 +676,8 @@ impl Renderer {
             triangles_culled: cull_stats.triangles_left_out,
             cull_lists_made: cull_stats.lists_made,
             cull_objects_tested: cull_stats.objects_tested,
+            cull_indices_written: cull_stats.indices_written,
+            split_draws,
         };
         self.cached = Some(CachedPlan {
             world: world.id(),

@@ -7,6 +7,12 @@
 //! model-view differs from the one it was made for: one object moving among a thousand still ones costs that
 //! object's tests, not the draw's. A new projection, viewport, mesh or record range makes every part again.
 //!
+//! The parts made again go to the end of the list ([`splice`]), and each draw's list has a region of the index
+//! buffer with room to grow, written from its first changed index on: while a few objects keep moving, a frame
+//! writes their parts alone. The still objects' parts then come first, all cached where the lighting cache holds
+//! them, so the renderer draws them apart from the rest ([`TriangleCulling::split`]) with a shader that reads the
+//! cache alone.
+//!
 //! A triangle is left out when it cannot cover a sample: its screen bounding box, widened by [`MARGIN`], holds no
 //! pixel centre inside the viewport; or that box holds a few (at most four) and none lies inside the triangle
 //! widened by the margin; or all its corners lie beyond the far plane or in front of the near plane; or it faces
@@ -43,6 +49,7 @@ use crate::draw_plan::{Draw, DrawPlan};
 use crate::gpu_buffers::GrowBuffer;
 use crate::mesh_store::MeshStore;
 use crate::pipelines::Pass;
+use crate::variant::{Lighting, Variant};
 
 /// How far (pixels) a triangle's bounding box is widened, and its area allowed past zero, before it is left out.
 pub const MARGIN: f32 = 1.0 / 16.0;
@@ -116,24 +123,57 @@ struct DrawState {
     stride: u32,
     /// The share of its triangles the draw's last list kept, if it had one.
     kept: Option<f32>,
+    /// The first index of `made`'s list that the draw's region of the index buffer does not hold yet (`None`: it
+    /// holds the whole list).
+    unwritten: Option<usize>,
 }
 
-/// A list made of objects' parts: their kept corners one after the other.
-#[cfg_attr(test, derive(Clone))]
+/// A list made of objects' parts: their kept corners one after the other, in `order` (the draw's order as
+/// [`Job::run`] makes them; [`splice`] moves the parts made again to the end).
+#[cfg_attr(test, derive(Clone, Debug))]
 struct Parts {
     list: Vec<u32>,
-    /// Per object, where its corners end in `list`.
-    ends: Vec<u32>,
+    /// Per object, where its corners are in `list` (start, end).
+    spans: Vec<(u32, u32)>,
+    /// The objects (indices into the draw) in the order their parts lie in `list`.
+    order: Vec<u32>,
     /// Per object, the model-view its corners were made for (in the draw's parts; empty in [`Job::run`]'s).
     model_views: Vec<[[f32; 4]; 4]>,
 }
 
 impl Parts {
+    /// No parts, room for `objects`.
+    fn with_capacity(objects: usize) -> Self {
+        Self {
+            list: Vec::new(),
+            spans: Vec::with_capacity(objects),
+            order: Vec::with_capacity(objects),
+            model_views: Vec::new(),
+        }
+    }
+
+    /// Appends the next object's part, the corners `list` got since it held `start`.
+    fn close_part(&mut self, start: usize) {
+        self.order.push(self.spans.len() as u32);
+        self.spans.push((start as u32, self.list.len() as u32));
+    }
+
     /// Object `k`'s corners.
     fn part(&self, k: usize) -> &[u32] {
-        let start = if k == 0 { 0 } else { self.ends[k - 1] as usize };
-        &self.list[start..self.ends[k] as usize]
+        let (start, end) = self.spans[k];
+        &self.list[start as usize..end as usize]
     }
+}
+
+/// The parts of a draw drawn from its list this frame.
+fn culled_list(state: &Option<DrawState>) -> Option<&Parts> {
+    state.as_ref().filter(|s| s.culled).and_then(|s| s.made.as_ref())
+}
+
+/// Indices of room a draw's region of the index buffer gets past its list when the regions are laid out, so that a
+/// list that grows a little (a moving object's part) is written in place: an eighth, and 256 more.
+fn room_for(list: usize) -> usize {
+    list + list / 8 + 256
 }
 
 /// Under [`CullPolicy::EveryFrame`], a draw whose objects all moved is culled only while its last list kept at most
@@ -155,6 +195,8 @@ fn moved_share_pays(moved: f32, kept: f32) -> bool {
 pub struct TriangleCulling {
     /// Per draw of the plan, by position.
     draws: Vec<Option<DrawState>>,
+    /// Per draw, the part of `buffer` its list may take (empty where it was not culled when they were laid out).
+    regions: Vec<Range<u32>>,
     /// Per draw, its range in `buffer` (`None`: drawn whole).
     ranges: Vec<Option<Range<u32>>>,
     buffer: GrowBuffer,
@@ -198,6 +240,8 @@ pub struct CullStats {
     pub lists_made: usize,
     /// Objects whose triangles were tested this frame, for those lists; the others kept their parts.
     pub objects_tested: usize,
+    /// Indices written to the index buffer this frame.
+    pub indices_written: u64,
 }
 
 impl TriangleCulling {
@@ -205,6 +249,7 @@ impl TriangleCulling {
     pub fn new(device: &wgpu::Device, policy: CullPolicy) -> Self {
         Self {
             draws: Vec::new(),
+            regions: Vec::new(),
             ranges: Vec::new(),
             buffer: GrowBuffer::new(device, "glint culled indices", wgpu::BufferUsages::INDEX),
             policy,
@@ -236,7 +281,6 @@ impl TriangleCulling {
     ) -> CullStats {
         let mut stats = CullStats::default();
         self.draws.resize_with(plan.draws.len(), || None);
-        let mut changed = self.ranges.len() != plan.draws.len();
         for (i, draw) in plan.draws.iter().enumerate() {
             let gpu_mesh = meshes.get(draw.mesh);
             let upload = gpu_mesh.map_or(0, |m| m.upload);
@@ -248,7 +292,7 @@ impl TriangleCulling {
                     u64::from(draw.first + draw.count) * m.binding_vertices as u64 <= u64::from(u32::MAX)
                 });
             let (Some(mesh), true) = (mesh, eligible) else {
-                changed |= self.draws[i].take().is_some_and(|s| s.culled);
+                self.draws[i] = None;
                 continue;
             };
             let same = self.draws[i]
@@ -256,7 +300,6 @@ impl TriangleCulling {
                 .is_some_and(|s| s.inputs == Inputs::of(draw, upload, projection, viewport));
             if !same {
                 let last = self.draws[i].take();
-                changed |= last.as_ref().is_some_and(|s| s.culled);
                 // What the same mesh's last list kept, to judge whether culling the moving draw pays.
                 let kept = last
                     .filter(|s| s.inputs.mesh == (draw.mesh, upload))
@@ -268,6 +311,7 @@ impl TriangleCulling {
                     culled: false,
                     stride: mesh.binding_vertices as u32,
                     kept,
+                    unwritten: Some(0),
                 });
             }
             let state = self.draws[i].as_mut().expect("set above");
@@ -299,35 +343,17 @@ impl TriangleCulling {
                     .map(|&k| (draw.first + k as u32, &state.model_views[k]))
                     .collect();
                 let fresh = job.run(&objects);
-                let made = splice(state.made.as_ref(), &stale, fresh, &state.model_views);
+                let (made, first_changed) = splice(state.made.take(), &stale, fresh, &state.model_views);
                 let corners = mesh.indices.len() * draw.count as usize;
                 state.kept = Some(made.list.len() as f32 / corners.max(1) as f32);
                 state.made = Some(made);
+                state.unwritten = Some(state.unwritten.map_or(first_changed, |u| u.min(first_changed)));
                 stats.lists_made += 1;
                 stats.objects_tested += stale.len();
-                changed = true;
             }
-            changed |= cull != state.culled;
             state.culled = cull;
         }
-        if changed {
-            let mut all = Vec::new();
-            self.ranges = self
-                .draws
-                .iter()
-                .map(|s| {
-                    s.as_ref()
-                        .filter(|s| s.culled)
-                        .and_then(|s| s.made.as_ref())
-                        .map(|made| {
-                            let start = all.len() as u32;
-                            all.extend_from_slice(&made.list);
-                            start..all.len() as u32
-                        })
-                })
-                .collect();
-            self.buffer.write(device, queue, bytemuck::cast_slice(&all));
-        }
+        stats.indices_written = self.write_lists(device, queue);
         for (draw, range) in plan.draws.iter().zip(&self.ranges) {
             if let Some(range) = range {
                 let triangles = meshes.get(draw.mesh).map_or(0, |m| u64::from(m.counts.1)) * u64::from(draw.count);
@@ -336,6 +362,58 @@ impl TriangleCulling {
             }
         }
         stats
+    }
+
+    /// Writes to the index buffer what the culled draws' regions do not hold yet, from each list's first changed
+    /// index on (a draw whose moved objects' parts lie at its list's end writes only those), and sets the ranges
+    /// drawn. The regions are laid out again, and every list written whole, when the plan's draws changed or a list
+    /// outgrew its region.
+    /// Returns how many indices it wrote.
+    fn write_lists(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> u64 {
+        let outgrown = self
+            .draws
+            .iter()
+            .zip(&self.regions)
+            .any(|(s, region)| culled_list(s).is_some_and(|made| made.list.len() > region.len()));
+        if outgrown || self.regions.len() != self.draws.len() {
+            let mut next = 0u32;
+            self.regions = self
+                .draws
+                .iter()
+                .map(|s| {
+                    let start = next;
+                    next += culled_list(s).map_or(0, |made| room_for(made.list.len()) as u32);
+                    start..next
+                })
+                .collect();
+            self.buffer.reserve(device, u64::from(next) * 4);
+            for state in self.draws.iter_mut().flatten() {
+                state.unwritten = Some(0);
+            }
+        }
+        self.ranges.clear();
+        let mut written = 0;
+        for (state, region) in self.draws.iter_mut().zip(&self.regions) {
+            let Some((made, unwritten)) = state
+                .as_mut()
+                .filter(|s| s.culled)
+                .and_then(|s| Some((s.made.as_ref()?, &mut s.unwritten)))
+            else {
+                self.ranges.push(None);
+                continue;
+            };
+            if let Some(from) = unwritten.take() {
+                let bytes = bytemuck::cast_slice(&made.list[from..]);
+                if !bytes.is_empty() {
+                    self.buffer
+                        .write_at(queue, u64::from(region.start + from as u32) * 4, bytes);
+                }
+                written += (made.list.len() - from) as u64;
+            }
+            self.ranges
+                .push(Some(region.start..region.start + made.list.len() as u32));
+        }
+        written
     }
 
     /// Whether draw `index` is drawn from a culled list this frame.
@@ -348,9 +426,29 @@ impl TriangleCulling {
         self.ranges.get(index).cloned().flatten()
     }
 
+    /// Where draw `index`'s list, drawn from this frame, is best drawn in two: the index (into [`Self::buffer`]) at
+    /// which the first part of an object not `cached` (by its index in the draw) starts, and the lighting of the
+    /// objects whose parts lie from there on. The parts made again lie at the list's end ([`splice`]), so while a
+    /// few objects move among still ones, the still ones' parts before that index are all cached, and can be drawn
+    /// from the cache alone rather than by a shader that picks per object. `None` where every object is cached, the
+    /// first part is such an object's, or nothing lies past it.
+    pub fn split(&self, index: usize, cached: impl Fn(usize) -> bool) -> Option<(u32, Lighting)> {
+        let range = self.list(index)?;
+        let made = self.draws.get(index)?.as_ref()?.made.as_ref()?;
+        let cut = made
+            .order
+            .iter()
+            .position(|&k| !cached(k as usize))
+            .filter(|&c| c > 0)?;
+        let at = range.start + made.spans[made.order[cut] as usize].0;
+        let rest = made.order[cut..].iter().map(|&k| cached(k as usize));
+        (at < range.end).then(|| (at, Variant::lighting_of(rest)))
+    }
+
     /// The vertices draw `index`'s list names, once each, for the records `wanted` picks (`wanted[k]` for record
     /// `first + k`, `first` being the draw's first record), as the list names them (`r · V + v`), in order of
-    /// first use: what a vertex stage would light for them. Empty where the draw is drawn whole this frame.
+    /// first use in each record's part (record by record): what a vertex stage would light for them. Only the wanted
+    /// records' parts are read. Empty where the draw is drawn whole this frame.
     pub fn listed_vertices(&self, index: usize, first: u32, wanted: &[bool]) -> Vec<u32> {
         let Some((Some(made), stride)) = self
             .draws
@@ -361,15 +459,18 @@ impl TriangleCulling {
         else {
             return Vec::new();
         };
-        let base = first as usize * stride;
-        let mut seen = vec![0u64; (wanted.len() * stride).div_ceil(64)];
+        let mut seen = vec![0u64; stride.div_ceil(64)];
         let mut vertices = Vec::new();
-        for &corner in &made.list {
-            let local = corner as usize - base;
-            let (word, bit) = (local / 64, local % 64);
-            if wanted[local / stride] && seen[word] & (1 << bit) == 0 {
-                seen[word] |= 1 << bit;
-                vertices.push(corner);
+        for k in (0..wanted.len()).filter(|&k| wanted[k]) {
+            let base = (first as usize + k) * stride;
+            seen.fill(0);
+            for &corner in made.part(k) {
+                let local = corner as usize - base;
+                let (word, bit) = (local / 64, local % 64);
+                if seen[word] & (1 << bit) == 0 {
+                    seen[word] |= 1 << bit;
+                    vertices.push(corner);
+                }
             }
         }
         vertices
@@ -402,32 +503,56 @@ impl Inputs {
 }
 
 /// The draw's parts with those of the objects `stale` (indices into the draw, ascending) replaced by `fresh`'s
-/// (in that order), all made for `model_views`.
-fn splice(last: Option<&Parts>, stale: &[usize], fresh: Parts, model_views: &[[[f32; 4]; 4]]) -> Parts {
+/// (in that order), all made for `model_views`, and the first index of the list that changed. The fresh parts go
+/// to the end of the list, and the parts that lay after the first stale one close up behind it: the objects that
+/// keep moving come to lie at the end, and a frame that makes only their parts again changes only the list's tail.
+fn splice(last: Option<Parts>, stale: &[usize], fresh: Parts, model_views: &[[[f32; 4]; 4]]) -> (Parts, usize) {
     let count = model_views.len();
-    if stale.len() == count {
-        // Every object made again: the fresh parts are the list.
-        return Parts {
+    let Some(mut made) = last.filter(|_| stale.len() < count) else {
+        // Every object made again (or none made before): the fresh parts are the list.
+        let made = Parts {
             model_views: model_views.to_vec(),
             ..fresh
         };
-    }
-    let mut made = Parts {
-        list: Vec::with_capacity(last.map_or(0, |l| l.list.len()).max(fresh.list.len())),
-        ends: Vec::with_capacity(count),
-        model_views: model_views.to_vec(),
+        return (made, 0);
     };
-    let mut next = stale.iter().enumerate().peekable();
-    for k in 0..count {
-        match next.next_if(|&(_, &s)| s == k) {
-            Some((j, _)) => made.list.extend_from_slice(fresh.part(j)),
-            None => made
-                .list
-                .extend_from_slice(last.expect("an object not made again has a part").part(k)),
-        }
-        made.ends.push(made.list.len() as u32);
+    let mut is_stale = vec![false; count];
+    for &k in stale {
+        is_stale[k] = true;
     }
-    made
+    // Everything before the first stale part in the list's order stays where it is.
+    let Some(cut) = made.order.iter().position(|&k| is_stale[k as usize]) else {
+        made.model_views.clear();
+        made.model_views.extend_from_slice(model_views);
+        let unchanged = made.list.len();
+        return (made, unchanged);
+    };
+    let first_changed = made.spans[made.order[cut] as usize].0 as usize;
+    let (mut end, mut kept) = (first_changed, cut);
+    for read in cut..count {
+        let k = made.order[read] as usize;
+        if is_stale[k] {
+            continue;
+        }
+        let (start, stop) = made.spans[k];
+        made.list.copy_within(start as usize..stop as usize, end);
+        let moved_to = end as u32;
+        end += (stop - start) as usize;
+        made.spans[k] = (moved_to, end as u32);
+        made.order[kept] = k as u32;
+        kept += 1;
+    }
+    made.list.truncate(end);
+    made.order.truncate(kept);
+    for (j, &k) in stale.iter().enumerate() {
+        let start = made.list.len() as u32;
+        made.list.extend_from_slice(fresh.part(j));
+        made.spans[k] = (start, made.list.len() as u32);
+        made.order.push(k as u32);
+    }
+    made.model_views.clear();
+    made.model_views.extend_from_slice(model_views);
+    (made, first_changed)
 }
 
 /// What making one draw's list needs besides its objects' model-views.
@@ -457,12 +582,9 @@ impl Job<'_> {
         let per_thread = objects.len().div_ceil(threads).max(1);
         let part = |objects: &Objects| {
             let mut clip = Vec::new();
-            let mut parts = Parts {
-                list: Vec::new(),
-                ends: Vec::with_capacity(objects.len()),
-                model_views: Vec::new(),
-            };
+            let mut parts = Parts::with_capacity(objects.len());
             for &(record, model_view) in objects {
+                let start = parts.list.len();
                 cull_object(
                     self.mesh,
                     self.flat,
@@ -474,7 +596,7 @@ impl Job<'_> {
                     &mut clip,
                     &mut parts.list,
                 );
-                parts.ends.push(parts.list.len() as u32);
+                parts.close_part(start);
             }
             parts
         };
@@ -486,15 +608,15 @@ impl Job<'_> {
                 .chunks(per_thread)
                 .map(|objects| scope.spawn(move || part(objects)))
                 .collect();
-            let mut joined = Parts {
-                list: Vec::new(),
-                ends: Vec::with_capacity(objects.len()),
-                model_views: Vec::new(),
-            };
+            let mut joined = Parts::with_capacity(objects.len());
             for handle in handles {
                 let parts = handle.join().expect("a culling thread does not panic");
                 let base = joined.list.len() as u32;
-                joined.ends.extend(parts.ends.iter().map(|e| base + e));
+                let first = joined.spans.len() as u32;
+                joined
+                    .spans
+                    .extend(parts.spans.iter().map(|&(s, e)| (base + s, base + e)));
+                joined.order.extend(parts.order.iter().map(|k| first + k));
                 joined.list.extend_from_slice(&parts.list);
             }
             joined
@@ -873,26 +995,54 @@ mod tests {
         assert!(!list.is_empty(), "and some are drawn");
     }
 
+    /// Parts of `lists`, one per object, in the draw's order.
+    fn parts_of(lists: &[&[u32]]) -> Parts {
+        let mut parts = Parts::with_capacity(lists.len());
+        for list in lists {
+            let start = parts.list.len();
+            parts.list.extend_from_slice(list);
+            parts.close_part(start);
+        }
+        parts
+    }
+
     #[test]
-    fn a_spliced_list_takes_the_fresh_parts_of_the_objects_made_again_and_keeps_the_others() {
+    fn a_spliced_list_moves_the_parts_made_again_to_its_end_and_keeps_the_others() {
         let view = |x: f32| Mat4::from_translation(glam::Vec3::new(x, 0.0, 0.0)).to_cols_array_2d();
         let last = Parts {
-            list: vec![1, 2, 3, 4, 5, 6, 7, 8, 9],
-            ends: vec![3, 3, 6, 9],
             model_views: (0..4).map(|k| view(k as f32)).collect(),
+            ..parts_of(&[&[1, 2, 3], &[], &[4, 5, 6], &[7, 8, 9]])
         };
-        let fresh = Parts {
-            list: vec![20, 21, 22, 40, 41, 42, 43, 44, 45],
-            ends: vec![3, 3, 9],
-            model_views: Vec::new(),
-        };
-        let views: Vec<_> = [0.0, 5.0, 6.0, 7.0].map(view).into();
-        let made = splice(Some(&last), &[1, 2, 3], fresh.clone(), &views);
-        assert_eq!(made.list, [1, 2, 3, 20, 21, 22, 40, 41, 42, 43, 44, 45]);
-        assert_eq!(made.ends, [3, 6, 6, 12]);
+        // Objects 1 and 2 moved: their fresh parts go to the end, object 3's closes up behind object 0's.
+        let views: Vec<_> = [0.0, 5.0, 6.0, 3.0].map(view).into();
+        let (made, first_changed) = splice(Some(last.clone()), &[1, 2], parts_of(&[&[20, 21, 22], &[]]), &views);
+        assert_eq!(made.list, [1, 2, 3, 7, 8, 9, 20, 21, 22]);
+        assert_eq!(made.order, [0, 3, 1, 2]);
+        assert_eq!(
+            (made.part(0), made.part(1), made.part(3)),
+            (&[1, 2, 3][..], &[20, 21, 22][..], &[7, 8, 9][..])
+        );
+        assert!(made.part(2).is_empty());
+        assert_eq!(first_changed, 3, "the list is the same up to object 1's old part");
         assert_eq!(made.model_views, views);
-        let first = splice(None, &[0, 1, 2], fresh.clone(), &views[..3]);
-        assert_eq!((first.list, first.ends), (fresh.list, fresh.ends));
+        // They move again: only the list's tail changes.
+        let (again, first_changed) = splice(Some(made), &[1, 2], parts_of(&[&[30, 31, 32], &[40, 41, 42]]), &views);
+        assert_eq!(again.list, [1, 2, 3, 7, 8, 9, 30, 31, 32, 40, 41, 42]);
+        assert_eq!(first_changed, 6);
+        assert_eq!((again.part(1), again.part(2)), (&[30, 31, 32][..], &[40, 41, 42][..]));
+        // Object 0, at the front, moves: everything after it closes up.
+        let (front, first_changed) = splice(Some(again), &[0], parts_of(&[&[50]]), &views);
+        assert_eq!(front.list, [7, 8, 9, 30, 31, 32, 40, 41, 42, 50]);
+        assert_eq!((front.order.as_slice(), first_changed), (&[3, 1, 2, 0][..], 0));
+        // Every object made again, or none made before: the fresh parts are the list.
+        let fresh = parts_of(&[&[60], &[61, 62], &[], &[63]]);
+        for last in [Some(front), None] {
+            let (whole, first_changed) = splice(last, &[0, 1, 2, 3], fresh.clone(), &views);
+            assert_eq!(
+                (whole.list, whole.order, first_changed),
+                (vec![60, 61, 62, 63], vec![0, 1, 2, 3], 0)
+            );
+        }
     }
 
     #[test]
@@ -931,13 +1081,14 @@ mod tests {
             "{} of {all}",
             one.list.len()
         );
-        assert_eq!(one.ends.len(), views.len());
-        assert_eq!(*one.ends.last().unwrap() as usize, one.list.len());
+        assert_eq!(one.spans.len(), views.len());
+        assert_eq!(one.order, (0..views.len() as u32).collect::<Vec<_>>());
+        assert_eq!(one.spans.last().unwrap().1 as usize, one.list.len());
         for threads in [3, 7] {
             let several = job.run_in(threads, &objects);
             assert_eq!(
-                (&one.list, &one.ends),
-                (&several.list, &several.ends),
+                (&one.list, &one.spans, &one.order),
+                (&several.list, &several.spans, &several.order),
                 "{threads} threads"
             );
         }
