@@ -190,7 +190,7 @@ fn draws_that_keep_most_triangles_are_drawn_whole_while_they_move() {
         (moved.culled_draws, moved.cull_lists_made, moved.cull_objects_tested),
         (first.draws, 1, 1)
     );
-    // The camera moves every object: only draws that keep at most a quarter are tested again, each whole.
+    // The camera moves every object: only draws that keep at most MOVING_KEEPS_AT_MOST are tested again, each whole.
     *s.app.world_mut().get_mut::<Transform>(s.camera).unwrap() =
         Transform::looking_at(DVec3::new(0.5, 0.4, 8.5), DVec3::ZERO, DVec3::Y).unwrap();
     let turned = frame(&mut on, &mut off, &mut s, "camera moved");
