@@ -219,12 +219,12 @@ fn under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_the
     let mut s = scene_with(directional);
     // The two Gouraud meshes' vertices: a 20×10 UV sphere and a plane of 4×4 quads.
     let gouraud_vertices = 21 * 11 + 5 * 5;
-    let mut lit = |s: &mut Scene| {
-        let (whole, _) = frame(&mut renderer, s);
+    let lit = |renderer: &mut glint_render::Renderer, s: &mut Scene| {
+        let (whole, _) = frame(renderer, s);
         let stats = renderer.last_stats();
         (whole, stats.objects_lit_in_part, stats.listed_vertices_lit)
     };
-    let (whole, in_part, vertices) = lit(&mut s);
+    let (whole, in_part, vertices) = lit(&mut renderer, &mut s);
     assert_eq!(
         (whole, in_part),
         (0, 2),
@@ -235,20 +235,36 @@ fn under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_the
         "{vertices} of {gouraud_vertices} vertices: the sphere's back is left out"
     );
     assert_eq!(
-        lit(&mut s),
+        lit(&mut renderer, &mut s),
         (4, 0, 0),
         "everything held still: the two Gouraud and two flat objects are cached whole"
     );
-    assert_eq!(lit(&mut s), (0, 0, 0), "a static frame lights nothing");
-    s.app.world_mut().get_mut::<Transform>(s.objects[0]).unwrap().rotation *= glam::DQuat::from_rotation_y(0.4);
+    assert_eq!(lit(&mut renderer, &mut s), (0, 0, 0), "a static frame lights nothing");
+    let turn = |s: &mut Scene| {
+        s.app.world_mut().get_mut::<Transform>(s.objects[0]).unwrap().rotation *= glam::DQuat::from_rotation_y(0.4);
+    };
+    turn(&mut s);
+    let (whole, in_part, vertices) = lit(&mut renderer, &mut s);
     assert_eq!(
-        lit(&mut s),
-        (1, 0, 0),
-        "the Gouraud sphere turned: its list kept over a quarter of its triangles, so the moving draw is drawn whole \
-         and lit whole"
+        (whole, in_part),
+        (0, 1),
+        "the Gouraud sphere turned: its list keeps about half its triangles (at most MOVING_KEEPS_AT_MOST), so its \
+         draw is culled as it moves and the sphere lit at the vertices the list keeps"
     );
+    assert!(
+        vertices > 20 && vertices < 21 * 11,
+        "{vertices} of the sphere's vertices"
+    );
+    renderer.set_triangle_culling(CullPolicy::WhenStill);
+    turn(&mut s);
+    assert_eq!(
+        lit(&mut renderer, &mut s),
+        (1, 0, 0),
+        "turned again, culled only when still: the moving draw is drawn whole and the sphere lit whole"
+    );
+    renderer.set_triangle_culling(CullPolicy::EveryFrame);
     s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
-    let ((whole, in_part, vertices), then) = (lit(&mut s), lit(&mut s));
+    let ((whole, in_part, vertices), then) = (lit(&mut renderer, &mut s), lit(&mut renderer, &mut s));
     assert_eq!(
         ((whole, in_part), then),
         ((0, 2), (4, 0, 0)),

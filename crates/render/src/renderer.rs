@@ -519,6 +519,8 @@ impl Renderer {
                 }
             }
         }
+        // Both parts of a split draw name all its records: whether their lights can be read at constant indices is
+        // judged over all of them, which holds for either part.
         let part_draws: Vec<Draw> = parts.iter().map(|p| plan.draws[p.draw]).collect();
         let resolve = self.deferred.choose(
             &mut keys,
