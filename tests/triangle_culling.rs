@@ -311,7 +311,56 @@ fn one_moving_object_among_many_is_the_only_one_tested_again() {
     }
 }
 
+/// The index buffer gives its memory back: with the camera moved far off, a draw of 48 fine spheres keeps a few
+/// of its triangles, its list fits a quarter of its region, the region is laid out again at the list's size, and
+/// the frame buffers shrink.
+fn lists_that_shrink_give_their_memory_back() {
+    let mut on = gpu();
+    on.set_triangle_culling(CullPolicy::EveryFrame);
+    let mut off = gpu();
+    off.set_triangle_culling(CullPolicy::Off);
+    let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.0, 6.0));
+    let lens = Camera::perspective(0.7, 0.5, 60.0, WIDTH, WIDTH).unwrap();
+    app.world_mut().entity_mut(camera).insert(lens);
+    let sphere = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(primitives::uv_sphere(48, 24).unwrap());
+    let material = shiny(SpecularModel::Phong, 30.0);
+    let mut mover = None;
+    for k in 0..48 {
+        let at = Transform::from_xyz((k % 8) as f64 * 0.6 - 2.1, (k / 8) as f64 * 0.6 - 1.5, 0.0)
+            .with_scale(DVec3::splat(0.28));
+        mover.get_or_insert(app.world_mut().spawn((sphere, at, material, ShadingMode::Gouraud)).id());
+    }
+    app.world_mut()
+        .spawn((Light::point(), Transform::from_xyz(2.0, 2.0, 5.0)));
+    let mut s = Scene {
+        app,
+        camera,
+        mover: mover.unwrap(),
+    };
+    let near = frame(&mut on, &mut off, &mut s, "near");
+    let before = on.gpu_memory().frame_buffers;
+    *s.app.world_mut().get_mut::<Transform>(s.camera).unwrap() =
+        Transform::looking_at(DVec3::new(0.0, 0.0, 40.0), DVec3::ZERO, DVec3::Y).unwrap();
+    let far = frame(&mut on, &mut off, &mut s, "far");
+    let after = on.gpu_memory().frame_buffers;
+    assert_eq!((near.culled_draws, far.culled_draws), (1, 1));
+    assert!(
+        far.cull_indices_written * 5 < near.cull_indices_written,
+        "the list shrank under a fifth: {} indices written far, {} near",
+        far.cull_indices_written,
+        near.cull_indices_written
+    );
+    assert!(
+        after < before,
+        "{after} bytes of frame buffers far against {before} near"
+    );
+}
+
 common::on_each_backend!(
+    lists_that_shrink_give_their_memory_back,
     draws_culled_when_still_give_the_same_picture_and_follow_what_moves,
     draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved,
     draws_that_keep_most_triangles_are_drawn_whole_while_they_move,

@@ -368,16 +368,23 @@ impl TriangleCulling {
 
     /// Writes to the index buffer what the culled draws' regions do not hold yet, from each list's first changed
     /// index on (a draw whose moved objects' parts lie at its list's end writes only those), and sets the ranges
-    /// drawn. The regions are laid out again, and every list written whole, when the plan's draws changed or a list
-    /// outgrew its region.
-    /// Returns how many indices it wrote.
+    /// drawn. The regions are laid out again, and every list written whole, when the plan's draws changed, a list
+    /// outgrew its region, or the lists would fit a quarter of the regions (so that lists that shrank, or draws no
+    /// longer culled, give the memory back, as `GrowBuffer` does). Returns how many indices it wrote.
     fn write_lists(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> u64 {
         let outgrown = self
             .draws
             .iter()
             .zip(&self.regions)
             .any(|(s, region)| culled_list(s).is_some_and(|made| made.list.len() > region.len()));
-        if outgrown || self.regions.len() != self.draws.len() {
+        let needed: usize = self
+            .draws
+            .iter()
+            .filter_map(culled_list)
+            .map(|made| room_for(made.list.len()))
+            .sum();
+        let laid = self.regions.last().map_or(0, |r| r.end as usize);
+        if outgrown || self.regions.len() != self.draws.len() || (laid > 0 && needed * 4 <= laid) {
             let mut next = 0u32;
             self.regions = self
                 .draws
