@@ -91,9 +91,8 @@ fn plot(ui: &mut egui::Ui, frames: &[FrameSample]) {
             egui::Stroke::new(1.5, egui::Color32::WHITE),
         ));
     }
-    painter.text(
-        rect.left_top() + egui::vec2(4.0, 2.0),
-        egui::Align2::LEFT_TOP,
+    // The scale and legend, on a backdrop so that the bars under it leave it readable.
+    let legend = painter.layout_no_wrap(
         format!(
             "{:.1} ms — update, extract, upload, encode, UI; white: GPU pass",
             top * 1e3
@@ -101,4 +100,11 @@ fn plot(ui: &mut egui::Ui, frames: &[FrameSample]) {
         egui::FontId::proportional(11.0),
         ui.visuals().text_color(),
     );
+    let at = rect.left_top() + egui::vec2(4.0, 2.0);
+    painter.rect_filled(
+        egui::Rect::from_min_size(at, legend.size()).expand(2.0),
+        2.0,
+        ui.visuals().extreme_bg_color.gamma_multiply(0.85),
+    );
+    painter.galley(at, legend, ui.visuals().text_color());
 }
