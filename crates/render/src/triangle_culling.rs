@@ -181,7 +181,7 @@ fn room_for(list: usize) -> usize {
 /// costs about `1 − MOVING_KEEPS_AT_MOST` of drawing one, so a draw of which a share `m` of the objects moved is
 /// culled while `m · (1 − MOVING_KEEPS_AT_MOST) ≤ 1 − kept` ([`moved_share_pays`]): the objects that held still keep
 /// their parts of the list, and only the moved ones are tested again. Measured on lavapipe (`report/sphere_grid.md`,
-/// stop 26): 1,000 rotating spheres at 1280×720 keep 54% (about their front faces), and culling them every frame
+/// stop 26): 1,000 rotating spheres at 1280×720 keep 40% (most of their front faces), and culling them every frame
 /// took 0.82–0.98 of the frame drawn whole under 1 to 64 lights, 0.55 in Gouraud under 64 (lit only where kept).
 /// Before the lists were made at half the cost and on every core, the share was a quarter.
 pub const MOVING_KEEPS_AT_MOST: f32 = 0.6;
@@ -1056,9 +1056,9 @@ mod tests {
 
     #[test]
     fn testing_moved_objects_again_pays_while_they_cost_less_than_what_the_list_leaves_out() {
-        // All moved: the old rule, at most MOVING_KEEPS_AT_MOST kept (1,000 spheres at 1280×720 keep 54%).
+        // All moved: the old rule, at most MOVING_KEEPS_AT_MOST kept (1,000 spheres at 1280×720 keep 40%).
         assert!(moved_share_pays(1.0, MOVING_KEEPS_AT_MOST));
-        assert!(moved_share_pays(1.0, 0.54));
+        assert!(moved_share_pays(1.0, 0.40));
         assert!(!moved_share_pays(1.0, 0.7));
         // One object in a hundred moved: pays even where the list keeps most.
         assert!(moved_share_pays(0.01, 0.54));
