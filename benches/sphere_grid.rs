@@ -285,7 +285,11 @@ fn main() {
         Ok("on") | Err(_) => {}
         Ok(other) => panic!("GLINT_GRID_DEFERRED={other}: expected on or off"),
     }
-    eprintln!("triangle culling: {:?}", renderer.triangle_culling());
+    eprintln!(
+        "triangle culling: {:?}, margin {} pixel",
+        renderer.triangle_culling(),
+        renderer.triangle_culling_margin()
+    );
     eprintln!("deferred lighting: {}", renderer.deferred_lighting());
     eprintln!("adapter: {}", renderer.context().describe());
     println!("| N × M | image | motion | mode | glint ms | frames | Bevy ms | glint / Bevy |");

@@ -359,10 +359,74 @@ fn lists_that_shrink_give_their_memory_back() {
     );
 }
 
+/// Sub-pixel spheres in every mode, at 600 pseudo-random places and sizes (0.4 to 1.8 pixels across) over a 64×64
+/// image: nearly all their triangles cover no pixel centre, and the few that do lie anywhere against the pixel grid.
+/// The device's margin (`Renderer::triangle_culling_margin`: 1/128 pixel on llvmpipe, which snaps vertices to
+/// 1/256) leaves out every triangle it can and changes no pixel, still or turning, and on llvmpipe keeps under
+/// three triangles a sphere (2.5) where the conformant margin (1/16) keeps about 20.
+fn sub_pixel_triangles_left_out_by_the_devices_margin_change_no_pixel() {
+    let mut on = gpu();
+    on.set_triangle_culling(CullPolicy::EveryFrame);
+    let mut off = gpu();
+    off.set_triangle_culling(CullPolicy::Off);
+    let (mut app, camera) = app_with_camera(DVec3::new(0.0, 0.0, 20.0));
+    let lens = Camera::perspective(0.7, 0.5, 40.0, 64, 64).unwrap();
+    app.world_mut().entity_mut(camera).insert(lens);
+    let sphere = app
+        .world_mut()
+        .resource_mut::<Meshes>()
+        .add(primitives::uv_sphere(24, 12).unwrap());
+    let material = shiny(SpecularModel::BlinnPhong, 20.0);
+    let mut seed = 12_345u32;
+    let mut next = || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        f64::from(seed >> 8) / 16_777_216.0
+    };
+    let mut spheres = Vec::new();
+    for i in 0..600 {
+        let mode = ShadingMode::ALL[i % 3];
+        let at = Transform::from_xyz(next() * 14.0 - 7.0, next() * 14.0 - 7.0, next() * 2.0 - 1.0)
+            .with_rotation(DQuat::from_rotation_x(next() * 6.0))
+            .with_scale(DVec3::splat(0.05 + 0.15 * next()));
+        spheres.push(app.world_mut().spawn((sphere, at, material, mode)).id());
+    }
+    app.world_mut()
+        .spawn((Light::point(), Transform::from_xyz(2.0, 2.0, 25.0)));
+    let mut s = Scene {
+        app,
+        camera,
+        mover: spheres[0],
+    };
+    let first = frame(&mut on, &mut off, &mut s, "sub-pixel spheres");
+    frame(&mut on, &mut off, &mut s, "still");
+    for &entity in &spheres {
+        let mut at = s.app.world_mut().get_mut::<Transform>(entity).unwrap();
+        at.rotation = DQuat::from_rotation_y(0.7) * at.rotation;
+    }
+    let turned = frame(&mut on, &mut off, &mut s, "turned");
+    let llvmpipe = on.context().describe().starts_with("llvmpipe");
+    assert_eq!(
+        on.triangle_culling_margin() < 1.0 / 16.0,
+        llvmpipe,
+        "{}",
+        on.context().describe()
+    );
+    let triangles = 600 * primitives::uv_sphere(24, 12).unwrap().triangle_count() as u64;
+    for stats in [first, turned] {
+        assert_eq!(stats.culled_draws, stats.draws);
+        let kept = triangles - stats.triangles_culled;
+        assert!(kept * 20 < triangles, "{kept} of {triangles} triangles kept");
+        if llvmpipe {
+            assert!(kept < 3 * 600, "{kept} triangles kept for 600 spheres on llvmpipe");
+        }
+    }
+}
+
 common::on_each_backend!(
     lists_that_shrink_give_their_memory_back,
     draws_culled_when_still_give_the_same_picture_and_follow_what_moves,
     draws_culled_every_frame_give_the_same_picture_and_remake_only_what_moved,
     draws_that_keep_most_triangles_are_drawn_whole_while_they_move,
     one_moving_object_among_many_is_the_only_one_tested_again,
+    sub_pixel_triangles_left_out_by_the_devices_margin_change_no_pixel,
 );

@@ -121,6 +121,7 @@ impl Renderer {
         let culling = TriangleCulling::new(
             &context.device,
             CullPolicy::for_device(context.adapter.get_info().device_type),
+            crate::triangle_culling::margin_for(&context.adapter.get_info()),
         );
         let provoking = Provoking::of(context.adapter.get_info().backend);
         let deferred = Deferred::new(&context.device, &pipelines.frame_layout);
@@ -203,6 +204,12 @@ impl Renderer {
     /// When draws are culled.
     pub fn triangle_culling(&self) -> CullPolicy {
         self.culling.policy()
+    }
+
+    /// How far (pixels) triangle culling widens each triangle for the device's vertex snapping: 1/128 on llvmpipe,
+    /// which snaps to 1/256 pixel, and 1/16 on any other device, twice the most a conformant one may snap.
+    pub fn triangle_culling_margin(&self) -> f32 {
+        self.culling.margin()
     }
 
     /// Whether the opaque draws lit per fragment — Phong, and flat draws of moving objects — are deferred

@@ -13,19 +13,26 @@
 //! them, so the renderer draws them apart from the rest ([`TriangleCulling::split`]) with a shader that reads the
 //! cache alone.
 //!
-//! A triangle is left out when it cannot cover a sample: its screen bounding box, widened by [`MARGIN`], holds no
+//! A triangle is left out when it cannot cover a sample: its screen bounding box, widened by a margin, holds no
 //! pixel centre inside the viewport; or that box holds a few (at most four) and none lies inside the triangle
 //! widened by the margin; or all its corners lie beyond the far plane or in front of the near plane; or it faces
 //! away from the camera by more than the margin allows and the draw culls back faces. An object whose bounding
 //! box, projected and widened by twice the margin, holds no pixel centre is left out whole, unlooked at. Any triangle with a
 //! corner at or behind the eye plane (w ≤ 0) or a non-finite corner is kept. So the picture is the same as the
-//! unculled draw's: a left-out triangle would have produced no fragment. The margin (1/16 pixel) is twice the
-//! largest vertex snapping a conformant rasteriser may do (4 sub-pixel bits), and covers the f32 rounding between
-//! this module's transform and the vertex shader's.
+//! unculled draw's: a left-out triangle would have produced no fragment. The margin covers the rasteriser's
+//! snapping of vertices to its sub-pixel grid and the f32 rounding between this module's transform and the vertex
+//! shader's ([`margin_for`]): [`MARGIN`] (1/16 pixel) is twice the largest snapping a conformant rasteriser may do
+//! (4 sub-pixel bits); llvmpipe, the rasteriser behind lavapipe and Mesa's software OpenGL, snaps to 1/256 pixel,
+//! and takes [`LLVMPIPE_MARGIN`] (1/128). The margin decides how many sub-pixel triangles are kept: the
+//! benchmark's 10,000 spheres at 64×64 keep 190,092 of their 9.6 million triangles under 1/16 (19 a sphere) and
+//! 10,065 under 1/128 (one), and their frames took 0.11–0.17 of the time (`report/sphere_grid.md`). On llvmpipe a
+//! margin of 1/512 pixel, the farthest it moves a vertex along an axis, changes pixels of sub-pixel spheres, and
+//! 1/256 does not (`tests/triangle_culling.rs`, sub-pixel spheres): 1/128 keeps twice that.
 //!
 //! Why: on a CPU rasteriser (lavapipe) a frame of many small objects costs what its triangles cost, covered or not:
 //! the benchmark's 10,000 spheres of 960 triangles cover under a pixel each at 64×64, and the draw module
-//! transforms and sets up 9.6 million triangles for them. The culled draw sends 2.3% of them. Making the list
+//! transforms and sets up 9.6 million triangles for them. The culled draw sends 0.1% of them (2.3% under the
+//! conformant margin). Making the list
 //! cost about 27 ns per triangle on one core (255–264 ms for those 9.6 million), and about half that since each
 //! vertex's screen bounds are rounded once for the triangles that share it (`Corner`), split over the machine's
 //! cores for large draws: less than lavapipe spends on the triangles it leaves out, so on a CPU device even a
@@ -51,8 +58,26 @@ use crate::mesh_store::MeshStore;
 use crate::pipelines::Pass;
 use crate::variant::{Lighting, Variant};
 
-/// How far (pixels) a triangle's bounding box is widened, and its area allowed past zero, before it is left out.
+/// How far (pixels) a triangle's bounding box is widened, and its area allowed past zero, before it is left out,
+/// where the rasteriser's sub-pixel grid is not known: twice the largest vertex snapping a conformant rasteriser may
+/// do (Vulkan's least `subPixelPrecisionBits` is 4: a vertex moves up to 1/32 pixel).
 pub const MARGIN: f32 = 1.0 / 16.0;
+
+/// The margin on llvmpipe, whose setup rounds each vertex to the nearest 1/256 pixel (`FIXED_ORDER` 8 in Mesa's
+/// `lp_rast.h`, since Mesa 9; lavapipe reports `subPixelPrecisionBits` 8): four times the farthest a vertex moves
+/// (1/512 pixel in x and y), with room for the f32 rounding between this module's transform and the shader's
+/// (about 10⁻⁴ pixel at 1280 pixels).
+pub const LLVMPIPE_MARGIN: f32 = 1.0 / 128.0;
+
+/// The margin for the adapter `info` names: [`LLVMPIPE_MARGIN`] on llvmpipe (a CPU adapter of that name, through
+/// Vulkan or OpenGL), [`MARGIN`] on any other.
+pub fn margin_for(info: &wgpu::AdapterInfo) -> f32 {
+    if info.device_type == wgpu::DeviceType::Cpu && info.name.starts_with("llvmpipe") {
+        LLVMPIPE_MARGIN
+    } else {
+        MARGIN
+    }
+}
 
 /// What the CPU keeps of a mesh to cull its triangles: the mesh's positions and the two index lists. The flat
 /// layout's added vertices are copies of mesh vertices, so a flat triangle's corners are looked up at the mesh
@@ -203,6 +228,8 @@ pub struct TriangleCulling {
     ranges: Vec<Option<Range<u32>>>,
     buffer: GrowBuffer,
     policy: CullPolicy,
+    /// The rasteriser's margin ([`margin_for`]).
+    margin: f32,
 }
 
 /// When draws are culled.
@@ -247,14 +274,15 @@ pub struct CullStats {
 }
 
 impl TriangleCulling {
-    /// No lists yet; culling as `policy` says.
-    pub fn new(device: &wgpu::Device, policy: CullPolicy) -> Self {
+    /// No lists yet; culling as `policy` says, with `margin` pixels for the rasteriser's snapping ([`margin_for`]).
+    pub fn new(device: &wgpu::Device, policy: CullPolicy, margin: f32) -> Self {
         Self {
             draws: Vec::new(),
             regions: Vec::new(),
             ranges: Vec::new(),
             buffer: GrowBuffer::new(device, "glint culled indices", wgpu::BufferUsages::INDEX),
             policy,
+            margin,
         }
     }
 
@@ -266,6 +294,11 @@ impl TriangleCulling {
     /// When draws are culled.
     pub fn policy(&self) -> CullPolicy {
         self.policy
+    }
+
+    /// The pixels each triangle is widened by ([`margin_for`]).
+    pub fn margin(&self) -> f32 {
+        self.margin
     }
 
     /// Brings the lists up to date with this frame's plan: a draw whose inputs changed is drawn whole and
@@ -339,6 +372,7 @@ impl TriangleCulling {
                     projection: Mat4::from_cols_array_2d(&projection),
                     viewport,
                     back: (draw.key.cull_back_faces).then_some(draw.key.mirrored),
+                    margin: self.margin,
                 };
                 let objects: Vec<(u32, &[[f32; 4]; 4])> = stale
                     .iter()
@@ -571,6 +605,8 @@ struct Job<'a> {
     projection: Mat4,
     viewport: [u32; 2],
     back: Option<bool>,
+    /// Pixels a triangle's box and edges are widened by (`margin_for`).
+    margin: f32,
 }
 
 /// Objects to test: each one's record and model-view.
@@ -594,13 +630,8 @@ impl Job<'_> {
             let mut parts = Parts::with_capacity(objects.len());
             for &(record, model_view) in objects {
                 let start = parts.list.len();
-                cull_object(
-                    self.mesh,
-                    self.flat,
-                    self.projection,
+                self.cull_object(
                     Mat4::from_cols_array_2d(model_view),
-                    self.viewport,
-                    self.back,
                     record * self.mesh.binding_vertices as u32,
                     &mut clip,
                     &mut parts.list,
@@ -637,43 +668,35 @@ fn records<'a>(draw: &Draw, plan: &'a DrawPlan) -> impl Iterator<Item = &'a crat
     plan.objects[draw.first as usize..(draw.first + draw.count) as usize].iter()
 }
 
-/// Appends to `out` the corners (`base + vertex`) of the triangles of one object that can cover a pixel centre of
-/// a `viewport`-sized target; `back` is `Some(mirrored)` where back faces are culled.
-#[allow(clippy::too_many_arguments)]
-fn cull_object(
-    mesh: &CullMesh,
-    flat: bool,
-    projection: Mat4,
-    model_view: Mat4,
-    viewport: [u32; 2],
-    back: Option<bool>,
-    base: u32,
-    clip: &mut Vec<Corner>,
-    out: &mut Vec<u32>,
-) {
-    let size = Vec2::new(viewport[0] as f32, viewport[1] as f32);
-    // An object whose bounding box can cover no pixel centre has no triangle that can: none is looked at.
-    if !box_may_cover_a_sample(mesh.bounds, projection, model_view, size) {
-        return;
-    }
-    // As the vertex shader does: to eye space, then projected.
-    clip.clear();
-    clip.extend(mesh.positions.iter().map(|p| {
-        Corner::new(
-            projection * (model_view * p.extend(1.0)).xyz().extend(1.0),
-            size,
-            MARGIN,
-        )
-    }));
-    let (corners_at, indices) = if flat {
-        (&mesh.flat_corners, &mesh.flat_indices)
-    } else {
-        (&mesh.indices, &mesh.indices)
-    };
-    for (c, t) in corners_at.chunks_exact(3).zip(indices.chunks_exact(3)) {
-        let corners = [clip[c[0] as usize], clip[c[1] as usize], clip[c[2] as usize]];
-        if triangle_may_cover_a_sample(corners, back) {
-            out.extend(t.iter().map(|&v| base + v));
+impl Job<'_> {
+    /// Appends to `out` the corners (`base + vertex`) of the triangles of the object at `model_view` that can cover
+    /// a pixel centre of the viewport; `clip` is room for its vertices' corners.
+    fn cull_object(&self, model_view: Mat4, base: u32, clip: &mut Vec<Corner>, out: &mut Vec<u32>) {
+        let (mesh, projection, margin) = (self.mesh, self.projection, self.margin);
+        let size = Vec2::new(self.viewport[0] as f32, self.viewport[1] as f32);
+        // An object whose bounding box can cover no pixel centre has no triangle that can: none is looked at.
+        if !box_may_cover_a_sample(mesh.bounds, projection, model_view, size, margin) {
+            return;
+        }
+        // As the vertex shader does: to eye space, then projected.
+        clip.clear();
+        clip.extend(mesh.positions.iter().map(|p| {
+            Corner::new(
+                projection * (model_view * p.extend(1.0)).xyz().extend(1.0),
+                size,
+                margin,
+            )
+        }));
+        let (corners_at, indices) = if self.flat {
+            (&mesh.flat_corners, &mesh.flat_indices)
+        } else {
+            (&mesh.indices, &mesh.indices)
+        };
+        for (c, t) in corners_at.chunks_exact(3).zip(indices.chunks_exact(3)) {
+            let corners = [clip[c[0] as usize], clip[c[1] as usize], clip[c[2] as usize]];
+            if triangle_may_cover_a_sample(corners, self.back, margin) {
+                out.extend(t.iter().map(|&v| base + v));
+            }
         }
     }
 }
@@ -760,10 +783,16 @@ fn corners_may_cover_a_sample(corners: &[Corner]) -> bool {
 }
 
 /// Whether an object whose object-space bounding box is `bounds` may cover a pixel centre: its eight corners, as
-/// the vertex shader would place them, widened by twice [`MARGIN`] so that the f32 rounding of the corners against
-/// the vertices' cannot leave out a triangle the per-triangle rule keeps. With every corner in front of the eye,
-/// the projected box holds every projected point inside it.
-fn box_may_cover_a_sample(bounds: [glam::Vec3; 2], projection: Mat4, model_view: Mat4, size: Vec2) -> bool {
+/// the vertex shader would place them, widened by twice the triangles' `margin` so that the f32 rounding of the
+/// corners against the vertices' cannot leave out a triangle the per-triangle rule keeps. With every corner in
+/// front of the eye, the projected box holds every projected point inside it.
+fn box_may_cover_a_sample(
+    bounds: [glam::Vec3; 2],
+    projection: Mat4,
+    model_view: Mat4,
+    size: Vec2,
+    margin: f32,
+) -> bool {
     let [lo, hi] = bounds;
     let corners: [Corner; 8] = std::array::from_fn(|i| {
         let p = glam::Vec3::new(
@@ -774,15 +803,15 @@ fn box_may_cover_a_sample(bounds: [glam::Vec3; 2], projection: Mat4, model_view:
         Corner::new(
             projection * (model_view * p.extend(1.0)).xyz().extend(1.0),
             size,
-            2.0 * MARGIN,
+            2.0 * margin,
         )
     });
     corners_may_cover_a_sample(&corners)
 }
 
-/// Whether a triangle with `corners` (made with [`MARGIN`]) may colour a pixel centre of the viewport (see the
+/// Whether a triangle with `corners` (made with `margin`) may colour a pixel centre of the viewport (see the
 /// module's rule). `back`: `Some(mirrored)` where back faces are culled.
-fn triangle_may_cover_a_sample(corners: [Corner; 3], back: Option<bool>) -> bool {
+fn triangle_may_cover_a_sample(corners: [Corner; 3], back: Option<bool>, margin: f32) -> bool {
     if !corners_may_cover_a_sample(&corners) {
         return false;
     }
@@ -794,11 +823,11 @@ fn triangle_may_cover_a_sample(corners: [Corner; 3], back: Option<bool>) -> bool
     if let Some(mirrored) = back {
         let front = if mirrored { area < 0.0 } else { area > 0.0 };
         let perimeter = (b - a).length() + (c - b).length() + (a - c).length();
-        if !front && area.abs() > 2.0 * MARGIN * perimeter {
+        if !front && area.abs() > 2.0 * margin * perimeter {
             return false;
         }
     }
-    covers_a_listed_centre([a, b, c], area, centres(&corners))
+    covers_a_listed_centre([a, b, c], area, centres(&corners), margin)
 }
 
 /// How many pixel centres a triangle's box may hold for [`covers_a_listed_centre`] to test each of them.
@@ -806,10 +835,10 @@ const CENTRES_TESTED: f32 = 4.0;
 
 /// For a small triangle (screen corners `corners`, twice its signed area `area`) whose widened box holds at most
 /// [`CENTRES_TESTED`] pixel centres (`first..=last`, from [`centres`]), whether one of them lies inside the triangle
-/// widened by [`MARGIN`] along each edge's normal (which holds every point within the margin of it, so a snapped
+/// widened by `margin` along each edge's normal (which holds every point within the margin of it, so a snapped
 /// vertex cannot bring in a centre this leaves out); true for larger or degenerate triangles, which the box test
 /// alone decides. A sub-pixel triangle's box often holds a centre the triangle misses.
-fn covers_a_listed_centre(corners: [Vec2; 3], area: f32, (first, last): (Vec2, Vec2)) -> bool {
+fn covers_a_listed_centre(corners: [Vec2; 3], area: f32, (first, last): (Vec2, Vec2), margin: f32) -> bool {
     let [a, b, c] = corners;
     let count = last - first + 1.0;
     if count.x * count.y > CENTRES_TESTED || area == 0.0 || !area.is_finite() {
@@ -822,7 +851,7 @@ fn covers_a_listed_centre(corners: [Vec2; 3], area: f32, (first, last): (Vec2, V
         edges
             .iter()
             .zip(lengths)
-            .all(|(&(p, q), length)| sign * (q - p).perp_dot(centre - p) >= -MARGIN * length)
+            .all(|(&(p, q), length)| sign * (q - p).perp_dot(centre - p) >= -margin * length)
     };
     let mut y = first.y;
     while y <= last.y {
@@ -844,7 +873,7 @@ mod tests {
 
     /// The rule for a triangle of clip-space corners.
     fn may_cover_a_sample(corners: [Vec4; 3], size: Vec2, back: Option<bool>) -> bool {
-        triangle_may_cover_a_sample(corners.map(|c| Corner::new(c, size, MARGIN)), back)
+        triangle_may_cover_a_sample(corners.map(|c| Corner::new(c, size, MARGIN)), back, MARGIN)
     }
 
     #[test]
@@ -967,41 +996,109 @@ mod tests {
         // alone gives, and most objects are left out whole.
         let mesh = sphere_mesh();
         let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.5, 0.5, 40.0);
-        let viewport = [24, 16];
         let size = Vec2::new(24.0, 16.0);
-        let (mut clip, mut list, mut left_out) = (Vec::new(), Vec::new(), 0);
-        for i in 0..600 {
-            let at = glam::Vec3::new(
-                ((i * 7919) % 97) as f32 * 0.5 - 24.0,
-                ((i * 104_729) % 61) as f32 * 0.5 - 15.0,
-                -((i * 31) % 50) as f32 + 8.0,
-            );
-            let model_view = Mat4::from_translation(at) * Mat4::from_scale(glam::Vec3::splat(0.15));
-            let before = list.len();
-            cull_object(
-                &mesh,
-                false,
+        for margin in [MARGIN, LLVMPIPE_MARGIN] {
+            let job = Job {
+                mesh: &mesh,
+                flat: false,
                 projection,
-                model_view,
-                viewport,
-                Some(false),
-                0,
-                &mut clip,
-                &mut list,
-            );
-            let mut alone = Vec::new();
-            for t in mesh.indices.chunks_exact(3) {
-                let corners = [t[0], t[1], t[2]]
-                    .map(|v| projection * (model_view * mesh.positions[v as usize].extend(1.0)).xyz().extend(1.0));
-                if may_cover_a_sample(corners, size, Some(false)) {
-                    alone.extend_from_slice(t);
+                viewport: [24, 16],
+                back: Some(false),
+                margin,
+            };
+            let (mut clip, mut list, mut left_out) = (Vec::new(), Vec::new(), 0);
+            for i in 0..600 {
+                let at = glam::Vec3::new(
+                    ((i * 7919) % 97) as f32 * 0.5 - 24.0,
+                    ((i * 104_729) % 61) as f32 * 0.5 - 15.0,
+                    -((i * 31) % 50) as f32 + 8.0,
+                );
+                let model_view = Mat4::from_translation(at) * Mat4::from_scale(glam::Vec3::splat(0.15));
+                let before = list.len();
+                job.cull_object(model_view, 0, &mut clip, &mut list);
+                let mut alone = Vec::new();
+                for t in mesh.indices.chunks_exact(3) {
+                    let corners = [t[0], t[1], t[2]].map(|v| {
+                        let corner =
+                            projection * (model_view * mesh.positions[v as usize].extend(1.0)).xyz().extend(1.0);
+                        Corner::new(corner, size, margin)
+                    });
+                    if triangle_may_cover_a_sample(corners, Some(false), margin) {
+                        alone.extend_from_slice(t);
+                    }
                 }
+                assert_eq!(list[before..], alone[..], "object {i} at {at}, margin {margin}");
+                left_out += usize::from(!box_may_cover_a_sample(
+                    mesh.bounds,
+                    projection,
+                    model_view,
+                    size,
+                    margin,
+                ));
             }
-            assert_eq!(list[before..], alone[..], "object {i} at {at}");
-            left_out += usize::from(!box_may_cover_a_sample(mesh.bounds, projection, model_view, size));
+            assert!(left_out > 400, "most are left out whole: {left_out} of 600");
+            assert!(!list.is_empty(), "and some are drawn");
         }
-        assert!(left_out > 400, "most are left out whole: {left_out} of 600");
-        assert!(!list.is_empty(), "and some are drawn");
+    }
+
+    #[test]
+    fn llvmpipe_takes_its_own_margin_and_every_other_adapter_the_conformant_one() {
+        let adapter = |name: &str, device_type, backend| wgpu::AdapterInfo {
+            name: name.to_string(),
+            device_type,
+            backend,
+            ..wgpu::AdapterInfo::new(wgpu::DeviceType::Other, wgpu::Backend::Noop)
+        };
+        let llvmpipe = "llvmpipe (LLVM 15.0.6, 256 bits)";
+        for backend in [wgpu::Backend::Vulkan, wgpu::Backend::Gl] {
+            let info = adapter(llvmpipe, wgpu::DeviceType::Cpu, backend);
+            assert_eq!(margin_for(&info), LLVMPIPE_MARGIN, "{backend:?}");
+        }
+        let swiftshader = adapter(
+            "SwiftShader Device (Subzero)",
+            wgpu::DeviceType::Cpu,
+            wgpu::Backend::Vulkan,
+        );
+        let gpu = adapter("NVIDIA H100", wgpu::DeviceType::DiscreteGpu, wgpu::Backend::Vulkan);
+        assert_eq!(margin_for(&swiftshader), MARGIN);
+        assert_eq!(margin_for(&gpu), MARGIN);
+    }
+
+    #[test]
+    fn sub_pixel_spheres_keep_a_fifth_of_the_triangles_or_fewer_under_llvmpipes_margin() {
+        // The benchmark grid's sphere (960 triangles) about 0.6 pixel across, at 200 places on a 64×64 target.
+        let sphere = glint_scene::mesh::primitives::uv_sphere(32, 16).unwrap();
+        let own: Vec<u32> = (0..sphere.positions().len() as u32).collect();
+        let mesh = CullMesh::new(sphere.positions().to_vec(), sphere.indices().to_vec(), Vec::new(), &own);
+        let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.0, 0.5, 100.0);
+        let kept = |margin: f32| {
+            let job = Job {
+                mesh: &mesh,
+                flat: false,
+                projection,
+                viewport: [64, 64],
+                back: Some(false),
+                margin,
+            };
+            let (mut clip, mut list) = (Vec::new(), Vec::new());
+            for i in 0..200 {
+                let at = glam::Vec3::new((i % 20) as f32 * 0.613 - 6.0, (i / 20) as f32 * 0.587 - 3.0, -20.0);
+                job.cull_object(
+                    Mat4::from_translation(at) * Mat4::from_scale(glam::Vec3::splat(0.1)),
+                    0,
+                    &mut clip,
+                    &mut list,
+                );
+            }
+            list.len() as f32 / 3.0 / 200.0
+        };
+        let (coarse, fine) = (kept(MARGIN), kept(LLVMPIPE_MARGIN));
+        eprintln!("{coarse} triangles a sphere under 1/16, {fine} under 1/128");
+        assert!((10.0..30.0).contains(&coarse), "{coarse} triangles a sphere under 1/16");
+        assert!(
+            fine < coarse / 5.0,
+            "{fine} triangles a sphere under 1/128, {coarse} under 1/16"
+        );
     }
 
     /// Parts of `lists`, one per object, in the draw's order.
@@ -1082,6 +1179,7 @@ mod tests {
             projection,
             viewport: [16, 16],
             back: Some(false),
+            margin: MARGIN,
         };
         let objects: Vec<(u32, &[[f32; 4]; 4])> = views.iter().enumerate().map(|(k, m)| (5 + k as u32, m)).collect();
         let one = job.run_in(1, &objects);
