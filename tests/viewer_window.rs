@@ -14,6 +14,21 @@ const LIMIT: Duration = Duration::from_secs(60);
 /// Kills the viewer when the test ends, however it ends.
 struct Viewer(Child);
 
+impl Viewer {
+    /// Whether it has exited, and what it wrote to `stderr` (its last 40 lines), for a failure's message.
+    fn state(&mut self, stderr: &Path) -> String {
+        let status = match self.0.try_wait() {
+            Ok(Some(status)) => format!("it exited ({status})"),
+            Ok(None) => "it is still running".to_string(),
+            Err(e) => format!("its state is unknown ({e})"),
+        };
+        let text = std::fs::read_to_string(stderr).unwrap_or_default();
+        let lines: Vec<&str> = text.lines().collect();
+        let tail = lines[lines.len().saturating_sub(40)..].join("\n");
+        format!("{status}; its stderr ended:\n{tail}")
+    }
+}
+
 impl Drop for Viewer {
     fn drop(&mut self) {
         let _ = self.0.kill();
@@ -68,37 +83,44 @@ fn hue(c: [u8; 3], i: usize) -> bool {
 /// the folder of the screenshots and when it started.
 fn open_viewer(extra: &[&str]) -> (Viewer, String, image::RgbaImage, tempfile::TempDir, Instant) {
     let size = format!("{}x{}", SIZE.0, SIZE.1);
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let stderr = dir.path().join("stderr.txt");
     let child = Command::new(env!("CARGO_BIN_EXE_glint"))
         .args(["view", "--size", &size])
         .args(extra)
         .env("NODEVICE_SELECT", "1")
         .stdout(Stdio::null())
-        .stderr(Stdio::null())
+        .stderr(std::fs::File::create(&stderr).expect("a file for the viewer's stderr"))
         .spawn()
         .expect("glint view starts");
     let pid = child.id().to_string();
-    let viewer = Viewer(child);
+    let mut viewer = Viewer(child);
     let started = Instant::now();
     let window = loop {
-        if let Some(id) = run("xdotool", &["search", "--pid", &pid, "--name", "the default scene"])
-            && let Some(first) = id.lines().next()
+        if let Some(id) = run(
+            "xdotool",
+            &["search", "--all", "--pid", &pid, "--name", "the default scene"],
+        ) && let Some(first) = id.lines().next()
         {
             break first.to_string();
         }
-        assert!(
-            started.elapsed() < LIMIT,
-            "the viewer's window appeared within {LIMIT:?}"
-        );
+        if started.elapsed() >= LIMIT {
+            panic!(
+                "the viewer's window did not appear within {LIMIT:?}: {}",
+                viewer.state(&stderr)
+            );
+        }
         std::thread::sleep(Duration::from_millis(200));
     };
-    let dir = tempfile::tempdir().expect("a temporary folder");
     // Wait for the first frames: the torus is green.
     let shot = loop {
         let shot = capture(&window, &dir.path().join("first.png"));
         if count(&shot, (0, 0, SIZE.0, SIZE.1), |c| hue(c, 1)) > 500 {
             break shot;
         }
-        assert!(started.elapsed() < LIMIT, "the scene was drawn within {LIMIT:?}");
+        if started.elapsed() >= LIMIT {
+            panic!("the scene was not drawn within {LIMIT:?}: {}", viewer.state(&stderr));
+        }
         std::thread::sleep(Duration::from_millis(300));
     };
     let all = (0, 0, SIZE.0, SIZE.1);

@@ -25,20 +25,20 @@
 //! (4 sub-pixel bits); llvmpipe, the rasteriser behind lavapipe and Mesa's software OpenGL, snaps to 1/256 pixel,
 //! and takes [`LLVMPIPE_MARGIN`] (1/128). The margin decides how many sub-pixel triangles are kept: the
 //! benchmark's 10,000 spheres at 64×64 keep 190,092 of their 9.6 million triangles under 1/16 (19 a sphere) and
-//! 10,065 under 1/128 (one), and their frames took 0.11–0.17 of the time (`report/sphere_grid.md`). On llvmpipe a
+//! 10,065 under 1/128 (one), and their frames took 0.11–0.38 of the time (`report/sphere_grid.md`). On llvmpipe a
 //! margin of 1/512 pixel, the farthest it moves a vertex along an axis, changes pixels of sub-pixel spheres, and
 //! 1/256 does not (`tests/triangle_culling.rs`, sub-pixel spheres): 1/128 keeps twice that.
 //!
 //! Why: on a CPU rasteriser (lavapipe) a frame of many small objects costs what its triangles cost, covered or not:
 //! the benchmark's 10,000 spheres of 960 triangles cover under a pixel each at 64×64, and the draw module
-//! transforms and sets up 9.6 million triangles for them. The culled draw sends 0.1% of them (2.3% under the
-//! conformant margin). Making the list
-//! cost about 27 ns per triangle on one core (255–264 ms for those 9.6 million), and about half that since each
-//! vertex's screen bounds are rounded once for the triangles that share it (`Corner`), split over the machine's
-//! cores for large draws: less than lavapipe spends on the triangles it leaves out, so on a CPU device even a
-//! moving draw is culled every frame (10,000 spheres rotating at 64×64, against the code before culling in the
-//! same run: Phong 717 → 176 ms, flat 1,355 → 185; `report/sphere_grid.md`). On a GPU the same list costs far more
-//! than drawing every triangle, so only draws that hold still are culled there, once.
+//! transforms and sets up 9.6 million triangles for them. The culled draw sends 0.1% of them (2% under the
+//! conformant margin). Making the list cost about 27 ns per triangle on one core (255–264 ms for those 9.6
+//! million), and about half that since each vertex's screen bounds are rounded once for the triangles that share it
+//! (`Corner`), split over the machine's cores for large draws: less than lavapipe spends on the triangles it
+//! leaves out, so on a CPU device even a moving draw is culled every frame (10,000 spheres rotating at 64×64,
+//! against the code before culling in the same run: Phong 717 → 176 ms, flat 1,355 → 185; `report/sphere_grid.md`).
+//! On a GPU the same list costs far more than drawing every triangle, so only draws that hold still are culled
+//! there, once.
 //!
 //! A culled draw is one instance: each index names an object record and a vertex as `r · V + v`, V being the
 //! vertex count of the mesh's positions binding (with the flat layout's added vertices), and the vertex shader pulls
@@ -64,9 +64,8 @@ use crate::variant::{Lighting, Variant};
 pub const MARGIN: f32 = 1.0 / 16.0;
 
 /// The margin on llvmpipe, whose setup rounds each vertex to the nearest 1/256 pixel (`FIXED_ORDER` 8 in Mesa's
-/// `lp_rast.h`, since Mesa 9; lavapipe reports `subPixelPrecisionBits` 8): four times the farthest a vertex moves
-/// (1/512 pixel in x and y), with room for the f32 rounding between this module's transform and the shader's
-/// (about 10⁻⁴ pixel at 1280 pixels).
+/// `lp_rast.h`): four times the farthest a vertex moves (1/512 pixel in x and y), with room for the f32 rounding
+/// between this module's transform and the shader's (about 10⁻⁴ pixel at 1280 pixels).
 pub const LLVMPIPE_MARGIN: f32 = 1.0 / 128.0;
 
 /// The margin for the adapter `info` names: [`LLVMPIPE_MARGIN`] on llvmpipe (a CPU adapter of that name, through
