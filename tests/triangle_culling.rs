@@ -363,7 +363,7 @@ fn lists_that_shrink_give_their_memory_back() {
 /// image: nearly all their triangles cover no pixel centre, and the few that do lie anywhere against the pixel grid.
 /// The device's margin (`Renderer::triangle_culling_margin`: 1/128 pixel on llvmpipe, which snaps vertices to
 /// 1/256) leaves out every triangle it can and changes no pixel, still or turning, and on llvmpipe keeps under
-/// three triangles a sphere (2.5) where the conformant margin (1/16) keeps about 20.
+/// three triangles a sphere (2.5: 1,489) where the conformant margin (1/16) keeps 22 (13,416).
 fn sub_pixel_triangles_left_out_by_the_devices_margin_change_no_pixel() {
     let mut on = gpu();
     on.set_triangle_culling(CullPolicy::EveryFrame);
