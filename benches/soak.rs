@@ -9,11 +9,10 @@
 
 #[path = "churn/mod.rs"]
 mod churn;
-#[path = "../src/report/glyphs.rs"]
-#[allow(dead_code, unused_imports)] // the plot uses draw_text alone
-mod glyphs;
 
 use std::fmt::Write as _;
+
+use glint::report::glyphs;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 

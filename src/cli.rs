@@ -246,13 +246,13 @@ fn report(args: ReportArgs) -> anyhow::Result<()> {
         command.push_str(" --model ");
         command.push_str(name);
     }
-    let options = crate::report::ReportOptions {
+    let options = glint::report::ReportOptions {
         out_dir: args.out,
         quick: args.quick,
         command,
         model,
     };
-    for path in crate::report::run(&options)? {
+    for path in glint::report::run(&options)? {
         println!("{}", path.display());
     }
     Ok(())

@@ -2,21 +2,19 @@
 //!
 //! The workspace's crates, re-exported: [`scene`] (components, meshes, scene files, the f64 light model),
 //! [`motion`] (propagation and eye-space systems), [`render`] (the wgpu renderer), [`reference`](mod@reference)
-//! (the CPU f64 reference renderer and image metrics) and [`gltf`] (the glTF 2.0 importer). [`DefaultPlugins`]
-//! adds every plugin to a `bevy_app::App`.
+//! (the CPU f64 reference renderer and image metrics), [`gltf`] (the glTF 2.0 importer), [`viewer`] (the
+//! interactive viewer) and [`report`] (`glint report`, speed against error, and its measuring tools, also here as
+//! [`model_error`], [`detail_probe`] and [`naive_f32`]). [`DefaultPlugins`] adds every plugin to a `bevy_app::App`.
 
 // The example models under examples/models/ are written as an outside crate would, naming `glint::…`.
 extern crate self as glint;
 
 pub mod animation_file;
 pub mod backend;
-pub mod detail_probe;
 pub mod detail_summary;
 pub mod gltf_view;
 pub mod model_check;
-pub mod model_error;
 pub mod models;
-pub mod naive_f32;
 pub mod output;
 mod plugins;
 pub mod sequence;
@@ -28,11 +26,14 @@ pub use glint_gltf as gltf;
 pub use glint_motion as motion;
 pub use glint_reference as reference;
 pub use glint_render as render;
+pub use glint_report as report;
+pub use glint_report::{detail_probe, model_error, naive_f32};
 pub use glint_scene as scene;
+pub use glint_scene::spawn_drawable;
 pub use glint_viewer as viewer;
 pub use gltf_view::{GltfView, GltfViewOptions, gltf_app};
 pub use output::write_png;
-pub use plugins::{DefaultPlugins, headless_app, scene_app, spawn_drawable};
+pub use plugins::{DefaultPlugins, headless_app, scene_app};
 pub use sequence::{for_each_frame, record_example, render_animation, render_sequence, spawn_example_camera};
 
 /// Everything a typical program needs, plugins included: bevy's `App`, `Plugin` and schedules and the ECS prelude

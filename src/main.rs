@@ -5,7 +5,6 @@ mod cli;
 mod frames;
 mod gltf_commands;
 mod info;
-mod report;
 
 use clap::Parser;
 

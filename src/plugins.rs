@@ -33,15 +33,3 @@ pub fn headless_app() -> App {
     app.add_plugins(DefaultPlugins);
     app
 }
-
-/// Stores `mesh` in the world's `Meshes` and spawns a drawable of it.
-pub fn spawn_drawable(
-    world: &mut bevy_ecs::world::World,
-    mesh: glint_scene::Mesh,
-    transform: glint_scene::Transform,
-    material: glint_scene::Material,
-    mode: glint_scene::ShadingMode,
-) -> bevy_ecs::entity::Entity {
-    let handle = world.get_resource_or_init::<glint_scene::Meshes>().add(mesh);
-    world.spawn((handle, transform, material, mode)).id()
-}

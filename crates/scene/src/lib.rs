@@ -24,7 +24,7 @@ pub use encoding::OutputEncoding;
 pub use light::{Attenuation, GlobalAmbient, Light, LightError, Spot};
 pub use light_model::{EyeLight, LitColour, SurfacePoint, shade, shade_parts};
 pub use material::{AlphaMode, Material, MaterialError};
-pub use mesh::{Mesh, MeshError, MeshFileReader, MeshHandle, Meshes, VertexNormalWeighting};
+pub use mesh::{Mesh, MeshError, MeshFileReader, MeshHandle, Meshes, VertexNormalWeighting, spawn_drawable};
 pub use plugin::{ScenePlugin, release_unused_assets};
 pub use reflection::{ReflectionModel, ReflectionModelError, SpecularModel};
 pub use scene_file::{SceneError, SceneFile, SpawnedScene, TextureFileReader};

@@ -291,6 +291,19 @@ fn uncount_mesh_user(mut world: DeferredWorld, context: HookContext) {
 #[derive(Resource, Debug, Clone, Copy)]
 pub struct MeshFileReader(pub fn(&Path) -> Result<Mesh, MeshError>);
 
+/// Stores `mesh` in the world's [`Meshes`] (made if missing) and spawns a drawable of it: the mesh's handle,
+/// `transform`, `material` and `mode`. Returns the drawable.
+pub fn spawn_drawable(
+    world: &mut bevy_ecs::world::World,
+    mesh: Mesh,
+    transform: crate::Transform,
+    material: crate::Material,
+    mode: crate::ShadingMode,
+) -> bevy_ecs::entity::Entity {
+    let handle = world.get_resource_or_init::<Meshes>().add(mesh);
+    world.spawn((handle, transform, material, mode)).id()
+}
+
 /// Every mesh of the world, uploaded once and shared by all entities that reference it.
 ///
 /// A mesh lives until the last entity using it (through its [`MeshHandle`]) is despawned or lets go of it, and is

@@ -27,7 +27,7 @@ pub struct Probe {
 
 /// The probe's drawable and camera in an app whose systems ran once.
 pub struct ProbeScene {
-    /// The app (`DefaultPlugins`).
+    /// The app (`crate::scene_app`: the scene and motion plugins).
     pub app: App,
     /// The camera.
     pub camera: Entity,
@@ -60,7 +60,7 @@ impl Probe {
     /// Builds the scene with the primitive's mesh at `tessellation` (its authored one where `None`) and runs its
     /// systems once, so error-bounded detail has made its choice.
     pub fn build(&self, tessellation: Option<Tessellation>) -> anyhow::Result<ProbeScene> {
-        let mut app = crate::headless_app();
+        let mut app = crate::scene_app();
         let camera = Camera::perspective(0.8, 0.1, 4.0 * self.distance + 10.0, self.size, self.size)?
             .with_detail(self.detail)?;
         let eye = DVec3::new(0.0, 0.6, 3.6).normalize() * self.distance;

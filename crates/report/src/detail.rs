@@ -1,16 +1,16 @@
 //! Error-bounded detail against fixed tessellations: a row of spheres and tori receding from the camera (the
 //! nearest a quarter of the image across, the farthest a few pixels), drawn in each shading mode with every
 //! primitive at one fixed detail level, and with `Detail::MaxError` at 1/255, 2/255 and 4/255 choosing each one's
-//! level; frame time on the GPU, triangles drawn, and the error against the exact reference (`glint::model_error`).
+//! level; frame time on the GPU, triangles drawn, and the error against the exact reference (`crate::model_error`).
 
 use std::fmt::Write as _;
 use std::time::Instant;
 
+use crate::detail_probe::{exact_surface, probe_material};
+use crate::model_error::model_error;
 use bevy_app::App;
 use bevy_ecs::entity::Entity;
 use glam::{DQuat, DVec3, DVec4};
-use glint::detail_probe::{exact_surface, probe_material};
-use glint::model_error::model_error;
 use glint_motion::DetailStats;
 use glint_render::Renderer;
 use glint_scene::{
@@ -30,7 +30,7 @@ enum Setting {
 
 /// The row of primitives (the nearest a quarter of the image across) and its camera, systems run once.
 fn row(size: u32, mode: ShadingMode, setting: Setting) -> anyhow::Result<(App, Entity)> {
-    let mut app = glint::headless_app();
+    let mut app = crate::scene_app();
     let detail = match setting {
         Setting::Fixed(_) => Detail::Fixed,
         Setting::Bound(steps) => Detail::max_error(steps / 255.0)?,

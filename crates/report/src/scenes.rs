@@ -6,7 +6,6 @@ use std::fmt;
 use bevy_app::App;
 use bevy_ecs::entity::Entity;
 use glam::{DQuat, DVec3, DVec4};
-use glint::DefaultPlugins;
 use glint_reference::ExactSurface;
 use glint_scene::mesh::primitives;
 use glint_scene::prelude::*;
@@ -198,8 +197,7 @@ fn spawn_lights(app: &mut App, group: &Group) -> anyhow::Result<()> {
 /// also carries its [`ExactSurface`].
 pub fn build(config: &Config, size: u32) -> anyhow::Result<(App, Entity)> {
     let group = &config.group;
-    let mut app = App::new();
-    app.add_plugins(DefaultPlugins);
+    let mut app = crate::scene_app();
     let camera = spawn_camera(&mut app, size)?;
     let mesh = group.shape.mesh(config.tessellation)?;
     let handle = app.world_mut().resource_mut::<Meshes>().add(mesh);

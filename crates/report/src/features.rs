@@ -73,7 +73,7 @@ const VARIANTS: [Variant; 7] = [
 ];
 
 fn scene(v: &Variant, size: u32) -> anyhow::Result<(bevy_app::App, bevy_ecs::entity::Entity)> {
-    let mut app = glint::headless_app();
+    let mut app = crate::scene_app();
     let camera = Camera::perspective(0.7, 0.5, 20.0, size, size)?;
     let cam = app
         .world_mut()
@@ -90,7 +90,7 @@ fn scene(v: &Variant, size: u32) -> anyhow::Result<(bevy_app::App, bevy_ecs::ent
         40.0,
         SpecularModel::Phong,
     )?;
-    glint::spawn_drawable(
+    glint_scene::spawn_drawable(
         app.world_mut(),
         primitives::uv_sphere(64, 32)?,
         Transform::IDENTITY,

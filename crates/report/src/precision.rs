@@ -12,7 +12,7 @@ use glint_scene::mesh::primitives;
 use glint_scene::{Camera, Light, Material, ShadingMode, SpecularModel, Transform};
 
 fn scene_at(origin: DVec3, size: u32) -> anyhow::Result<(bevy_app::App, bevy_ecs::entity::Entity)> {
-    let mut app = glint::headless_app();
+    let mut app = crate::scene_app();
     let camera = Camera::perspective(0.5, 0.5, 50.0, size, size)?;
     let pose = Transform::looking_at(origin + DVec3::new(0.0, 2.0, 10.0), origin, DVec3::Y)?;
     let cam = app.world_mut().spawn((camera, pose)).id();
@@ -23,7 +23,7 @@ fn scene_at(origin: DVec3, size: u32) -> anyhow::Result<(bevy_app::App, bevy_ecs
         50.0,
         SpecularModel::Phong,
     )?;
-    let sphere = glint::spawn_drawable(
+    let sphere = glint_scene::spawn_drawable(
         app.world_mut(),
         primitives::uv_sphere(128, 64)?,
         Transform::from_translation(origin),
@@ -63,7 +63,7 @@ pub fn precision_markdown(renderer: &mut Renderer, size: u32) -> anyhow::Result<
         let mask = Mask::object_interiors(&exact, 1);
         let exact_image = exact.to_rgba8();
         let glint = compare(&renderer.render(app.world(), camera)?, &exact_image, &mask)?;
-        let (naive_app, naive_camera) = glint::naive_f32::naive_f32_scene(&app, camera)?;
+        let (naive_app, naive_camera) = crate::naive_f32::naive_f32_scene(&app, camera)?;
         let naive = compare(&renderer.render(naive_app.world(), naive_camera)?, &exact_image, &mask)?;
         writeln!(
             text,

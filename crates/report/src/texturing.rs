@@ -38,7 +38,7 @@ fn samplers() -> [(&'static str, Sampler); 4] {
 /// The floor scene at `width`×`height` pixels with `sampler`: only the global ambient light, so a pixel's colour
 /// is its texture sample.
 fn floor(width: u32, height: u32, sampler: Sampler) -> anyhow::Result<(App, Entity)> {
-    let mut app = glint::headless_app();
+    let mut app = crate::scene_app();
     let camera = Camera::perspective(0.7, 0.3, 100.0, width, height)?;
     let pose = Transform::looking_at(DVec3::new(0.0, 0.6, 4.0), DVec3::new(0.0, 0.0, -2.0), DVec3::Y)?;
     let camera = app.world_mut().spawn((camera, pose)).id();
@@ -55,7 +55,7 @@ fn floor(width: u32, height: u32, sampler: Sampler) -> anyhow::Result<(App, Enti
     app.insert_resource(GlobalAmbient(DVec4::ONE));
     let black = DVec4::new(0.0, 0.0, 0.0, 1.0);
     let material = Material::new(DVec4::ONE, black, DVec4::ZERO, 1.0, SpecularModel::Phong)?;
-    let entity = glint::spawn_drawable(
+    let entity = glint_scene::spawn_drawable(
         app.world_mut(),
         plane,
         Transform::from_xyz(0.0, 0.0, -18.0),

@@ -1,14 +1,30 @@
-//! `glint report`: speed against error. For a shiny sphere and a torus under 1, 8 and 64 point or directional
-//! lights, every shading mode × tessellation × specular model (Phong, Blinn-Phong, Blinn-Phong matched) is timed on the GPU and compared with the exact
-//! reference; the results go to `speed_vs_error.md` (tables and findings), `.csv` and `.png` (the plot). The costs of
-//! unused features and the precision far from the origin go to `scene_costs_and_precision.md`, texture filtering's
-//! speed and error to `texture_filtering.md`, error-bounded detail against fixed tessellations to
-//! `error_bounded_detail.md`.
+//! glint_report: speed against error, and the measurements it shares with glint's tests and benchmarks.
+//!
+//! [`run`] is `glint report`. For a shiny sphere and a torus under 1, 8 and 64 point or directional lights, every
+//! shading mode × tessellation × specular model (Phong, Blinn-Phong, Blinn-Phong matched) is timed on the GPU and
+//! compared with the exact reference; the results go to `speed_vs_error.md` (tables and findings), `.csv` and `.png`
+//! (the plot). The costs of unused features and the precision far from the origin go to
+//! `scene_costs_and_precision.md`, texture filtering's speed and error to `texture_filtering.md`, error-bounded
+//! detail against fixed tessellations to `error_bounded_detail.md`.
+//!
+//! The measuring tools are public, for the tests, benchmarks and examples that measure the same way (the facade
+//! re-exports them as `glint::model_error`, `glint::detail_probe` and `glint::naive_f32`): [`model_error`] (a GPU
+//! image against the exact reference, by the report's metric), [`detail_probe`] (the scene error-bounded detail's
+//! laws were measured on) and [`naive_f32`] (the f32 pipeline most engines use, for comparison); [`glyphs`] is
+//! the small font its plots (and the soak benchmark's) are labelled with.
+//!
+//! The crate builds its apps with the scene and motion plugins alone ([`scene_app`]): it measures analytic
+//! primitives and meshes it makes, so it needs no glTF reader, and it depends on the engine's crates, not on the
+//! `glint` facade, whose command line calls it.
+
+pub mod detail_probe;
+pub mod model_error;
+pub mod naive_f32;
 
 mod analysis;
 mod detail;
 mod features;
-mod glyphs;
+pub mod glyphs;
 mod measure;
 mod plot;
 mod precision;
@@ -40,6 +56,14 @@ pub struct ReportOptions {
     /// Only this reflection model (`--model NAME`): its speed-against-error tables and plot, into
     /// `speed_vs_error_NAME.md`, `.csv` and `.png`; the model-independent sections are left out.
     pub model: Option<SpecularModel>,
+}
+
+/// An app with the scene's resources and the motion systems (`ScenePlugin`, `MotionPlugin`) and nothing in it: what
+/// every scene measured here is built in.
+pub fn scene_app() -> bevy_app::App {
+    let mut app = bevy_app::App::new();
+    app.add_plugins((glint_scene::ScenePlugin, glint_motion::MotionPlugin));
+    app
 }
 
 /// The measurement plan of a full or quick report.

@@ -17,7 +17,7 @@ pub fn naive_f32_scene(app: &App, camera: Entity) -> anyhow::Result<(App, Entity
         .get::<GlobalTransform>(camera)
         .ok_or_else(|| anyhow::anyhow!("the camera has no world transform"))?;
     let view = f32_affine(camera_global.0).inverse();
-    let mut naive = crate::headless_app();
+    let mut naive = crate::scene_app();
     let settings = *world
         .get::<Camera>(camera)
         .ok_or_else(|| anyhow::anyhow!("not a camera"))?;
