@@ -7,10 +7,12 @@ use glint_scene::ShadingMode;
 
 use crate::RenderError;
 use crate::draw_plan::DrawPlan;
+use crate::light_kinds::LightKinds;
 use crate::mesh_store::MeshStore;
 use crate::pipelines::{PipelineKey, Pipelines};
 use crate::texture_store::TextureStore;
 use crate::triangle_culling::TriangleCulling;
+use crate::variant::{Lighting, Variant};
 
 /// One draw call: a draw of the plan, whole or from a range of its culled list. A culled draw may be drawn in two
 /// parts with different pipelines (`TriangleCulling::split`: its still objects' parts from the lighting cache, the
@@ -21,6 +23,50 @@ pub(crate) struct DrawPart {
     pub draw: usize,
     /// The range of the culled lists' index buffer it draws, or `None`: the draw whole, from its mesh's chunks.
     pub list: Option<Range<u32>>,
+}
+
+/// The frame's draw calls and each one's pipeline key: each draw of `plan` whole or from its culled list, and a
+/// culled draw whose cached objects' parts come before the first uncached one's in two (that part from the cache
+/// alone, the rest as its objects say: `TriangleCulling::split`), composed for `samples` and the frame's
+/// `light_kinds`. Also returns how many draws were split.
+pub(crate) fn draw_parts(
+    plan: &DrawPlan,
+    culling: &TriangleCulling,
+    samples: u32,
+    light_kinds: LightKinds,
+) -> (Vec<DrawPart>, Vec<PipelineKey>, usize) {
+    let (mut parts, mut keys) = (
+        Vec::with_capacity(plan.draws.len()),
+        Vec::with_capacity(plan.draws.len()),
+    );
+    let mut split_draws = 0;
+    for (index, draw) in plan.draws.iter().enumerate() {
+        let mut key = PipelineKey { samples, ..draw.key };
+        let list = culling.list(index);
+        key.variant.culled = list.is_some();
+        key.variant.lights = light_kinds;
+        let objects = &plan.objects[draw.first as usize..(draw.first + draw.count) as usize];
+        let cached = |k: usize| objects[k].cache[2] != 0;
+        match (list, culling.split(index, cached)) {
+            (Some(list), Some((at, rest))) => {
+                split_draws += 1;
+                for (range, lighting) in [(list.start..at, Lighting::Cached), (at..list.end, rest)] {
+                    parts.push(DrawPart {
+                        draw: index,
+                        list: Some(range),
+                    });
+                    key.variant.lighting = lighting;
+                    keys.push(key);
+                }
+            }
+            (list, _) => {
+                key.variant.lighting = Variant::lighting_of(objects.iter().map(|o| o.cache[2] != 0));
+                parts.push(DrawPart { draw: index, list });
+                keys.push(key);
+            }
+        }
+    }
+    (parts, keys, split_draws)
 }
 
 /// What recording a frame's draws into a pass reads.

@@ -12,7 +12,7 @@ use image::RgbaImage;
 
 use crate::deferred::Deferred;
 use crate::draw_plan::{Draw, DrawPlan};
-use crate::draw_recorder::{DrawPart, Recorder};
+use crate::draw_recorder::{Recorder, draw_parts};
 use crate::flat_layout::Provoking;
 use crate::frame_stats::FrameStats;
 use crate::gpu_buffers::{CacheBinding, FrameBindings, SlotUpload};
@@ -22,11 +22,11 @@ use crate::light_cache::{FrameLighting, InCulledDraw, LightCache, Listed, PassCo
 use crate::light_kinds::LightKinds;
 use crate::light_lists::{EyeSphere, LightLists};
 use crate::mesh_store::MeshStore;
-use crate::pipelines::{Pass, PipelineKey, Pipelines};
+use crate::pipelines::{Pass, Pipelines};
 use crate::target::{ImageTarget, colour_format};
 use crate::texture_store::TextureStore;
 use crate::triangle_culling::{CullPolicy, TriangleCulling};
-use crate::variant::{Lighting, Variant};
+use crate::variant::Lighting;
 use crate::{AdapterPreference, ContextOptions, GpuContext, GpuMemory, RenderError, limits};
 
 /// Storage buffers the vertex stage binds: lights, objects, light lists, the lighting cache's colours, eye-space
@@ -38,6 +38,25 @@ enum Upload {
     All,
     Slots(Vec<u32>),
     Nothing,
+}
+
+impl Upload {
+    /// This upload, with the records whose cache field the lighting cache rewrote (`write`) added, or every record
+    /// where the cache was laid out anew (`relaid`).
+    fn with_cache_writes(self, relaid: bool, write: &[u32]) -> Self {
+        match self {
+            _ if relaid => Upload::All,
+            Upload::All => Upload::All,
+            Upload::Slots(mut slots) => {
+                slots.extend(write);
+                slots.sort_unstable();
+                slots.dedup();
+                Upload::Slots(slots)
+            }
+            Upload::Nothing if write.is_empty() => Upload::Nothing,
+            Upload::Nothing => Upload::Slots(write.to_vec()),
+        }
+    }
 }
 
 /// Renders cameras of a world to images. Owns the GPU context, pipelines, uploaded meshes, the frame's buffers and
@@ -262,6 +281,50 @@ impl Renderer {
         result
     }
 
+    /// Uploads the meshes and textures `plan` draws that are not on the GPU yet, and frees those `world` no longer
+    /// holds.
+    fn ensure_assets(
+        &mut self,
+        world: &World,
+        plan: &DrawPlan,
+        device_limits: &wgpu::Limits,
+    ) -> Result<(), RenderError> {
+        let device = &self.context.device;
+        self.meshes.use_world(world.id());
+        if let Some(store) = world.get_resource::<Meshes>() {
+            self.meshes.sweep(store);
+            let max_binding = limits::max_binding(device_limits);
+            for &handle in &plan.meshes {
+                let mesh = store.get(handle).expect("the plan checked every mesh");
+                self.meshes.ensure(
+                    device,
+                    &self.pipelines.mesh_layout,
+                    handle,
+                    mesh,
+                    max_binding,
+                    self.provoking,
+                );
+            }
+        }
+        self.textures.use_world(world.id());
+        if let Some(store) = world.get_resource::<Textures>() {
+            self.textures.sweep(store);
+            for &binding in &plan.textures {
+                let texture = store.get(binding.texture).expect("the plan checked every texture");
+                let name = format!("texture {}", binding.texture.index());
+                limits::check_texture(device_limits, &name, texture.width(), texture.height())?;
+                self.textures.ensure(
+                    device,
+                    &self.context.queue,
+                    &self.pipelines.texture_layout,
+                    binding,
+                    texture,
+                );
+            }
+        }
+        Ok(())
+    }
+
     /// Records the GPU part of the last frame's stats once its submission is done: the wait since `submitted` and
     /// the pass time from the timestamps.
     pub(crate) fn finish_stats(&mut self, submitted: Instant) -> Result<(), RenderError> {
@@ -339,39 +402,8 @@ impl Renderer {
         )?;
         let extracted = Instant::now();
 
+        self.ensure_assets(world, &plan, &device_limits)?;
         let device = &self.context.device;
-        self.meshes.use_world(world.id());
-        if let Some(store) = world.get_resource::<Meshes>() {
-            self.meshes.sweep(store);
-            let max_binding = limits::max_binding(&device_limits);
-            for &handle in &plan.meshes {
-                let mesh = store.get(handle).expect("the plan checked every mesh");
-                self.meshes.ensure(
-                    device,
-                    &self.pipelines.mesh_layout,
-                    handle,
-                    mesh,
-                    max_binding,
-                    self.provoking,
-                );
-            }
-        }
-        self.textures.use_world(world.id());
-        if let Some(store) = world.get_resource::<Textures>() {
-            self.textures.sweep(store);
-            for &binding in &plan.textures {
-                let texture = store.get(binding.texture).expect("the plan checked every texture");
-                let name = format!("texture {}", binding.texture.index());
-                limits::check_texture(&device_limits, &name, texture.width(), texture.height())?;
-                self.textures.ensure(
-                    device,
-                    &self.context.queue,
-                    &self.pipelines.texture_layout,
-                    binding,
-                    texture,
-                );
-            }
-        }
         let lights_changed = self.light_lists.lights_changed(&lights.0);
         let rebuilt = update_light_lists(
             &mut self.light_lists,
@@ -420,22 +452,7 @@ impl Renderer {
             viewport,
             into.samples,
         );
-        let mut in_culled_draw = vec![InCulledDraw::No; plan.objects.len()];
-        for (index, draw) in plan.draws.iter().enumerate() {
-            if self.culling.is_culled(index) {
-                let first = draw.first as usize;
-                for (slot, culled) in in_culled_draw[first..first + draw.count as usize]
-                    .iter_mut()
-                    .enumerate()
-                {
-                    *culled = if lit_in_part(self.light_lists.count(first + slot), light_data.len()) {
-                        InCulledDraw::InPart
-                    } else {
-                        InCulledDraw::InDraw
-                    };
-                }
-            }
-        }
+        let in_culled_draw = in_culled_draws(&self.culling, &self.light_lists, &plan, light_data.len());
         let prepared = self.light_cache.prepare(
             device,
             world,
@@ -446,18 +463,7 @@ impl Renderer {
             lighting,
             &in_culled_draw,
         );
-        upload = match upload {
-            _ if prepared.relaid => Upload::All,
-            Upload::All => Upload::All,
-            Upload::Slots(mut slots) => {
-                slots.extend(&prepared.write);
-                slots.sort_unstable();
-                slots.dedup();
-                Upload::Slots(slots)
-            }
-            Upload::Nothing if prepared.write.is_empty() => Upload::Nothing,
-            Upload::Nothing => Upload::Slots(prepared.write.clone()),
-        };
+        upload = upload.with_cache_writes(prepared.relaid, &prepared.write);
         let ([cache_buffer, eyes, normals], cache_generation) = self.light_cache.buffers();
         self.bindings.upload(
             device,
@@ -495,37 +501,7 @@ impl Renderer {
         // whose parts its list keeps at its end) is drawn in two: that part from the cache alone, the rest as its
         // objects say. One draw that picked per object would cost every vertex the uncached path (gallivm runs a
         // branch's code under a mask even where no lane takes it).
-        let (mut parts, mut keys) = (
-            Vec::with_capacity(plan.draws.len()),
-            Vec::with_capacity(plan.draws.len()),
-        );
-        let mut split_draws = 0;
-        for (index, draw) in plan.draws.iter().enumerate() {
-            let mut key = PipelineKey { samples, ..draw.key };
-            let list = self.culling.list(index);
-            key.variant.culled = list.is_some();
-            key.variant.lights = light_kinds;
-            let objects = &plan.objects[draw.first as usize..(draw.first + draw.count) as usize];
-            let cached = |k: usize| objects[k].cache[2] != 0;
-            match (list, self.culling.split(index, cached)) {
-                (Some(list), Some((at, rest))) => {
-                    split_draws += 1;
-                    for (range, lighting) in [(list.start..at, Lighting::Cached), (at..list.end, rest)] {
-                        parts.push(DrawPart {
-                            draw: index,
-                            list: Some(range),
-                        });
-                        key.variant.lighting = lighting;
-                        keys.push(key);
-                    }
-                }
-                (list, _) => {
-                    key.variant.lighting = Variant::lighting_of(objects.iter().map(|o| o.cache[2] != 0));
-                    parts.push(DrawPart { draw: index, list });
-                    keys.push(key);
-                }
-            }
-        }
+        let (parts, mut keys, split_draws) = draw_parts(&plan, &self.culling, samples, light_kinds);
         // Both parts of a split draw name all its records: whether their lights can be read at constant indices is
         // judged over all of them, which holds for either part.
         let part_draws: Vec<Draw> = parts.iter().map(|p| plan.draws[p.draw]).collect();
@@ -598,39 +574,8 @@ impl Renderer {
             draws.record(&mut pass, &mut self.pipelines, |key| key.variant.deferred)?;
         }
         {
-            let bg = cam.background();
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("glint frame"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: into.colour,
-                    depth_slice: None,
-                    resolve_target: into.resolve,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color {
-                            r: bg.x,
-                            g: bg.y,
-                            b: bg.z,
-                            a: bg.w,
-                        }),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: into.depth,
-                    depth_ops: Some(wgpu::Operations {
-                        load: if deferred_draws > 0 {
-                            wgpu::LoadOp::Load
-                        } else {
-                            wgpu::LoadOp::Clear(1.0)
-                        },
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: self.timer.as_ref().map(|t| t.writes(deferred_draws == 0, true)),
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let timestamps = self.timer.as_ref().map(|t| t.writes(deferred_draws == 0, true));
+            let mut pass = begin_frame_pass(&mut encoder, into, cam.background(), deferred_draws > 0, timestamps);
             if let Some(resolve) = resolve {
                 // The deferred draws' pixels lit first, once each; the forward draws test against their depth.
                 draws.begin(&mut pass);
@@ -697,6 +642,78 @@ impl Renderer {
         });
         Ok((submission, submitted))
     }
+}
+
+/// Where each record of `plan` is lit if its inputs changed, as its draw is drawn this frame: in a culled draw, by
+/// the cache pass at the vertices the list keeps where its light list is long ([`lit_in_part`]), else in the draw;
+/// outside one, [`InCulledDraw::No`].
+fn in_culled_draws(
+    culling: &TriangleCulling,
+    lists: &LightLists,
+    plan: &DrawPlan,
+    light_count: usize,
+) -> Vec<InCulledDraw> {
+    let mut in_culled_draw = vec![InCulledDraw::No; plan.objects.len()];
+    for (index, draw) in plan.draws.iter().enumerate() {
+        if culling.is_culled(index) {
+            let first = draw.first as usize;
+            for (slot, culled) in in_culled_draw[first..first + draw.count as usize]
+                .iter_mut()
+                .enumerate()
+            {
+                *culled = if lit_in_part(lists.count(first + slot), light_count) {
+                    InCulledDraw::InPart
+                } else {
+                    InCulledDraw::InDraw
+                };
+            }
+        }
+    }
+    in_culled_draw
+}
+
+/// Begins the frame's render pass into `into`: its colour cleared to `background`, its depth kept where the deferred
+/// surfaces' pass wrote it first (`depth_written`), else cleared.
+fn begin_frame_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    into: &FrameViews,
+    background: glam::DVec4,
+    depth_written: bool,
+    timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) -> wgpu::RenderPass<'e> {
+    let bg = background;
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("glint frame"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: into.colour,
+            depth_slice: None,
+            resolve_target: into.resolve,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color {
+                    r: bg.x,
+                    g: bg.y,
+                    b: bg.z,
+                    a: bg.w,
+                }),
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: into.depth,
+            depth_ops: Some(wgpu::Operations {
+                load: if depth_written {
+                    wgpu::LoadOp::Load
+                } else {
+                    wgpu::LoadOp::Clear(1.0)
+                },
+                store: wgpu::StoreOp::Discard,
+            }),
+            stencil_ops: None,
+        }),
+        timestamp_writes: timestamps,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }
 
 /// The vertices of the culled Gouraud draws to light for the records `partly` ([`LightCache::prepare`]).
