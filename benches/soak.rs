@@ -11,12 +11,11 @@
 mod churn;
 
 use std::fmt::Write as _;
-
-use glint::report::glyphs;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use glint::render::{AdapterPreference, Renderer};
+use glint::report::glyphs;
 use image::{Rgba, RgbaImage};
 use plotters::prelude::*;
 

@@ -1,5 +1,6 @@
-//! Recording a frame's draws into a render pass: the pipeline, bind groups, buffers and draw call of each, from its
-//! mesh's chunks or its culled list.
+//! The frame's draw calls ([`draw_parts`]: each draw whole, from its culled list, or split in two) and recording
+//! them into a render pass: the pipeline, bind groups, buffers and draw call of each, from its mesh's chunks or its
+//! culled list.
 
 use std::ops::Range;
 

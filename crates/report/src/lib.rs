@@ -18,13 +18,13 @@
 //! `glint` facade, whose command line calls it.
 
 pub mod detail_probe;
+pub mod glyphs;
 pub mod model_error;
 pub mod naive_f32;
 
 mod analysis;
 mod detail;
 mod features;
-pub mod glyphs;
 mod measure;
 mod plot;
 mod precision;
@@ -47,7 +47,7 @@ use write::Provenance;
 /// What to measure and where to write it.
 #[derive(Debug, Clone)]
 pub struct ReportOptions {
-    /// The folder the three files go to (created if missing).
+    /// The folder the report's files go to (created if missing).
     pub out_dir: PathBuf,
     /// The short version: fewer scenes, tessellations and frames, smaller images.
     pub quick: bool,
