@@ -196,12 +196,13 @@ fn measure(renderer: &mut Renderer, case: &Case) -> (f64, usize) {
         .collect();
     times.sort();
     eprintln!(
-        "  culling: {} of {} draws culled in the last frame, {} triangles left out, {} objects tested, {} vertices of moved Gouraud objects lit at what the lists keep; upload of a list-making frame {:.1} ms",
+        "  culling: {} of {} draws culled in the last frame, {} triangles left out, {} objects tested, {} vertices of moved Gouraud objects and {} triangles of moved flat ones lit at what the lists keep; upload of a list-making frame {:.1} ms",
         culling.last.culled_draws,
         culling.last.draws,
         culling.last.triangles_culled,
         culling.last.cull_objects_tested,
         culling.last.listed_vertices_lit,
+        culling.last.listed_triangles_lit,
         culling.making.as_secs_f64() * 1e3
     );
     let last = &culling.last;

@@ -54,6 +54,20 @@ struct Object {
 @group(1) @binding(3) var<storage, read> uvs: array<f32>;
 // Linear RGBA vertex colours (a placeholder unless the mesh has them).
 @group(1) @binding(4) var<storage, read> colours: array<vec4<f32>>;
+// A flat-layout vertex as GpuMeshChunk::flat holds it (glint_render::flat_layout): the mesh vertex it is at and the
+// triangle it provokes, then that triangle's object-space centroid and face normal (worked out once at upload). Read
+// by culled flat draws and by the cache pass's listed triangles.
+struct LayoutVertex {
+    at: vec2<u32>,
+    cx: f32,
+    cy: f32,
+    cz: f32,
+    nx: f32,
+    ny: f32,
+    nz: f32,
+}
+
+@group(1) @binding(5) var<storage, read> flat_layout: array<LayoutVertex>;
 
 // The base-colour texture (Rgba8UnormSrgb, decoded to linear before filtering) and its sampler; a white placeholder
 // for untextured objects.

@@ -123,15 +123,38 @@ fn cache_triangles(@builtin(global_invocation_id) id: vec3<u32>) {
         return;
     }
     let slot = dirty[job.first + id.y];
-    let object = objects[slot];
-    let ia = indices[3u * id.x];
-    let ib = indices[3u * id.x + 1u];
-    let ic = indices[3u * id.x + 2u];
+    cache_triangle(slot, objects[slot], id.x);
+}
+
+// Flat, only the triangles a culled draw keeps (glint_render::triangle_culling): dirty[first..first + count] holds
+// each one's provoking corner as the culled index lists name it (culled_corner), the layout vertex that names the
+// triangle (glint_render::flat_layout). Keeps its three corners' eye-space positions, which its draw reads from the
+// cache, as well as its colour.
+@compute @workgroup_size(64)
+fn cache_listed_triangles(@builtin(global_invocation_id) id: vec3<u32>) {
+    if id.x >= job.count {
+        return;
+    }
+    let at = culled_corner(dirty[job.first + id.x]);
+    let object = objects[at.x];
+    let triangle = flat_layout[at.y].at.y;
+    for (var k = 0u; k < 3u; k++) {
+        store_eye(object, indices[3u * triangle + k]);
+    }
+    cache_triangle(at.x, object, triangle);
+}
+
+// Triangle `triangle` of the object record `slot` (`object`), lit at its centroid with its face normal and mean
+// vertex colour, as shade_flat.wgsl does.
+fn cache_triangle(slot: u32, object: Object, triangle: u32) {
+    let ia = indices[3u * triangle];
+    let ib = indices[3u * triangle + 1u];
+    let ic = indices[3u * triangle + 2u];
     let a = vertex_position(ia);
     let b = vertex_position(ib);
     let c = vertex_position(ic);
     let centroid = to_eye(object, (a + b + c) / 3.0);
     let tint = (vertex_tint(object, ia) + vertex_tint(object, ib) + vertex_tint(object, ic)) / 3.0;
     let face_normal = object.normal_matrix * cross(b - a, c - a);
-    store(object, id.x, sides_lit(centroid, face_normal, object.material, tint, slot));
+    store(object, triangle, sides_lit(centroid, face_normal, object.material, tint, slot));
 }

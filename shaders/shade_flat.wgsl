@@ -5,15 +5,16 @@
 // convention. So a vertex works for the one triangle it provokes: about one vertex invocation per triangle, where
 // drawing unindexed took three.
 //
-// Where the object is cached (CACHED; light_cache.wgsl, which lights each triangle once, and only when the object,
-// its material or the lights changed), the vertex reads its triangle's colour from the cache and the fragments only
-// apply the texture. Otherwise (LIT), the vertex passes on its triangle's centroid, face normal and mean tint and the
-// fragments light it from those flat inputs (the centroid and normal in object space from the layout vertex, worked
-// out once at upload: GpuMeshChunk::flat), so every fragment of a triangle computes the same colour; only the
-// side it shows is lit. Lighting the fragments costs what Phong shading costs: less than lighting every triangle
-// wherever triangles are small (report/render_benchmark.md). Composed per variant (glint_render::variant): a draw
-// whose objects are all cached, or none, carries only that path's outputs; a mixed one picks per object. The
-// texture coordinates are interpolated: a texture varies across the triangle, modulating its one lit colour.
+// Where the object is cached (CACHED; light_cache.wgsl, which lights each triangle once, and only when the object, its
+// material or the lights changed; in a culled draw, only the triangles its list keeps), the vertex reads its triangle's
+// colour from the cache and the fragments only apply the texture. Otherwise (LIT), the vertex passes on its triangle's
+// centroid, face normal and mean tint and the fragments light it from those flat inputs (the centroid and normal in
+// object space from the layout vertex, worked out once at upload: GpuMeshChunk::flat), so every fragment of a triangle
+// computes the same colour; only the side it shows is lit. Lighting the fragments costs what Phong shading costs: less
+// than lighting every triangle wherever triangles are small (report/render_benchmark.md). Composed per variant
+// (glint_render::variant): a draw whose objects are all cached, or none, carries only that path's outputs; a mixed one
+// picks per object. The texture coordinates are interpolated: a texture varies across the triangle, modulating its one
+// lit colour.
 //
 // CULLED (glint_render::triangle_culling): a culled draw is drawn from a list of only the layout triangles
 // that can colour a pixel, as one instance; each index names the object record and the layout vertex.
@@ -70,23 +71,10 @@ struct Face {
 }
 
 #if CULLED
-// The flat layout's vertices (the second vertex buffer of an unculled draw), for a culled draw
-// (glint_render::triangle_culling): its index buffer holds, per kept triangle corner, the object record r and the
-// layout vertex v as r * V + v, V being the positions binding's vertex count (the layout's).
-// A layout vertex as GpuMeshChunk::flat holds it: the mesh vertex and the triangle it provokes, then that triangle's
-// object-space centroid and face normal (worked out once at upload).
-struct LayoutVertex {
-    at: vec2<u32>,
-    cx: f32,
-    cy: f32,
-    cz: f32,
-    nx: f32,
-    ny: f32,
-    nz: f32,
-}
-
-@group(1) @binding(5) var<storage, read> flat_layout: array<LayoutVertex>;
-
+// A culled draw (glint_render::triangle_culling) reads the flat layout's vertices from storage (flat_layout in
+// frame.inc.wgsl; the second vertex buffer of an unculled draw): its index buffer holds, per kept triangle corner,
+// the object record r and the layout vertex v as r * V + v, V being the positions binding's vertex count (the
+// layout's).
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
     let at = culled_corner(index);

@@ -179,8 +179,9 @@ fn cached_lighting_matches_the_reference_and_lights_only_what_changed() {
 }
 
 /// Where a draw is culled (`CullPolicy::EveryFrame` culls every draw the first frame, and draws that hold still),
-/// a Gouraud object in it under fewer than `LIT_IN_PART_FROM_LIGHTS` lights settles as flat ones do: lit in its
-/// draw the frame its inputs change, cached the first frame they hold still.
+/// a Gouraud object in it under fewer than `LIT_IN_PART_FROM_LIGHTS` lights settles: lit in its draw the frame its
+/// inputs change, cached the first frame they hold still. The flat tori are lit in part by the cache pass meanwhile
+/// (their lists keep fewer triangles than the image has pixels), and cached whole once they hold still.
 fn gouraud_objects_settle_where_moving_draws_are_culled() {
     let mut renderer = common::gpu();
     renderer.set_triangle_culling(CullPolicy::EveryFrame);
@@ -189,28 +190,33 @@ fn gouraud_objects_settle_where_moving_draws_are_culled() {
     let mut s = scene_with(directional);
     let mut lit = |s: &mut Scene| {
         let (whole, _) = frame(&mut renderer, s);
-        (whole, renderer.last_stats().objects_lit_in_part)
+        let stats = renderer.last_stats();
+        (whole, stats.objects_lit_in_part, stats.listed_vertices_lit)
     };
-    assert_eq!(lit(&mut s), (0, 0), "the first frame is lit in the draws");
     assert_eq!(
         lit(&mut s),
-        (4, 0),
+        (0, 2, 0),
+        "the first frame lights the Gouraud objects in their draws, the two flat tori in part"
+    );
+    assert_eq!(
+        lit(&mut s),
+        (4, 0, 0),
         "everything held still: the two Gouraud and two flat objects are cached"
     );
-    assert_eq!(lit(&mut s), (0, 0), "a static frame lights nothing");
+    assert_eq!(lit(&mut s), (0, 0, 0), "a static frame lights nothing");
     s.app.world_mut().get_mut::<Transform>(s.light).unwrap().translation.x -= 1.0;
     assert_eq!(
         (lit(&mut s), lit(&mut s)),
-        ((0, 0), (4, 0)),
+        ((0, 2, 0), (4, 0, 0)),
         "the light moved: the draws held still and are culled"
     );
 }
 
 /// Under at least `LIT_IN_PART_FROM_LIGHTS` lights read through the lists (here more than the shaders read at
 /// constant indices), a Gouraud object in a culled draw is lit by the cache pass the frame its inputs change, only
-/// at the vertices its list keeps, and whole the first frame they hold still; flat ones are lit in their draws,
-/// then cached. Every frame matches the reference (`frame`), so a vertex the list needs
-/// and the pass left out would show.
+/// at the vertices its list keeps, and whole the first frame they hold still; so are the flat ones, at the triangles
+/// theirs keep. Every frame matches the reference (`frame`), so a vertex the list needs and the pass left out would
+/// show.
 fn under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_their_lists_keep() {
     let mut renderer = common::gpu();
     renderer.set_triangle_culling(CullPolicy::EveryFrame);
@@ -227,8 +233,8 @@ fn under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_the
     let (whole, in_part, vertices) = lit(&mut renderer, &mut s);
     assert_eq!(
         (whole, in_part),
-        (0, 2),
-        "the first frame lights the Gouraud objects in part"
+        (0, 4),
+        "the first frame lights the Gouraud objects and the flat ones in part"
     );
     assert!(
         vertices > 20 && vertices < gouraud_vertices,
@@ -267,13 +273,94 @@ fn under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_the
     let ((whole, in_part, vertices), then) = (lit(&mut renderer, &mut s), lit(&mut renderer, &mut s));
     assert_eq!(
         ((whole, in_part), then),
-        ((0, 2), (4, 0, 0)),
-        "the light moved: the draws held still and are culled, their Gouraud objects lit in part, then whole"
+        ((0, 4), (4, 0, 0)),
+        "the light moved: the draws held still and are culled, their objects lit in part, then whole"
     );
     assert!(
         vertices > 20 && vertices < gouraud_vertices,
         "{vertices} of {gouraud_vertices}"
     );
+}
+
+/// Four flat planes one behind the other, each of 48×48 quads (4,608 triangles), reaching well past the view (so
+/// that a moving draw of them is culled: `MOVING_KEEPS_AT_MOST`), under a near point light: every triangle a colour
+/// of its own.
+fn stacked_planes(width: u32, height: u32) -> Scene {
+    let mut app = headless_app();
+    let camera = Camera::perspective(0.7, 0.5, 40.0, width, height).unwrap();
+    let camera = app.world_mut().spawn((camera, Transform::from_xyz(0.0, 0.0, 5.0))).id();
+    let material = Material::new(
+        DVec4::splat(0.1),
+        DVec4::new(0.7, 0.5, 0.3, 1.0),
+        DVec4::splat(0.9),
+        20.0,
+        SpecularModel::Phong,
+    )
+    .unwrap();
+    // One mesh: the four planes are one draw, and its list keeps the triangles of all four.
+    let mesh = app
+        .world_mut()
+        .get_resource_or_init::<Meshes>()
+        .add(primitives::plane(1.0, 48).unwrap());
+    let objects = (0..4)
+        .map(|k| {
+            // The plane faces +Y: turned to face the camera, and stretched past the 2:1 view.
+            let at = Transform::from_xyz(0.0, 0.0, -0.5 * k as f64)
+                .with_rotation(glam::DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2))
+                .with_scale(DVec3::new(16.0, 1.0, 8.0));
+            let drawn = (mesh, at, material, ShadingMode::Flat);
+            app.world_mut().spawn(drawn).id()
+        })
+        .collect();
+    let light = app
+        .world_mut()
+        .spawn((Light::point(), Transform::from_xyz(0.5, 0.3, 1.5)))
+        .id();
+    Scene {
+        app,
+        camera,
+        objects,
+        light,
+    }
+}
+
+/// A flat object whose inputs changed, in a culled draw, is lit by the cache pass at the triangles its draw's list
+/// keeps where the list keeps no more triangles than the viewport has pixels (`light_cache::lit_in_part`), and in
+/// its draw, per pixel (deferred), where it keeps more. Either way the picture is the one drawn unculled, and the
+/// pass lights exactly the triangles the list keeps.
+fn flat_objects_in_culled_draws_are_lit_at_their_kept_triangles_where_those_are_fewer_than_the_pixels() {
+    let mut culled = common::gpu();
+    culled.set_triangle_culling(CullPolicy::EveryFrame);
+    let mut whole = common::gpu();
+    whole.set_triangle_culling(CullPolicy::Off);
+    // The list keeps about 5,000 of the 18,432 triangles: fewer than 384×192 has pixels, more than 64×32 has.
+    let triangles = 4 * 4608;
+    for (width, height, in_part) in [(384, 192, true), (64, 32, false)] {
+        let mut s = stacked_planes(width, height);
+        for turn in 0..3 {
+            for &plane in &s.objects {
+                let mut at = s.app.world_mut().get_mut::<Transform>(plane).unwrap();
+                at.rotation *= glam::DQuat::from_rotation_z(0.05 * turn as f64);
+            }
+            s.app.update();
+            let image = culled.render(s.app.world(), s.camera).unwrap();
+            let unculled = whole.render(s.app.world(), s.camera).unwrap();
+            let stats = culled.last_stats();
+            let kept = triangles - stats.triangles_culled as usize;
+            let label = format!("{width}×{height}, turn {turn}");
+            assert_eq!(stats.culled_draws, 1, "{label}");
+            assert!(kept > 64 * 32 && kept < triangles / 2, "{label}: {kept} triangles kept");
+            let (objects, triangles) = if in_part { (4, kept) } else { (0, 0) };
+            assert_eq!(
+                (stats.objects_lit_in_part, stats.listed_triangles_lit),
+                (objects, triangles),
+                "{label}: the moved planes lit in part where the list keeps at most a triangle a pixel"
+            );
+            assert_eq!(stats.deferred_draws, usize::from(!in_part), "{label}");
+            let differs = common::max_difference(&image, &unculled);
+            assert!(differs <= 1, "{label}: {differs}/255 from the picture drawn unculled");
+        }
+    }
 }
 
 /// A Phong object's surface (its vertices' eye-space positions and normals) is kept by the cache pass the first
@@ -312,4 +399,5 @@ common::on_each_backend!(
     phong_surfaces_are_kept_once_objects_hold_still,
     gouraud_objects_settle_where_moving_draws_are_culled,
     under_many_lights_gouraud_objects_in_culled_draws_are_lit_at_the_vertices_their_lists_keep,
+    flat_objects_in_culled_draws_are_lit_at_their_kept_triangles_where_those_are_fewer_than_the_pixels,
 );

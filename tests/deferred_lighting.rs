@@ -11,6 +11,7 @@ use glam::{DQuat, DVec3, DVec4};
 use glint::prelude::*;
 use glint::scene::mesh::primitives;
 use glint_reference::{Mask, ReferenceImage};
+use glint_render::CullPolicy;
 use glint_scene::{BaseColourTexture, Sampler};
 
 /// Phong objects of the Phong model (a sphere, a mirrored sphere, a two-sided plane seen from behind) with a Gouraud
@@ -178,6 +179,9 @@ fn check_frame(renderer: &mut Renderer, app: &App, without: &App, camera: Entity
 
 fn deferred_lighting_matches_the_reference_and_the_forward_frame() {
     let mut renderer = common::gpu();
+    // Drawn whole: in a culled draw the cache pass lights the moving flat tori at the triangles their list keeps
+    // (tests/cached_lighting.rs), and they are not deferred.
+    renderer.set_triangle_culling(CullPolicy::Off);
     let (mut app, camera) = scene(true);
     let (mut without, same_camera) = scene(false);
     assert_eq!(camera, same_camera);
@@ -253,8 +257,11 @@ fn the_g_buffer_is_held_only_while_lighting_is_deferred() {
     assert_eq!(with - without, pixels * glint_render::deferred::BYTES_PER_PIXEL);
 }
 
+/// Moving flat objects in a draw drawn whole are lit per fragment, deferred (in a culled one, the cache pass lights
+/// them at the triangles its list keeps where those are fewer than the pixels: tests/cached_lighting.rs).
 fn moving_flat_objects_alone_are_deferred() {
     let mut renderer = common::gpu();
+    renderer.set_triangle_culling(CullPolicy::Off);
     let (mut app, camera) = common::app_with_camera(DVec3::new(0.0, 1.0, 5.0));
     let ring = app
         .world_mut()

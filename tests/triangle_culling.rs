@@ -218,7 +218,8 @@ fn draws_that_keep_most_triangles_are_drawn_whole_while_they_move() {
 /// again, and the picture stays the unculled one; culled when still, the draw is drawn whole while the object
 /// turns, and only its part is made again once it stops. Its part moves to the end of the list the first frame
 /// it is made again, so from then on only that part is written to the index buffer, and the draw is drawn in two:
-/// the still objects' parts from the lighting cache, the spinner's as it says. In each shading mode.
+/// the still objects' parts from the lighting cache, the spinner's as it says. A flat spinner is lit by the cache
+/// pass at the triangles its part keeps instead, and the draw is drawn from the cache in one. In each shading mode.
 fn one_moving_object_among_many_is_the_only_one_tested_again() {
     let modes = [ShadingMode::Gouraud, ShadingMode::Flat, ShadingMode::Phong];
     for (policy, mode) in [CullPolicy::EveryFrame, CullPolicy::WhenStill]
@@ -287,10 +288,17 @@ fn one_moving_object_among_many_is_the_only_one_tested_again() {
             } else {
                 assert_eq!(written, 0, "{what}: turn {turn}, drawn whole");
             }
-            let split = usize::from(policy == CullPolicy::EveryFrame);
+            let culled = policy == CullPolicy::EveryFrame;
+            let in_part = culled && mode == ShadingMode::Flat;
             assert_eq!(
-                turned.split_draws, split,
+                turned.split_draws,
+                usize::from(culled && !in_part),
                 "{what}: turn {turn}, drawn in two while culled"
+            );
+            assert_eq!(
+                (turned.objects_lit_in_part, turned.listed_triangles_lit > 0),
+                (usize::from(in_part), in_part),
+                "{what}: turn {turn}, a flat spinner lit in part while culled"
             );
         }
         let stopped = frame(&mut on, &mut off, &mut s, &format!("{what}: stopped"));

@@ -39,11 +39,14 @@ pub struct FrameStats {
     /// by the cache pass: those whose record changed, or all cached ones when a light, the global ambient or the
     /// viewer changed; none in a static frame.
     pub objects_lit: usize,
-    /// Gouraud objects whose inputs changed in a culled draw (`glint_render::triangle_culling`), lit by the cache
-    /// pass this frame only at the vertices their draw's list keeps, and whole the first frame they hold still.
+    /// Objects whose inputs changed in a culled draw (`glint_render::triangle_culling`), lit by the cache pass this
+    /// frame only at the vertices (Gouraud) or triangles (flat) their draw's list keeps, and whole the first frame
+    /// they hold still.
     pub objects_lit_in_part: usize,
-    /// The vertices lit for those objects (each once).
+    /// The vertices lit for those Gouraud objects (each once).
     pub listed_vertices_lit: usize,
+    /// The triangles lit for those flat objects.
+    pub listed_triangles_lit: usize,
     /// Phong objects whose surfaces (eye-space positions and normals) the cache pass kept this frame: those that
     /// held still since their inputs last changed; none in a static frame.
     pub surfaces_kept: usize,

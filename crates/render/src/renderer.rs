@@ -441,7 +441,8 @@ impl Renderer {
             Upload::Nothing => Some(&[][..]),
         };
         // Which draws are drawn from a culled list (triangle_culling); a moved Gouraud object in one is lit at the
-        // vertices its list keeps, by the cache pass where it has many lights, else in the draw.
+        // vertices its list keeps, by the cache pass where it has many lights, else in the draw; a moved flat one at
+        // the triangles it keeps, by the pass, where the list keeps no more triangles than the viewport has pixels.
         let viewport = into.viewport.map_or(into.size, |[_, _, w, h]| [w, h]);
         let cull_stats = self.culling.prepare(
             device,
@@ -452,7 +453,8 @@ impl Renderer {
             viewport,
             into.samples,
         );
-        let in_culled_draw = in_culled_draws(&self.culling, &self.light_lists, &plan, light_data.len());
+        let pixels = u64::from(viewport[0]) * u64::from(viewport[1]);
+        let in_culled_draw = in_culled_draws(&self.culling, &self.light_lists, &plan, light_data.len(), pixels);
         let prepared = self.light_cache.prepare(
             device,
             world,
@@ -536,7 +538,7 @@ impl Renderer {
 
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("glint") });
-        let listed = listed_vertices(&self.culling, &plan, &prepared.partly);
+        let listed = listed_entries(&self.culling, &plan, &prepared.partly, self.provoking);
         let pass = match self.bindings.compute_group() {
             Some(frame_group) => self.light_cache.encode(
                 device,
@@ -623,6 +625,7 @@ impl Renderer {
             objects_lit: pass.objects_lit,
             objects_lit_in_part: prepared.partly.len(),
             listed_vertices_lit: pass.listed_vertices,
+            listed_triangles_lit: pass.listed_triangles,
             surfaces_kept: pass.surfaces,
             deferred_draws,
             resolve_unrolled: resolve.is_some_and(|r| r.unrolled.is_some()),
@@ -645,28 +648,29 @@ impl Renderer {
 }
 
 /// Where each record of `plan` is lit if its inputs changed, as its draw is drawn this frame: in a culled draw, by
-/// the cache pass at the vertices the list keeps where its light list is long ([`lit_in_part`]), else in the draw;
-/// outside one, [`InCulledDraw::No`].
+/// the cache pass at the vertices or triangles the list keeps where [`lit_in_part`] says (`pixels`: the viewport's),
+/// else in the draw; outside one, [`InCulledDraw::No`].
 fn in_culled_draws(
     culling: &TriangleCulling,
     lists: &LightLists,
     plan: &DrawPlan,
     light_count: usize,
+    pixels: u64,
 ) -> Vec<InCulledDraw> {
     let mut in_culled_draw = vec![InCulledDraw::No; plan.objects.len()];
     for (index, draw) in plan.draws.iter().enumerate() {
-        if culling.is_culled(index) {
-            let first = draw.first as usize;
-            for (slot, culled) in in_culled_draw[first..first + draw.count as usize]
-                .iter_mut()
-                .enumerate()
-            {
-                *culled = if lit_in_part(lists.count(first + slot), light_count) {
-                    InCulledDraw::InPart
-                } else {
-                    InCulledDraw::InDraw
-                };
-            }
+        let Some(list) = culling.list(index) else { continue };
+        let kept = u64::from(list.end - list.start) / 3;
+        let first = draw.first as usize;
+        for (slot, culled) in in_culled_draw[first..first + draw.count as usize]
+            .iter_mut()
+            .enumerate()
+        {
+            *culled = if lit_in_part(draw.key.mode, lists.count(first + slot), light_count, kept, pixels) {
+                InCulledDraw::InPart
+            } else {
+                InCulledDraw::InDraw
+            };
         }
     }
     in_culled_draw
@@ -716,8 +720,10 @@ fn begin_frame_pass<'e>(
     })
 }
 
-/// The vertices of the culled Gouraud draws to light for the records `partly` ([`LightCache::prepare`]).
-fn listed_vertices(culling: &TriangleCulling, plan: &DrawPlan, partly: &[u32]) -> Vec<Listed> {
+/// What the cache pass lights of the culled draws for the records `partly` ([`LightCache::prepare`]): a Gouraud
+/// draw's kept vertices, a flat draw's kept triangles (by their provoking corners, for the device's `provoking`
+/// convention).
+fn listed_entries(culling: &TriangleCulling, plan: &DrawPlan, partly: &[u32], provoking: Provoking) -> Vec<Listed> {
     if partly.is_empty() {
         return Vec::new();
     }
@@ -728,21 +734,25 @@ fn listed_vertices(culling: &TriangleCulling, plan: &DrawPlan, partly: &[u32]) -
     plan.draws
         .iter()
         .enumerate()
-        .filter(|(_, draw)| draw.key.mode == ShadingMode::Gouraud)
         .filter_map(|(index, draw)| {
             let records = &wanted[draw.first as usize..(draw.first + draw.count) as usize];
             if !records.contains(&true) {
                 return None;
             }
-            let vertices = culling.listed_vertices(index, draw.first, records);
+            let corners = match draw.key.mode {
+                ShadingMode::Gouraud => culling.listed_vertices(index, draw.first, records),
+                ShadingMode::Flat => culling.listed_triangles(index, records, provoking),
+                ShadingMode::Phong => return None,
+            };
             let slots = (draw.first..draw.first + draw.count)
                 .filter(|&slot| wanted[slot as usize])
                 .collect();
-            (!vertices.is_empty()).then_some(Listed {
+            (!corners.is_empty()).then_some(Listed {
                 mesh: draw.mesh,
+                mode: draw.key.mode,
                 model: draw.key.model,
                 slots,
-                vertices,
+                corners,
             })
         })
         .collect()

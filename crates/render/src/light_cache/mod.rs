@@ -4,11 +4,13 @@
 //! global ambient or the viewer changed or the plan was rebuilt. The draws then read their colours from it: a
 //! static frame does no lighting at all, whatever the number of lights, and flat shading lights each triangle once.
 //! A flat object whose inputs changed is lit in its draw that frame (per fragment, as before) and cached the first
-//! frame they hold still: a small object has fewer fragments than triangles, so lighting its triangles every frame
-//! while it moves would cost more (measured: 10,000 spinning spheres under 64 lights, 2.0 s a frame lit per
-//! fragment against 6.2 s lit per triangle). A Gouraud object whose inputs changed in a draw drawn from a culled
-//! list (`triangle_culling`) is lit that frame only at the vertices the list keeps ([`Listed`]), and whole the first
-//! frame they hold still.
+//! frame they hold still: a small object has fewer fragments than triangles, so lighting all its triangles every
+//! frame while it moves would cost more (measured: 10,000 spinning spheres under 64 lights, 2.0 s a frame lit per
+//! fragment against 6.2 s lit per triangle). In a draw drawn from a culled list (`triangle_culling`), an object
+//! whose inputs changed is lit that frame only at what the list keeps ([`Listed`], [`lit_in_part`]), and whole the
+//! first frame they hold still: a Gouraud object at the vertices (in its draw's vertex stage under few lights, by
+//! the pass under many), a flat one at the triangles, by the pass, where the list keeps no more triangles than the
+//! viewport has pixels.
 //!
 //! With its lighting, each cached object keeps its mesh vertices' eye-space positions (`eyes`, 16 bytes each, a
 //! buffer of its own so that each fits the storage-binding limit), worked out by the pass from the same model-view
@@ -57,25 +59,45 @@ pub const LIGHT_CACHE_BUDGET: u64 = 256 << 20;
 /// lights (rotating spheres at 64×64, the two ways alternating twice: 10,000 under 64 lights 437, 431 ms in the
 /// pass against 581, 594 in the draw; under 8 lights it lost, 265, 258 against 246, 241). Reading the lights at
 /// constant indices, both ways, the draw wins or is even under 8 and 64 lights (1,000 under 8: 15–17 ms in the
-/// draw against 19–21 in the pass; 10,000 under 8: 91–95 against 100–102; 1,000 under 64: 25, 34 against 36, 39;
-/// 10,000 under 64: 173, 173 against 170, 189).
+/// draw against 19–21 in the pass; 10,000 under 64: 173, 173 against 170, 189).
 pub const LIT_IN_PART_FROM_LIGHTS: u32 = 32;
 
-/// Whether a moved Gouraud object in a culled draw whose light list holds `listed` of the frame's `light_count`
-/// lights is lit by the cache pass, in part ([`LIT_IN_PART_FROM_LIGHTS`]).
-pub fn lit_in_part(listed: u32, light_count: usize) -> bool {
-    listed >= LIT_IN_PART_FROM_LIGHTS && crate::unrolled_lights::every_light([listed], light_count).is_none()
+/// Whether a moved object drawn in `mode` in a culled draw is lit by the cache pass, in part
+/// ([`InCulledDraw::InPart`]): `listed` is how many of the frame's `light_count` lights its light list holds,
+/// `kept_triangles` how many triangles its draw's list keeps, `pixels` the viewport's.
+///
+/// - **Gouraud:** from [`LIT_IN_PART_FROM_LIGHTS`] lights read through its list; in its draw's vertex stage
+///   otherwise.
+/// - **Flat:** where the list keeps no more triangles than the viewport has pixels. Otherwise its draw lights it per
+///   fragment, deferred (`crate::deferred`): the resolve lights each pixel once, the pass each kept triangle, with
+///   every light either way. Measured rotating, culled, against the deferred draw: at 1280×720, 0.85 of the frame
+///   for 10,000 spheres under 1 light (809 against 956 ms), 0.74 under 8 (856, 1,151), 0.85 under 64 (1,240,
+///   1,466), 0.93 for 1,000 under 8 and 64, even under 1 (the lists keep 5.5% and 30% of the triangles: 0.61 and
+///   0.33 of the pixels); at 64×64 even for 1,000 (3,000 triangles, 4,096 pixels), and for 10,000 (10,000
+///   triangles) even under 1 and 8 lights and 1.08 under 64 (73 against 68 ms, three rounds).
+/// - **Phong:** never (its fragments light it).
+pub fn lit_in_part(mode: ShadingMode, listed: u32, light_count: usize, kept_triangles: u64, pixels: u64) -> bool {
+    match mode {
+        ShadingMode::Flat => kept_triangles <= pixels,
+        ShadingMode::Gouraud => {
+            listed >= LIT_IN_PART_FROM_LIGHTS && crate::unrolled_lights::every_light([listed], light_count).is_none()
+        }
+        ShadingMode::Phong => false,
+    }
 }
 
-/// Where a Gouraud object whose inputs changed is lit this frame, as its draw is drawn.
+/// Where an object whose inputs changed is lit this frame, as its draw is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum InCulledDraw {
-    /// Its draw is drawn whole: the cache pass lights all its vertices.
+    /// Its draw is drawn whole: the cache pass lights all of a Gouraud object's vertices (a flat or Phong object is
+    /// lit in its draw).
     #[default]
     No,
-    /// Its draw is culled and it has few lights: lit in the draw's vertex stage, at the vertices the list keeps.
+    /// Its draw is culled and it is lit in the draw: a Gouraud object with few lights, in the draw's vertex stage at
+    /// the vertices the list keeps; a Phong one by its fragments.
     InDraw,
-    /// Its draw is culled and it has many lights: lit by the cache pass at the vertices the list keeps.
+    /// Its draw is culled and the cache pass lights what the list keeps of it: a Gouraud object's vertices (many
+    /// lights), a flat object's triangles.
     InPart,
 }
 
@@ -136,8 +158,8 @@ pub struct LightCache {
     modes: Vec<Option<ShadingMode>>,
     /// Whether the record's entries hold its lighting (what its `cache[2]` on the GPU says), per record slot.
     valid: Vec<bool>,
-    /// Objects lit in their draws (flat) or in part (Gouraud, [`Prepared::partly`]) last frame because their inputs
-    /// changed: cached whole this frame if they hold still.
+    /// Objects lit in their draws or in part ([`Prepared::partly`]) last frame because their inputs changed: cached
+    /// whole this frame if they hold still.
     settling: Vec<u32>,
     lighting: Option<FrameLighting>,
     job_stride: u64,
@@ -220,9 +242,10 @@ impl LightCache {
     /// A stale Gouraud object is lit again now, unless `in_culled_draw` (per record; shorter: [`InCulledDraw::No`])
     /// says it is in a culled draw this frame (`triangle_culling`), whose list keeps a few of its vertices where the
     /// cache pass would light them all: then only those are lit this frame, by the pass ([`Prepared::partly`], for
-    /// [`Listed`] entries) or in the draw (uncached), and the whole object the first frame its inputs hold still, as
-    /// a stale flat object is (drawn uncached, lit per fragment, the frame its inputs change). Writes the
-    /// [`CacheSlot`] of the records in [`Prepared::write`] into `plan.objects`.
+    /// [`Listed`] entries) or in the draw (uncached), and the whole object the first frame its inputs hold still. A
+    /// stale flat object is drawn uncached, lit per fragment, the frame its inputs change, unless `in_culled_draw`
+    /// says the pass lights the triangles its list keeps ([`InCulledDraw::InPart`]); cached whole once they hold
+    /// still either way. Writes the [`CacheSlot`] of the records in [`Prepared::write`] into `plan.objects`.
     #[allow(clippy::too_many_arguments)]
     pub fn prepare(
         &mut self,
@@ -287,17 +310,18 @@ impl LightCache {
             is_stale[slot as usize] = true;
             let culled = in_culled_draw.get(slot as usize).copied().unwrap_or_default();
             let settles = matches!(self.modes[slot as usize], Some(ShadingMode::Flat | ShadingMode::Phong));
-            if settles || culled == InCulledDraw::InDraw {
-                // A flat object whose inputs changed is lit in its draw this frame and cached once they hold still
-                // for a frame: lighting its triangles every frame would cost more than its fragments. So is a
-                // Gouraud one with few lights in a culled draw: its draw lights only the vertices it keeps. A Phong
-                // one's draw works its surface out this frame.
-                self.set_valid(slot, false, &mut write);
-                settling.push(slot);
-            } else if culled == InCulledDraw::InPart {
-                // A Gouraud one with many lights in a culled draw: the pass lights the vertices its list keeps.
+            if culled == InCulledDraw::InPart {
+                // In a culled draw, a flat object, or a Gouraud one with many lights: the pass lights the triangles
+                // or vertices its list keeps, and the whole object once its inputs hold still.
                 self.set_valid(slot, true, &mut write);
                 partly.push(slot);
+                settling.push(slot);
+            } else if settles || culled == InCulledDraw::InDraw {
+                // A flat object drawn whole whose inputs changed is lit in its draw this frame and cached once they
+                // hold still for a frame: lighting all its triangles every frame would cost more than its
+                // fragments. So is a Gouraud one with few lights in a culled draw: its draw lights only the vertices
+                // it keeps. A Phong one's draw works its surface out this frame.
+                self.set_valid(slot, false, &mut write);
                 settling.push(slot);
             } else {
                 self.set_valid(slot, true, &mut write);
@@ -393,18 +417,21 @@ impl LightCache {
     }
 }
 
-/// The vertices of one culled draw's Gouraud objects to light this frame ([`Prepared::partly`]): each as `r · V + v`
-/// (record r, mesh vertex v, V the mesh's positions-binding vertex count), as its culled list names them, once each.
+/// What the cache pass lights this frame of one culled draw's objects ([`Prepared::partly`]), as the draw's list names
+/// it (`r · V + v`: record r, vertex v, V the mesh's positions-binding vertex count): a Gouraud draw's vertices, once
+/// each; a flat draw's kept triangles, each by its provoking corner (v a flat-layout vertex).
 #[derive(Debug)]
 pub struct Listed {
     /// The draw's mesh.
     pub mesh: glint_scene::MeshHandle,
+    /// The draw's shading mode: Gouraud or flat.
+    pub mode: ShadingMode,
     /// The draw's reflection model.
     pub model: SpecularModel,
-    /// The record slots whose vertices these are.
+    /// The record slots whose entries these are.
     pub slots: Vec<u32>,
-    /// The vertices.
-    pub vertices: Vec<u32>,
+    /// The vertices or provoking corners.
+    pub corners: Vec<u32>,
 }
 
 /// What [`LightCache::prepare`] decided.
@@ -412,8 +439,8 @@ pub struct Listed {
 pub struct Prepared {
     /// Record slots to light again this frame, whole.
     pub dirty: Vec<u32>,
-    /// Record slots of Gouraud objects in culled draws to light again this frame only at the vertices their draw's
-    /// list keeps ([`Listed`]).
+    /// Record slots of objects in culled draws to light again this frame only at the vertices (Gouraud) or triangles
+    /// (flat) their draw's list keeps ([`Listed`]).
     pub partly: Vec<u32>,
     /// The objects were laid out anew: every record's cache slot changed.
     pub relaid: bool,
@@ -429,15 +456,25 @@ mod tests {
     fn only_many_lights_read_through_the_lists_are_lit_in_part() {
         let max = crate::unrolled_lights::UNROLLED_LIGHTS_MAX;
         let many = LIT_IN_PART_FROM_LIGHTS;
+        let gouraud = |listed, count| lit_in_part(ShadingMode::Gouraud, listed, count, 1, 1 << 20);
+        assert!(!gouraud(many, many as usize), "every light, read at constant indices");
+        assert!(gouraud(many, max), "a list that leaves lights out");
+        assert!(!gouraud(many - 1, max + 10), "few lights");
         assert!(
-            !lit_in_part(many, many as usize),
-            "every light, read at constant indices"
-        );
-        assert!(lit_in_part(many, max), "a list that leaves lights out");
-        assert!(!lit_in_part(many - 1, max + 10), "few lights");
-        assert!(
-            lit_in_part(max as u32 + 1, max + 1),
+            gouraud(max as u32 + 1, max + 1),
             "more lights than are read at constant indices"
         );
+    }
+
+    #[test]
+    fn flat_objects_are_lit_in_part_where_their_lists_keep_no_more_triangles_than_there_are_pixels() {
+        let pixels = 64 * 64;
+        for (listed, count) in [(1, 1), (8, 8), (64, 64), (LIT_IN_PART_FROM_LIGHTS, 100)] {
+            let flat = |kept| lit_in_part(ShadingMode::Flat, listed, count, kept, pixels);
+            assert!(flat(3_000) && flat(pixels), "{listed} of {count} lights");
+            assert!(!flat(pixels + 1), "{listed} of {count} lights");
+            let phong = lit_in_part(ShadingMode::Phong, listed, count, 3_000, pixels);
+            assert!(!phong, "Phong, {listed} of {count} lights");
+        }
     }
 }

@@ -24,6 +24,8 @@ enum Entries {
     Triangles,
     /// The listed vertices of Gouraud objects in culled draws ([`Listed`]).
     ListedVertices,
+    /// The listed triangles of flat objects in culled draws ([`Listed`]), with their corners' eye-space positions.
+    ListedTriangles,
     /// The eye-space position of every mesh vertex of each dirty flat object (Gouraud objects' are kept with their
     /// vertices' lighting).
     Eyes,
@@ -51,6 +53,7 @@ impl Entries {
             Self::Vertices => "cache_vertices",
             Self::Triangles => "cache_triangles",
             Self::ListedVertices => "cache_listed_vertices",
+            Self::ListedTriangles => "cache_listed_triangles",
             Self::Eyes => "cache_eyes",
             Self::Surfaces => "cache_surfaces",
         }
@@ -230,8 +233,8 @@ impl LightCache {
     }
 
     /// Records the cache pass for `dirty` (from [`Self::prepare`]) into `encoder`: one dispatch per run of dirty
-    /// objects drawing the same mesh in the same mode, and per `listed` draw's vertices. `frame_group` is group 0
-    /// made with [`Self::frame_layout`]; `lights` are the frame's lights. Returns what it did.
+    /// objects drawing the same mesh in the same mode, and per `listed` draw's vertices or triangles. `frame_group`
+    /// is group 0 made with [`Self::frame_layout`]; `lights` are the frame's lights. Returns what it did.
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
@@ -315,14 +318,22 @@ impl LightCache {
             .collect();
         jobs.extend(eyes);
         let (objects_lit, whole) = (order.len() - surfaces, order.len());
-        // Listed vertices follow the dirty slots in the same buffer, in dispatches of at most the device's
-        // workgroups per dimension.
+        // Listed vertices and triangles follow the dirty slots in the same buffer, in dispatches of at most the
+        // device's workgroups per dimension.
         let most = (max_count * WORKGROUP) as usize;
+        let mut listed_triangles = 0;
         for draw in listed {
-            for part in draw.vertices.chunks(most) {
+            let entries = match draw.mode {
+                ShadingMode::Flat => Entries::ListedTriangles,
+                _ => Entries::ListedVertices,
+            };
+            if entries == Entries::ListedTriangles {
+                listed_triangles += draw.corners.len();
+            }
+            for part in draw.corners.chunks(most) {
                 jobs.push(Job {
                     key: PassKey {
-                        entries: Entries::ListedVertices,
+                        entries,
                         model: draw.model,
                         lights: lights.kinds,
                         unrolled: lights.unrolled(draw.slots.iter().copied()),
@@ -393,13 +404,16 @@ impl LightCache {
             pass.set_bind_group(1, &mesh.chunks[0].bind_group, &[]);
             pass.set_bind_group(3, group, &[(k as u64 * self.job_stride) as u32]);
             match job.key.entries {
-                Entries::ListedVertices => pass.dispatch_workgroups(job.count.div_ceil(WORKGROUP), 1, 1),
+                Entries::ListedVertices | Entries::ListedTriangles => {
+                    pass.dispatch_workgroups(job.count.div_ceil(WORKGROUP), 1, 1)
+                }
                 _ => pass.dispatch_workgroups(job.entries.div_ceil(WORKGROUP), job.count, 1),
             }
         }
         Ok(PassCounts {
             objects_lit,
-            listed_vertices: order.len() - whole,
+            listed_vertices: order.len() - whole - listed_triangles,
+            listed_triangles,
             surfaces,
         })
     }
@@ -412,6 +426,8 @@ pub struct PassCounts {
     pub objects_lit: usize,
     /// Vertices of Gouraud objects in culled draws lit ([`Listed`]).
     pub listed_vertices: usize,
+    /// Triangles of flat objects in culled draws lit ([`Listed`]).
+    pub listed_triangles: usize,
     /// Phong objects whose surfaces (eye-space positions and normals) were kept.
     pub surfaces: usize,
 }

@@ -56,6 +56,7 @@ use glam::Mat4;
 use glint_scene::{MeshHandle, ShadingMode};
 
 use crate::draw_plan::{Draw, DrawPlan};
+use crate::flat_layout::Provoking;
 use crate::gpu_buffers::GrowBuffer;
 use crate::mesh_store::MeshStore;
 use crate::pipelines::Pass;
@@ -502,6 +503,31 @@ impl TriangleCulling {
             }
         }
         vertices
+    }
+
+    /// The provoking corner of each triangle flat draw `index`'s list keeps, for the records `wanted` picks
+    /// (`wanted[k]` for the draw's record k), as the list names it (`r · V + v`, v the layout vertex that names the
+    /// triangle: `flat_layout`), record by record: what a cache pass would light for them. `provoking` is the
+    /// device's convention, which the layout's triangles were rotated for. Empty where the draw is drawn whole this
+    /// frame.
+    pub fn listed_triangles(&self, index: usize, wanted: &[bool], provoking: Provoking) -> Vec<u32> {
+        let Some(made) = self
+            .draws
+            .get(index)
+            .and_then(Option::as_ref)
+            .filter(|_| self.is_culled(index))
+            .and_then(|s| s.made.as_ref())
+        else {
+            return Vec::new();
+        };
+        let at = match provoking {
+            Provoking::First => 0,
+            Provoking::Last => 2,
+        };
+        (0..wanted.len())
+            .filter(|&k| wanted[k])
+            .flat_map(|k| made.part(k).chunks_exact(3).map(move |t| t[at]))
+            .collect()
     }
 
     /// The index buffer of every list.
