@@ -59,7 +59,8 @@ pub const LIGHT_CACHE_BUDGET: u64 = 256 << 20;
 /// lights (rotating spheres at 64×64, the two ways alternating twice: 10,000 under 64 lights 437, 431 ms in the
 /// pass against 581, 594 in the draw; under 8 lights it lost, 265, 258 against 246, 241). Reading the lights at
 /// constant indices, both ways, the draw wins or is even under 8 and 64 lights (1,000 under 8: 15–17 ms in the
-/// draw against 19–21 in the pass; 10,000 under 64: 173, 173 against 170, 189).
+/// draw against 19–21 in the pass; 10,000 under 8: 91–95 against 100–102; 1,000 under 64: 25, 34 against 36, 39;
+/// 10,000 under 64: 173, 173 against 170, 189).
 pub const LIT_IN_PART_FROM_LIGHTS: u32 = 32;
 
 /// Whether a moved object drawn in `mode` in a culled draw is lit by the cache pass, in part
