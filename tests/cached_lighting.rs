@@ -326,7 +326,8 @@ fn stacked_planes(width: u32, height: u32) -> Scene {
 
 /// A flat object whose inputs changed, in a culled draw, is lit by the cache pass at the triangles its draw's list
 /// keeps where the list keeps no more triangles than the viewport has pixels (`light_cache::lit_in_part`), and in
-/// its draw, per pixel (deferred), where it keeps more. Either way the picture is the one drawn unculled, and the
+/// its draw, per pixel (deferred), where it keeps more: then one plane turning among still ones is drawn apart from
+/// them (`split_draws`), the still ones from the cache. Either way the picture is the one drawn unculled, and the
 /// pass lights exactly the triangles the list keeps.
 fn flat_objects_in_culled_draws_are_lit_at_their_kept_triangles_where_those_are_fewer_than_the_pixels() {
     let mut culled = common::gpu();
@@ -337,26 +338,34 @@ fn flat_objects_in_culled_draws_are_lit_at_their_kept_triangles_where_those_are_
     let triangles = 4 * 4608;
     for (width, height, in_part) in [(384, 192, true), (64, 32, false)] {
         let mut s = stacked_planes(width, height);
-        for turn in 0..3 {
-            for &plane in &s.objects {
+        // Three frames with every plane turning, one with all still, one with the first plane turning alone.
+        for (step, turning) in [4, 4, 4, 0, 1].into_iter().enumerate() {
+            for &plane in &s.objects[..turning] {
                 let mut at = s.app.world_mut().get_mut::<Transform>(plane).unwrap();
-                at.rotation *= glam::DQuat::from_rotation_z(0.05 * turn as f64);
+                at.rotation *= glam::DQuat::from_rotation_z(0.05 * step as f64);
             }
             s.app.update();
             let image = culled.render(s.app.world(), s.camera).unwrap();
             let unculled = whole.render(s.app.world(), s.camera).unwrap();
             let stats = culled.last_stats();
             let kept = triangles - stats.triangles_culled as usize;
-            let label = format!("{width}×{height}, turn {turn}");
+            let label = format!("{width}×{height}, step {step}, {turning} planes turning");
             assert_eq!(stats.culled_draws, 1, "{label}");
             assert!(kept > 64 * 32 && kept < triangles / 2, "{label}: {kept} triangles kept");
-            let (objects, triangles) = if in_part { (4, kept) } else { (0, 0) };
-            assert_eq!(
-                (stats.objects_lit_in_part, stats.listed_triangles_lit),
-                (objects, triangles),
-                "{label}: the moved planes lit in part where the list keeps at most a triangle a pixel"
-            );
-            assert_eq!(stats.deferred_draws, usize::from(!in_part), "{label}");
+            let lit = (stats.objects_lit_in_part, stats.listed_triangles_lit);
+            match (turning, in_part) {
+                (4, true) => assert_eq!(lit, (4, kept), "{label}: every kept triangle lit by the pass"),
+                (1, true) => assert!(
+                    lit.0 == 1 && lit.1 > 0 && lit.1 < kept / 2,
+                    "{label}: the turning plane's kept triangles lit by the pass, {lit:?}"
+                ),
+                _ => assert_eq!(lit, (0, 0), "{label}: nothing lit in part"),
+            }
+            let lit_in_draw = turning > 0 && !in_part;
+            assert_eq!(stats.deferred_draws, usize::from(lit_in_draw), "{label}");
+            assert_eq!(stats.split_draws, usize::from(lit_in_draw && turning < 4), "{label}");
+            let held = if turning == 0 { 4 } else { 0 };
+            assert_eq!(stats.objects_lit, held, "{label}: cached whole once they hold still");
             let differs = common::max_difference(&image, &unculled);
             assert!(differs <= 1, "{label}: {differs}/255 from the picture drawn unculled");
         }
