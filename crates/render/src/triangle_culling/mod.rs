@@ -474,18 +474,19 @@ impl TriangleCulling {
         (at < range.end).then(|| (at, Variant::lighting_of(rest)))
     }
 
+    /// Draw `index`'s parts and the vertex stride of its indices (`V` in `r · V + v`), where it is drawn from its
+    /// list this frame.
+    fn culled_parts(&self, index: usize) -> Option<(&Parts, usize)> {
+        let state = self.draws.get(index)?.as_ref().filter(|_| self.is_culled(index))?;
+        Some((state.made.as_ref()?, state.stride as usize))
+    }
+
     /// The vertices draw `index`'s list names, once each, for the records `wanted` picks (`wanted[k]` for record
     /// `first + k`, `first` being the draw's first record), as the list names them (`r · V + v`), in order of
     /// first use in each record's part (record by record): what a vertex stage would light for them. Only the wanted
     /// records' parts are read. Empty where the draw is drawn whole this frame.
     pub fn listed_vertices(&self, index: usize, first: u32, wanted: &[bool]) -> Vec<u32> {
-        let Some((Some(made), stride)) = self
-            .draws
-            .get(index)
-            .and_then(Option::as_ref)
-            .filter(|_| self.is_culled(index))
-            .map(|s| (s.made.as_ref(), s.stride as usize))
-        else {
+        let Some((made, stride)) = self.culled_parts(index) else {
             return Vec::new();
         };
         let mut seen = vec![0u64; stride.div_ceil(64)];
@@ -511,13 +512,7 @@ impl TriangleCulling {
     /// device's convention, which the layout's triangles were rotated for. Empty where the draw is drawn whole this
     /// frame.
     pub fn listed_triangles(&self, index: usize, wanted: &[bool], provoking: Provoking) -> Vec<u32> {
-        let Some(made) = self
-            .draws
-            .get(index)
-            .and_then(Option::as_ref)
-            .filter(|_| self.is_culled(index))
-            .and_then(|s| s.made.as_ref())
-        else {
+        let Some((made, _)) = self.culled_parts(index) else {
             return Vec::new();
         };
         let at = match provoking {
