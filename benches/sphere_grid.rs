@@ -19,6 +19,10 @@
 //! tessellation, and prints per case the triangles drawn and the last frame's error against the exact reference
 //! (`glint::model_error`: largest RGB difference over the pixels both cover, one pixel inside the exact
 //! silhouette; at 64×64 the page's 10,000 spheres are under a pixel, and no pixel qualifies).
+//!
+//! Like the glint CLI, the benchmark keeps the memory lavapipe frees at the end of each frame mapped for the next
+//! (`glint::render::host_memory`). `GLINT_GRID_ALLOCATOR=default` leaves glibc's allocator as it comes, as it was in
+//! the process Bevy's figures were measured in (`retain`, the default, sets it).
 
 use std::time::{Duration, Instant};
 
@@ -254,6 +258,12 @@ fn wanted(filters: &str, key: &str, value: &str) -> bool {
 }
 
 fn main() {
+    // As the glint CLI does; `GLINT_GRID_ALLOCATOR=default` leaves glibc's settings as Bevy's process had them.
+    let retained = match std::env::var("GLINT_GRID_ALLOCATOR").as_deref() {
+        Ok("default") => false,
+        Ok("retain") | Err(_) => glint::render::host_memory::retain_freed_memory(),
+        Ok(other) => panic!("GLINT_GRID_ALLOCATOR={other}: expected retain or default"),
+    };
     let filters = std::env::var("GLINT_GRID").unwrap_or_default();
     let detail = match std::env::var("GLINT_GRID_DETAIL").as_deref() {
         Err(_) => None,
@@ -292,6 +302,7 @@ fn main() {
         renderer.triangle_culling_margin()
     );
     eprintln!("deferred lighting: {}", renderer.deferred_lighting());
+    eprintln!("freed memory kept mapped for the next frame: {retained}");
     eprintln!("adapter: {}", renderer.context().describe());
     println!("| N × M | image | motion | mode | glint ms | frames | Bevy ms | glint / Bevy |");
     println!("|---|---|---|---|---|---|---|---|");

@@ -10,6 +10,8 @@ use clap::Parser;
 
 fn main() -> std::process::ExitCode {
     keep_vulkan_from_probing_displays();
+    // A CPU adapter frees tens of megabytes a frame; kept mapped, the next frame does not fault them in again.
+    glint::render::host_memory::retain_freed_memory();
     tracing_subscriber::fmt()
         .with_writer(std::io::stderr)
         .with_env_filter(

@@ -240,7 +240,8 @@ impl GpuContext {
         format!("{}, {:?}, {:?}", info.name, info.backend, info.device_type)
     }
 
-    /// True when the adapter is a CPU implementation such as lavapipe.
+    /// True when the adapter is a CPU implementation such as lavapipe. An application that renders on one does well
+    /// to call [`crate::host_memory::retain_freed_memory`] at start-up, as the glint CLI does.
     pub fn is_cpu(&self) -> bool {
         self.adapter.get_info().device_type == wgpu::DeviceType::Cpu
     }

@@ -12,6 +12,7 @@ mod gpu_buffers;
 mod gpu_memory;
 mod gpu_timer;
 pub mod gpu_types;
+pub mod host_memory;
 pub mod light_cache;
 pub mod light_kinds;
 pub mod light_lists;
