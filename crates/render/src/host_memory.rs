@@ -87,9 +87,7 @@ mod tests {
         const BLOCK: usize = 64 << 10;
         const BLOCKS: usize = 1536;
         const IMAGE: usize = 4 << 20;
-        if std::env::var_os("GLINT_TEST_DEFAULT_ALLOCATOR").is_none() {
-            assert!(retain_freed_memory());
-        }
+        assert!(retain_freed_memory());
         let second_round = std::thread::spawn(|| {
             let round = || {
                 let blocks: Vec<Vec<u8>> = (0..BLOCKS).map(|_| vec![1u8; BLOCK]).collect();
