@@ -13,8 +13,9 @@
 //! adapter allocates little host memory per frame, so it neither gains nor loses.
 
 /// Free memory at an arena's top that glibc keeps mapped rather than give back: well above what the rasteriser
-/// frees a frame (65 MB for 1,000 spheres at 1280×720). A process holds at most this much free memory beyond what it
-/// uses.
+/// frees a frame (65 MB for 1,000 spheres at 1280×720). Each arena (one per thread that allocates, up to glibc's
+/// limit) keeps at most this much at its top, plus [`TOP_PAD`]; what it keeps is memory it had in use before, so it
+/// bounds what the process holds by its peak use, not by time.
 pub const TRIM_THRESHOLD: usize = 512 << 20;
 
 /// Blocks up to this size come from the arenas, not a mapping of their own that is unmapped when freed: glibc's
