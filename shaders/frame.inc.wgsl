@@ -149,11 +149,9 @@ fn clamp_colour(c: vec4<f32>) -> vec4<f32> {
 }
 
 // The direction towards the light model's viewer from eye-space point p (normalised by `shade`).
+// A select, not a branch on the frame's uniform (see light_contribution in light_model.inc.wgsl).
 fn view_direction(p: vec3<f32>) -> vec3<f32> {
-    if frame.viewer_infinite != 0u {
-        return vec3<f32>(0.0, 0.0, 1.0);
-    }
-    return -p;
+    return select(-p, vec3<f32>(0.0, 0.0, 1.0), frame.viewer_infinite != 0u);
 }
 
 // Back faces are lit with the flipped normal.

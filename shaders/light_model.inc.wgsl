@@ -71,27 +71,33 @@ fn towards_point(p: vec3<f32>, light: Light) -> Towards {
     let denominator = a.x + a.y * d + a.z * d * d;
     var window = 1.0;
 #if RANGED_LIGHTS
-    if a.w > 0.0 {
-        // The range window clamp(1 - (d/range)^4, 0, 1)^2 (glint_scene::light_model::range_window).
-        let ratio = d / a.w;
-        let w = clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
-        window = w * w;
-    }
+    // The range window clamp(1 - (d/range)^4, 0, 1)^2 (glint_scene::light_model::range_window), where the light
+    // has a range (a select, not a branch: see light_contribution).
+    let ratio = d / a.w;
+    let w = clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
+    window = select(1.0, w * w, a.w > 0.0);
 #endif
     return Towards(safe_normalize(to_light), window / max(denominator, MIN_ATTENUATION_DENOMINATOR));
 }
 
 // One light's terms at eye-space point p. The shader is composed for the frame's kinds of light
-// (glint_render::light_kinds): only the branches they take are kept.
+// (glint_render::light_kinds): only the kinds they hold are worked out.
+//
+// What depends on the light's fields is chosen by select, never by a branch. A shader that reads the lights from
+// the frame's uniform copy (glint_render::unrolled_lights) would otherwise branch on uniform values, and lavapipe
+// (Mesa 22.3) then inlines them: it recompiles the shader with their values at every bind of its pipeline and keeps
+// every copy, so a long run grew by 0.6 MB a frame (docs/architecture.md, "No shader branches on a uniform's
+// value"; tests/long_run.rs). gallivm runs both sides of a branch under a mask whichever way its lanes go.
 fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, light: Light) -> LightTerms {
 #if DIRECTIONAL_LIGHTS
 #if POINT_LIGHTS
-    var towards: Towards;
-    if light.position.w == 0.0 {
-        towards = towards_directional(light);
-    } else {
-        towards = towards_point(p, light);
-    }
+    let directional = towards_directional(light);
+    let point = towards_point(p, light);
+    let is_directional = light.position.w == 0.0;
+    let towards = Towards(
+        select(point.l, directional.l, is_directional),
+        select(point.attenuation, directional.attenuation, is_directional),
+    );
 #else
     let towards = towards_directional(light);
 #endif
@@ -101,14 +107,9 @@ fn light_contribution(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, m: Material, lig
     let l = towards.l;
     var spot = 1.0;
 #if SPOT_LIGHTS
-    if light.spot_params.y != 0.0 {
-        let cos_angle = -dot(l, light.spot_direction.xyz);
-        if cos_angle < light.spot_direction.w {
-            spot = 0.0;
-        } else {
-            spot = safe_pow(cos_angle, light.spot_params.x);
-        }
-    }
+    let cos_angle = -dot(l, light.spot_direction.xyz);
+    let cone = select(safe_pow(cos_angle, light.spot_params.x), 0.0, cos_angle < light.spot_direction.w);
+    spot = select(1.0, cone, light.spot_params.y != 0.0);
 #endif
     let reflected = reflect_with_model(
         u32(m.params.y),

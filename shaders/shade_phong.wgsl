@@ -88,10 +88,8 @@ fn exact_sphere(object: Object, p: vec3<f32>, front: bool) -> SpherePoint {
     let r1 = cross(m[2], m[0]);
     let r2 = cross(m[0], m[1]);
     let inverse_det = 1.0 / dot(m[0], r0);
-    var ray = vec3<f32>(0.0, 0.0, -1.0);
-    if frame.projection[2].w != 0.0 {
-        ray = p;
-    }
+    // A select, not a branch on the frame's uniform (see light_contribution in light_model.inc.wgsl).
+    let ray = select(vec3<f32>(0.0, 0.0, -1.0), p, frame.projection[2].w != 0.0);
     let q = p - object.model_view[3].xyz;
     let o = vec3<f32>(dot(r0, q), dot(r1, q), dot(r2, q)) * inverse_det;
     let d = vec3<f32>(dot(r0, ray), dot(r1, ray), dot(r2, ray)) * inverse_det;

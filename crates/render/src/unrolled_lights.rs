@@ -11,6 +11,10 @@
 //! branch's code under a mask whichever way its lanes go (and leaves a loop at once where no lane is in it), so
 //! there they would cost every lane every light. Measured in `report/sphere_grid.md` ("Deferred lighting",
 //! "Lights at constant indices in every shader that lights").
+//!
+//! Nor may the light model branch on a light's fields: lavapipe inlines the uniform values a branch tests, and
+//! recompiles the shader at every bind of its pipeline (`docs/architecture.md`, "No shader branches on a uniform's
+//! value"; `tests/long_run.rs`).
 
 use crate::gpu_types::LightData;
 
