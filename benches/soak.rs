@@ -4,8 +4,11 @@
 //! resident memory, the renderer's GPU memory and the frame time. After a warm-up (the first tenth of the run) it
 //! reports each series' spread and trend, and writes `report/soak.md` and `report/soak.png`.
 //!
-//! `cargo bench --bench soak` (10,000 frames); `GLINT_SOAK_FRAMES=2000` for a shorter run, `GLINT_SOAK_OUT=DIR` to
-//! write elsewhere. A benchmark, not a test: it asserts nothing about time; `tests/churn.rs` checks the stores.
+//! `cargo bench --bench soak` (10,000 frames); `GLINT_SOAK_FRAMES=2000` for a shorter run, `GLINT_SOAK_SIZE=WxH` for
+//! another image size, `GLINT_SOAK_OUT=DIR` to write elsewhere. The process keeps the memory a frame frees mapped for
+//! the next, as the glint CLI's does (`glint::render::host_memory::retain_freed_memory`), so a run measures what a
+//! long session holds; `GLINT_SOAK_ALLOCATOR=default` leaves glibc's allocator as it comes. A benchmark, not a test:
+//! it asserts nothing about time; `tests/churn.rs` checks the stores.
 
 #[path = "churn/mod.rs"]
 mod churn;
@@ -74,16 +77,50 @@ fn median_ms(times: &mut [Duration]) -> f64 {
     times[times.len() / 2].as_secs_f64() * 1e3
 }
 
+/// How the process's allocator was set for the run (`GLINT_SOAK_ALLOCATOR`), as the report says it.
+fn allocator() -> anyhow::Result<&'static str> {
+    match std::env::var("GLINT_SOAK_ALLOCATOR").as_deref() {
+        Ok("retain") | Err(_) => Ok(if glint::render::host_memory::retain_freed_memory() {
+            "freed memory kept mapped for the next frame, as the glint CLI's process keeps it"
+        } else {
+            "the C allocator as it comes (this one has no settings to keep freed memory)"
+        }),
+        Ok("default") => Ok("glibc's allocator as it comes"),
+        Ok(other) => anyhow::bail!("GLINT_SOAK_ALLOCATOR={other}: expected retain or default"),
+    }
+}
+
+/// The image size (`GLINT_SOAK_SIZE=WxH`, 128×128 by default).
+fn size() -> anyhow::Result<(u32, u32)> {
+    let Ok(text) = std::env::var("GLINT_SOAK_SIZE") else {
+        return Ok((128, 128));
+    };
+    let parsed = text
+        .split_once('x')
+        .and_then(|(w, h)| Some((w.parse::<u32>().ok()?, h.parse::<u32>().ok()?)))
+        .filter(|&(w, h)| (1..=8192).contains(&w) && (1..=8192).contains(&h));
+    parsed.ok_or_else(|| anyhow::anyhow!("GLINT_SOAK_SIZE={text}: expected WxH, each 1 to 8192"))
+}
+
 fn main() -> anyhow::Result<()> {
     // `cargo bench` passes `--bench`; this harness takes no other arguments.
-    let frames: usize = std::env::var("GLINT_SOAK_FRAMES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(10_000);
+    let allocator = allocator()?;
+    let (width, height) = size()?;
+    let frames: usize = match std::env::var("GLINT_SOAK_FRAMES") {
+        Err(_) => 10_000,
+        Ok(text) => text
+            .parse()
+            .ok()
+            .filter(|&n| n >= EVERY)
+            .ok_or_else(|| anyhow::anyhow!("GLINT_SOAK_FRAMES={text}: expected a whole number from {EVERY}"))?,
+    };
     let out = PathBuf::from(std::env::var("GLINT_SOAK_OUT").unwrap_or_else(|_| "report".into()));
     let mut renderer = Renderer::new(AdapterPreference::Cpu)?;
-    eprintln!("soak: {frames} frames on {}", renderer.context().describe());
-    let mut scene = churn::Churn::new(128, 128);
+    eprintln!(
+        "soak: {frames} frames at {width}x{height} on {}; {allocator}",
+        renderer.context().describe()
+    );
+    let mut scene = churn::Churn::new(width, height);
     let mut samples = Vec::new();
     let mut times = Vec::with_capacity(EVERY);
     let started = Instant::now();
@@ -121,7 +158,13 @@ fn main() -> anyhow::Result<()> {
     let gpu = series(|s| s.gpu_kib);
     let time = series(|s| s.frame_ms);
     std::fs::create_dir_all(&out)?;
-    let markdown = report(frames, total, &renderer, &samples, warm, [resident, gpu, time]);
+    let run = Run {
+        frames,
+        size: (width, height),
+        allocator,
+        total,
+    };
+    let markdown = report(&run, &renderer, &samples, warm, [resident, gpu, time]);
     std::fs::write(out.join("soak.md"), &markdown)?;
     plot(&out.join("soak.png"), &samples)?;
     println!("{markdown}");
@@ -129,9 +172,21 @@ fn main() -> anyhow::Result<()> {
     Ok(())
 }
 
-fn report(
+/// What was run: frames, image size, the allocator's setting and the wall time it took.
+struct Run {
     frames: usize,
+    size: (u32, u32),
+    allocator: &'static str,
     total: Duration,
+}
+
+fn report(
+    &Run {
+        frames,
+        size: (width, height),
+        allocator,
+        total,
+    }: &Run,
     renderer: &Renderer,
     samples: &[Sample],
     warm: usize,
@@ -144,9 +199,9 @@ fn report(
         md,
         "{frames} frames of the churning scene (benches/churn: objects in and out every frame, a mesh and a texture \
          made and dropped every five frames, a light switched every frame, a glTF model loaded and despawned every \
-         hundred) at 128×128 on {}, in {:.0} s. Sampled every {EVERY} frames; the statistics below leave out the \
-         first {warm_frames} frames (warm-up). Range = (max − min) / mean; trend = the least-squares line's rise \
-         over the run after the warm-up, / mean.\n",
+         hundred) at {width}×{height} on {}, in {:.0} s, with {allocator}. Sampled every {EVERY} frames; the \
+         statistics below leave out the first {warm_frames} frames (warm-up). Range = (max − min) / mean; trend = \
+         the least-squares line's rise over the run after the warm-up, / mean.\n",
         renderer.context().describe(),
         total.as_secs_f64()
     );
