@@ -1,5 +1,6 @@
 //! A long run holds still: after a warm-up, frames of the churning scene (the soak benchmark's, `benches/churn`)
-//! neither grow the process's resident memory nor make the driver compile shader code again.
+//! with a light of every kind added, neither grow the process's resident memory nor make the driver compile shader
+//! code again.
 //!
 //! Both measures are the process's, so this file holds one test, which runs each backend in turn. lavapipe
 //! (Mesa 22.3) recompiled a shader at every bind of its pipeline, and kept every copy, where the shader branched on
@@ -12,7 +13,9 @@ mod churn;
 mod common;
 
 use churn::Churn;
+use glam::{DVec3, DVec4};
 use glint_render::BackendChoice;
+use glint_scene::{Light, Spot, Transform};
 
 /// Frames before the first measure: every light on/off state, many meshes' and textures' turns, and the first glTF
 /// model (frame 100) have been drawn, so every pipeline the scene needs exists.
@@ -33,9 +36,31 @@ fn jit_mappings() -> usize {
         .count()
 }
 
+/// Adds to the churn's point lights one of every other kind, each reaching every object: directional, spot and
+/// ranged, so that every part of the light model is drawn in the shaders that read the lights at constant indices.
+/// The light model's old branch between directional and point lights fails the test here (Vulkan: 365 -> 756 JIT
+/// mappings, 558 -> 963 MiB); its old spot-cone branch alone does not (lavapipe did not inline that condition).
+fn add_every_kind_of_light(scene: &mut Churn) {
+    let dim = |light: Light| {
+        light
+            .with_colours(DVec4::splat(0.01), DVec4::splat(0.2), DVec4::splat(0.2))
+            .unwrap()
+    };
+    let directional = dim(Light::directional(DVec3::new(-1.0, 2.0, 1.0)).unwrap());
+    let spot = dim(Light::point())
+        .with_spot(Spot::new(DVec3::NEG_Y, 1.4, 8.0).unwrap())
+        .unwrap();
+    let ranged = dim(Light::point()).with_range(Some(40.0)).unwrap();
+    let world = scene.app.world_mut();
+    world.spawn(directional);
+    world.spawn((spot, Transform::from_xyz(0.0, 10.0, 0.0)));
+    world.spawn((ranged, Transform::from_xyz(2.0, 1.0, 2.0)));
+}
+
 fn churn_holds_still() {
     let mut renderer = common::gpu();
     let mut scene = Churn::new(64, 64);
+    add_every_kind_of_light(&mut scene);
     for _ in 0..WARM_UP {
         scene.step();
         renderer.render(scene.app.world(), scene.camera).unwrap();
