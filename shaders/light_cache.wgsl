@@ -57,7 +57,12 @@ fn sides_lit(p: vec3<f32>, normal: vec3<f32>, m: Material, tint: vec4<f32>, slot
 
 // Keeps mesh vertex `vertex`'s eye-space position for `object`, as the draws work it out; returns it.
 fn store_eye(object: Object, vertex: u32) -> vec3<f32> {
-    let eye = to_eye(object, vertex_position(vertex));
+    return store_eye_of(object, vertex, vertex_position(vertex));
+}
+
+// Keeps mesh vertex `vertex`'s eye-space position for `object`, from its object-space `position`; returns it.
+fn store_eye_of(object: Object, vertex: u32, position: vec3<f32>) -> vec3<f32> {
+    let eye = to_eye(object, position);
     eyes[object.cache.w + vertex] = vec4<f32>(eye, 1.0);
     return eye;
 }
@@ -138,23 +143,33 @@ fn cache_listed_triangles(@builtin(global_invocation_id) id: vec3<u32>) {
     let at = culled_corner(dirty[job.first + id.x]);
     let object = objects[at.x];
     let triangle = flat_layout[at.y].at.y;
-    for (var k = 0u; k < 3u; k++) {
-        store_eye(object, indices[3u * triangle + k]);
-    }
-    cache_triangle(at.x, object, triangle);
+    // The corners are read once for both (gallivm loads a storage buffer's words lane by lane).
+    let i = corners(triangle);
+    let a = vertex_position(i.x);
+    let b = vertex_position(i.y);
+    let c = vertex_position(i.z);
+    store_eye_of(object, i.x, a);
+    store_eye_of(object, i.y, b);
+    store_eye_of(object, i.z, c);
+    light_triangle(at.x, object, triangle, i, a, b, c);
+}
+
+// The mesh vertices at triangle `triangle`'s corners.
+fn corners(triangle: u32) -> vec3<u32> {
+    return vec3<u32>(indices[3u * triangle], indices[3u * triangle + 1u], indices[3u * triangle + 2u]);
 }
 
 // Triangle `triangle` of the object record `slot` (`object`), lit at its centroid with its face normal and mean
 // vertex colour, as shade_flat.wgsl does.
 fn cache_triangle(slot: u32, object: Object, triangle: u32) {
-    let ia = indices[3u * triangle];
-    let ib = indices[3u * triangle + 1u];
-    let ic = indices[3u * triangle + 2u];
-    let a = vertex_position(ia);
-    let b = vertex_position(ib);
-    let c = vertex_position(ic);
+    let i = corners(triangle);
+    light_triangle(slot, object, triangle, i, vertex_position(i.x), vertex_position(i.y), vertex_position(i.z));
+}
+
+// cache_triangle's lighting, given the triangle's corners `i` and their object-space positions a, b and c.
+fn light_triangle(slot: u32, object: Object, triangle: u32, i: vec3<u32>, a: vec3<f32>, b: vec3<f32>, c: vec3<f32>) {
     let centroid = to_eye(object, (a + b + c) / 3.0);
-    let tint = (vertex_tint(object, ia) + vertex_tint(object, ib) + vertex_tint(object, ic)) / 3.0;
+    let tint = (vertex_tint(object, i.x) + vertex_tint(object, i.y) + vertex_tint(object, i.z)) / 3.0;
     let face_normal = object.normal_matrix * cross(b - a, c - a);
     store(object, triangle, sides_lit(centroid, face_normal, object.material, tint, slot));
 }
