@@ -135,7 +135,9 @@ pub(super) fn box_may_cover_a_sample(
 }
 
 /// Whether a triangle with `corners` (made with `margin`) may colour a pixel centre of the viewport (see the
-/// module's rule). `back`: `Some(mirrored)` where back faces are culled.
+/// module's rule). `back`: `Some(mirrored)` where back faces are culled. Inlined into the loop over a mesh's
+/// triangles, which would otherwise copy the three corners for each call.
+#[inline(always)]
 pub(super) fn triangle_may_cover_a_sample(corners: [Corner; 3], back: Option<bool>, margin: f32) -> bool {
     if !corners_may_cover_a_sample(&corners) {
         return false;
@@ -147,8 +149,7 @@ pub(super) fn triangle_may_cover_a_sample(corners: [Corner; 3], back: Option<boo
     let area = (b - a).perp_dot(c - a);
     if let Some(mirrored) = back {
         let front = if mirrored { area < 0.0 } else { area > 0.0 };
-        let perimeter = (b - a).length() + (c - b).length() + (a - c).length();
-        if !front && area.abs() > 2.0 * margin * perimeter {
+        if !front && area.abs() > 2.0 * margin * ((b - a).length() + (c - b).length() + (a - c).length()) {
             return false;
         }
     }
