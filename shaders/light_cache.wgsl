@@ -143,7 +143,8 @@ fn cache_listed_triangles(@builtin(global_invocation_id) id: vec3<u32>) {
     let at = culled_corner(dirty[job.first + id.x]);
     let object = objects[at.x];
     let triangle = flat_layout[at.y].at.y;
-    // The corners are read once for both (gallivm loads a storage buffer's words lane by lane).
+    // The corners are read once for both: NIR does not merge a second read with the first across the stores
+    // between them, and gallivm loads a storage buffer's words lane by lane.
     let i = corners(triangle);
     let a = vertex_position(i.x);
     let b = vertex_position(i.y);
