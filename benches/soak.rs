@@ -202,8 +202,8 @@ fn report(
          hundred) at {width}×{height} on {}, in {:.0} s, with {allocator}. Sampled every {EVERY} frames; the \
          statistics below leave out the first {warm_frames} frames (warm-up). Range = (max − min) / mean; trend = \
          the least-squares line's rise over the run after the warm-up, / mean. The frame time moves with the \
-         load of the machine the run shares (earlier runs on 2026-12-25, the churn unchanged: trends of +19%, \
-         +1% and −40%); the memory series are what tells a long run that grows.\n",
+         load of the machine the run shares, from run to run and within one; the memory series are what tells a \
+         long run that grows.\n",
         renderer.context().describe(),
         total.as_secs_f64()
     );
